@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.22)
+project(reachgrasp VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Force-closure grasps reachable by a given hand")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REACHGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(REACHGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+include(GNUInstallDirs)
+
+# Every build tree and every install tree has the same shape, so the command finds
+# its plugins relative to its own location: <prefix>/bin/reachgrasp and
+# <prefix>/<libdir>/reachgrasp/plugins/*.so.
+set(REACHGRASP_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/reachgrasp/plugins")
+file(RELATIVE_PATH REACHGRASP_PLUGIN_DIR_FROM_BIN
+     "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${REACHGRASP_PLUGIN_INSTALL_DIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(REACHGRASP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${REACHGRASP_PLUGIN_INSTALL_DIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
+find_package(Qhull REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(ReachgraspPlugin)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+
+if(REACHGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# --- install: headers, library, plugins, CMake package ----------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT reachgraspTargets NAMESPACE reachgrasp::
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/reachgrasp")
+configure_package_config_file(cmake/reachgraspConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/reachgraspConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/reachgrasp")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/reachgraspConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/reachgraspConfig.cmake"
+              "${PROJECT_BINARY_DIR}/reachgraspConfigVersion.cmake"
+              cmake/ReachgraspPlugin.cmake
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/reachgrasp")

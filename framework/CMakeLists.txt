@@ -1,0 +1,30 @@
+# The framework library: everything but the plugins and the command.
+file(GLOB REACHGRASP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(reachgrasp SHARED ${REACHGRASP_SOURCES})
+add_library(reachgrasp::reachgrasp ALIAS reachgrasp)
+target_include_directories(reachgrasp PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+# Public: the headers use Eigen and forward-declare Boost.Program_options types that
+# plugins fill in; everything else (qhull, Boost.DLL, JSON) stays private.
+target_link_libraries(reachgrasp
+  PUBLIC Eigen3::Eigen Boost::program_options
+  PRIVATE Qhull::qhullcpp Qhull::qhull_r Boost::filesystem nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS})
+target_compile_definitions(reachgrasp
+  PUBLIC BOOST_DLL_USE_STD_FS
+  PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
+          REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}")
+set_target_properties(reachgrasp PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_compile_options(reachgrasp PRIVATE -Wall -Wextra -Wpedantic)
+
+install(TARGETS reachgrasp EXPORT reachgraspTargets
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY include/reachgrasp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+
+add_subdirectory(cli)
+
+# qhull 8.0's C++ headers (QhullSet<T>(...) constructors) are not valid C++20; the one
+# file that includes them is compiled as C++17.
+set_source_files_properties(src/convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

@@ -1,0 +1,20 @@
+#pragma once
+// The one exception type of the framework: bad user input or configuration.
+//
+// Numerical trouble (a flat hull, an IK that does not converge) is never an exception:
+// it is a status in a result. InputError is for what the user wrote: an experiment
+// file, an object file, a command-line value, a plugin library. Its message names what
+// is wrong and where (file, line, key, value), ready to print as it is.
+
+#include <stdexcept>
+#include <string>
+
+namespace reachgrasp {
+
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message);
+  ~InputError() override;
+};
+
+}  // namespace reachgrasp

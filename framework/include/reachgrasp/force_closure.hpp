@@ -1,0 +1,32 @@
+#pragma once
+// Force closure and the Ferrari–Canny quality of a planar grasp (DESIGN §1.3).
+
+#include <string>
+
+#include "reachgrasp/grasp.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace reachgrasp {
+
+enum class FcStatus {
+  force_closure,      // the origin is strictly inside the hull of the primitive wrenches
+  not_force_closure,  // the hull is full-dimensional but the origin is not strictly inside
+  degenerate,         // the wrenches do not span wrench space (flat hull): not FC
+};
+const char* to_string(FcStatus status);
+
+struct GraspQuality {
+  FcStatus status = FcStatus::degenerate;
+  // Ferrari–Canny ε: radius of the largest origin-centred ball inside the hull of the
+  // primitive wrenches (wrench units of WrenchModel). Signed: <= tolerance when not FC;
+  // -infinity when degenerate.
+  double epsilon = 0.0;
+  std::string message;  // why, when degenerate
+};
+
+// FC and ε of a grasp by the convex hull of its primitive wrenches. FC iff the hull is
+// full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
+GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp,
+                                    double tolerance = 1e-9);
+
+}  // namespace reachgrasp

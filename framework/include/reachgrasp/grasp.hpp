@@ -1,0 +1,93 @@
+#pragma once
+// Grasps, circular contact regions and boxes in grasp space (DESIGN §1.1, §1.4).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace reachgrasp {
+
+// Most fingers a grasp may have. Fixed so that a Grasp lives on the stack.
+inline constexpr std::size_t kMaxFingers = 8;
+
+// A point of grasp space: one contact index per finger, in finger order.
+// Indices refer to the boundary points of an Object (circular, 0..N-1).
+class Grasp {
+ public:
+  Grasp() = default;
+  Grasp(std::initializer_list<std::size_t> contacts);
+  explicit Grasp(const std::vector<std::size_t>& contacts);
+
+  std::size_t size() const { return size_; }
+  std::size_t operator[](std::size_t finger) const { return contacts_[finger]; }
+  void set(std::size_t finger, std::size_t contact) { contacts_[finger] = static_cast<std::uint32_t>(contact); }
+  void push_back(std::size_t contact);
+  std::vector<std::size_t> to_vector() const;
+  // The grasp with finger i taking contact (*this)[assignment[i]].
+  Grasp permuted(const std::vector<std::size_t>& assignment) const;
+  std::string to_string() const;  // "(12, 140)"
+
+  friend bool operator==(const Grasp& a, const Grasp& b);
+  friend bool operator<(const Grasp& a, const Grasp& b);  // lexicographic
+
+ private:
+  std::array<std::uint32_t, kMaxFingers> contacts_{};
+  std::size_t size_ = 0;
+};
+
+struct GraspHash {
+  std::size_t operator()(const Grasp& grasp) const;
+};
+
+// A contiguous run of boundary indices walked forward from `lo` to `hi`, wrapping
+// past N-1 to 0. `length` is the number of indices in it (1..N). When length == N the
+// interval is the whole contour and hi == lo - 1 (mod N).
+class CircularInterval {
+ public:
+  CircularInterval(std::size_t lo, std::size_t length, std::size_t ring_size);
+  // The interval from lo to hi inclusive, walking forward.
+  static CircularInterval from_bounds(std::size_t lo, std::size_t hi, std::size_t ring_size);
+
+  std::size_t lo() const { return lo_; }
+  std::size_t hi() const { return (lo_ + length_ - 1) % ring_size_; }
+  std::size_t length() const { return length_; }
+  std::size_t ring_size() const { return ring_size_; }
+  bool contains(std::size_t k) const { return (k + ring_size_ - lo_) % ring_size_ < length_; }
+  // The index `offset` steps forward from lo, 0 <= offset < length.
+  std::size_t at(std::size_t offset) const { return (lo_ + offset) % ring_size_; }
+
+  friend bool operator==(const CircularInterval&, const CircularInterval&) = default;
+
+ private:
+  std::size_t lo_;
+  std::size_t length_;
+  std::size_t ring_size_;
+};
+
+// An axis-aligned box of grasp space: one circular interval per finger. Every grasp
+// taking one contact from each interval belongs to the box.
+class GraspBox {
+ public:
+  GraspBox() = default;
+  explicit GraspBox(std::vector<CircularInterval> regions) : regions_(std::move(regions)) {}
+
+  std::size_t finger_count() const { return regions_.size(); }
+  const CircularInterval& region(std::size_t finger) const { return regions_[finger]; }
+  const std::vector<CircularInterval>& regions() const { return regions_; }
+  bool contains(const Grasp& grasp) const;
+  // Number of grasps in the box (product of the region lengths).
+  double grasp_count() const;
+  // The distinct corners of the box, at most 2^n: each finger at lo or hi. Corners
+  // that coincide (a region of one point) are listed once. Order: finger 0 varies
+  // fastest, lo before hi.
+  void vertices(std::vector<Grasp>& out) const;
+
+ private:
+  std::vector<CircularInterval> regions_;
+};
+
+}  // namespace reachgrasp

@@ -1,0 +1,41 @@
+#pragma once
+// Independent contact regions by search zones (DESIGN §1.4; the paper's ICRS, §2.5).
+
+#include <string>
+
+#include "reachgrasp/force_closure.hpp"
+#include "reachgrasp/grasp.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace reachgrasp {
+
+// A set of independent contact regions around a force-closure seed grasp, as a box
+// of grasp space: region i is the circular interval of contacts for finger i.
+//
+// Guarantee (when status == force_closure): every grasp that takes one contact from
+// each region is force closure with Ferrari–Canny ε >= guaranteed_quality.
+struct IndependentContactRegions {
+  // force_closure when the regions were computed; otherwise the seed's own status and
+  // `box` is empty.
+  FcStatus status = FcStatus::degenerate;
+  std::string message;
+  Grasp seed;
+  double seed_quality = 0.0;        // ε0 of the seed
+  double guaranteed_quality = 0.0;  // ρ = quality_ratio · ε0
+  GraspBox box;
+};
+
+// Computes the ICRS around `seed` (DESIGN §1.4): every hull facet plane is shifted
+// towards the origin to distance ρ = quality_ratio · ε0; contact k qualifies for finger i
+// iff, for every hull vertex owned by finger i, one primitive wrench of k lies beyond all
+// shifted planes of the facets through that vertex. Region i grows from seed[i] over
+// contour neighbours while contacts qualify. A finger none of whose wrenches is a hull
+// vertex is unconstrained: its region is the whole contour.
+//
+// quality_ratio in (0, 1]; tolerance as in evaluate_grasp_quality.
+IndependentContactRegions compute_independent_contact_regions(const WrenchModel& wrenches,
+                                                              const Grasp& seed,
+                                                              double quality_ratio,
+                                                              double tolerance = 1e-9);
+
+}  // namespace reachgrasp

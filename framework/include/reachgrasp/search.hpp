@@ -1,0 +1,93 @@
+#pragma once
+// The search for a force-closure grasp reachable by a hand (DESIGN §1.6; paper §3.3).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reachgrasp/force_closure.hpp"
+#include "reachgrasp/grasp.hpp"
+#include "reachgrasp/hand.hpp"
+#include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/independent_contact_regions.hpp"
+
+namespace reachgrasp {
+
+class ForceClosureTest;
+class BoxSampler;
+class WrenchModel;
+
+// The [search] section of an experiment file.
+struct SearchOptions {
+  std::uint64_t seed = 1;               // drives all randomness of a run
+  double quality_ratio = 0.5;           // ρ/ε0 of every ICRS, in (0, 1]
+  double reach_tolerance = 1e-6;        // a grasp is reachable when R <= this (object units), >= 0
+  std::size_t max_iterations = 1000;    // ICRS computed, in all, >= 1
+  std::size_t max_evaluations = 100000; // reachability costs evaluated (IK solves), >= 1
+  double max_seconds = 60.0;            // wall time of the search (s), > 0
+  std::size_t max_starts = 10;          // starting FC grasps (graspable regions explored), >= 1
+  std::size_t start_candidates = 100;   // random FC grasps drawn to pick a start from (best ε), >= 1
+  std::optional<Grasp> start;           // the first start, in finger order (to reproduce a figure)
+
+  // False, with the key and why, when a field is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+enum class SearchStatus {
+  found,             // a reachable FC grasp
+  exhausted,         // every graspable region started from was explored (max_starts or no start left)
+  iteration_limit,   // max_iterations ICRS computed
+  evaluation_limit,  // max_evaluations costs evaluated
+  time_limit,        // max_seconds elapsed
+  no_start,          // no force-closure grasp to start from was found
+};
+const char* to_string(SearchStatus status);
+
+// One ICRS of the walk, in generation order (what the paper's figures show).
+struct IcrsRecord {
+  IndependentContactRegions regions;  // seed (finger order), box, ε0, ρ
+  double seed_cost = 0.0;             // R of the seed
+  std::size_t start = 0;              // which start (0-based) it belongs to
+  std::size_t assignment = 0;         // index into Hand::distinct_assignments()
+};
+
+// One phase's wall time.
+struct PhaseTiming {
+  std::string phase;
+  double seconds = 0.0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::no_start;
+  std::string message;
+
+  // The reachable grasp when found; otherwise the cheapest grasp evaluated (if any).
+  bool has_grasp = false;
+  Grasp grasp;                 // contacts in finger order
+  std::vector<std::size_t> assignment;  // finger i took contact assignment[i] of its start
+  GraspQuality quality;        // FC status and ε of `grasp`
+  IkResult ik;                 // IK of `grasp`; ik.cost is R
+  HandConfiguration hand;      // the hand's report of ik.variables
+
+  std::vector<Grasp> starts;   // the starting FC grasps, in order (finger order)
+  std::optional<IkResult> first_start_ik;  // the hand at the first start (figures)
+  std::vector<IcrsRecord> icrs;
+  std::size_t iterations = 0;   // ICRS computed
+  std::size_t evaluations = 0;  // reachability costs evaluated (IK solves)
+  std::size_t fc_calls = 0;     // FC test calls (start selection)
+  std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
+};
+
+// Runs the search of DESIGN §1.6 on an object, with one plugin of each kind. All
+// arguments must outlive the call; none is modified. Never throws for numerical
+// trouble: that becomes a status.
+SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Hand& hand,
+                                    const ForceClosureTest& fc_test, const BoxSampler& sampler,
+                                    const IkSolver& ik, const SearchOptions& options);
+
+// The contact targets of a grasp in finger order: points and inward normals (z = 0).
+ContactTargets contact_targets(const Object& object, const Grasp& grasp);
+
+}  // namespace reachgrasp

@@ -1,0 +1,9 @@
+#include "reachgrasp/error.hpp"
+
+namespace reachgrasp {
+
+InputError::InputError(const std::string& message) : std::runtime_error(message) {}
+
+InputError::~InputError() = default;
+
+}  // namespace reachgrasp

@@ -1,0 +1,29 @@
+#include "reachgrasp/force_closure.hpp"
+
+#include "reachgrasp/convex_hull.hpp"
+
+namespace reachgrasp {
+
+const char* to_string(FcStatus status) {
+  switch (status) {
+    case FcStatus::force_closure: return "force_closure";
+    case FcStatus::not_force_closure: return "not_force_closure";
+    case FcStatus::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {
+  const ConvexHull hull(wrenches.grasp_wrenches(grasp));
+  GraspQuality quality;
+  quality.epsilon = hull.origin_depth();
+  if (!hull.full_dimensional()) {
+    quality.status = FcStatus::degenerate;
+    quality.message = hull.message();
+  } else {
+    quality.status = quality.epsilon > tolerance ? FcStatus::force_closure : FcStatus::not_force_closure;
+  }
+  return quality;
+}
+
+}  // namespace reachgrasp

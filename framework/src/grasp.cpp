@@ -1,0 +1,95 @@
+#include "reachgrasp/grasp.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace reachgrasp {
+
+Grasp::Grasp(std::initializer_list<std::size_t> contacts) {
+  for (std::size_t c : contacts) push_back(c);
+}
+
+Grasp::Grasp(const std::vector<std::size_t>& contacts) {
+  for (std::size_t c : contacts) push_back(c);
+}
+
+void Grasp::push_back(std::size_t contact) {
+  if (size_ == kMaxFingers) throw std::length_error("Grasp: more than kMaxFingers contacts");
+  contacts_[size_++] = static_cast<std::uint32_t>(contact);
+}
+
+std::vector<std::size_t> Grasp::to_vector() const {
+  return {contacts_.begin(), contacts_.begin() + static_cast<std::ptrdiff_t>(size_)};
+}
+
+Grasp Grasp::permuted(const std::vector<std::size_t>& assignment) const {
+  Grasp out;
+  for (std::size_t i = 0; i < assignment.size(); ++i) out.push_back(contacts_[assignment[i]]);
+  return out;
+}
+
+std::string Grasp::to_string() const {
+  std::ostringstream s;
+  s << '(';
+  for (std::size_t i = 0; i < size_; ++i) s << (i ? ", " : "") << contacts_[i];
+  s << ')';
+  return s.str();
+}
+
+bool operator==(const Grasp& a, const Grasp& b) {
+  return a.size_ == b.size_ && std::equal(a.contacts_.begin(), a.contacts_.begin() + a.size_,
+                                          b.contacts_.begin());
+}
+
+bool operator<(const Grasp& a, const Grasp& b) {
+  return std::lexicographical_compare(a.contacts_.begin(), a.contacts_.begin() + a.size_,
+                                      b.contacts_.begin(), b.contacts_.begin() + b.size_);
+}
+
+std::size_t GraspHash::operator()(const Grasp& grasp) const {
+  std::size_t h = grasp.size();
+  for (std::size_t i = 0; i < grasp.size(); ++i) h = h * 1000003u ^ grasp[i];
+  return h;
+}
+
+CircularInterval::CircularInterval(std::size_t lo, std::size_t length, std::size_t ring_size)
+    : lo_(lo), length_(length), ring_size_(ring_size) {
+  if (ring_size == 0 || lo >= ring_size || length == 0 || length > ring_size)
+    throw std::invalid_argument("CircularInterval: need lo < ring_size and 1 <= length <= ring_size");
+}
+
+CircularInterval CircularInterval::from_bounds(std::size_t lo, std::size_t hi, std::size_t ring_size) {
+  return {lo, (hi + ring_size - lo) % ring_size + 1, ring_size};
+}
+
+bool GraspBox::contains(const Grasp& grasp) const {
+  if (grasp.size() != regions_.size()) return false;
+  for (std::size_t i = 0; i < regions_.size(); ++i)
+    if (!regions_[i].contains(grasp[i])) return false;
+  return true;
+}
+
+double GraspBox::grasp_count() const {
+  double count = 1.0;
+  for (const auto& r : regions_) count *= static_cast<double>(r.length());
+  return count;
+}
+
+void GraspBox::vertices(std::vector<Grasp>& out) const {
+  out.clear();
+  const std::size_t n = regions_.size();
+  for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask) {
+    Grasp corner;
+    bool duplicate = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool upper = (mask >> i) & 1u;
+      // A one-point region has a single corner: skip the masks that pick its "hi".
+      if (upper && regions_[i].length() == 1) duplicate = true;
+      corner.push_back(upper ? regions_[i].hi() : regions_[i].lo());
+    }
+    if (!duplicate) out.push_back(corner);
+  }
+}
+
+}  // namespace reachgrasp

@@ -1,0 +1,327 @@
+#include "reachgrasp/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/sampler.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace reachgrasp {
+
+const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::found: return "found";
+    case SearchStatus::exhausted: return "exhausted";
+    case SearchStatus::iteration_limit: return "iteration_limit";
+    case SearchStatus::evaluation_limit: return "evaluation_limit";
+    case SearchStatus::time_limit: return "time_limit";
+    case SearchStatus::no_start: return "no_start";
+  }
+  return "unknown";
+}
+
+bool SearchOptions::IsValid(std::string* why) const {
+  const auto fail = [&](const char* message) {
+    if (why) *why = message;
+    return false;
+  };
+  if (!(quality_ratio > 0.0 && quality_ratio <= 1.0)) return fail("quality_ratio: expected a number in (0, 1]");
+  if (!(std::isfinite(reach_tolerance) && reach_tolerance >= 0.0))
+    return fail("reach_tolerance: expected a finite number >= 0");
+  if (max_iterations == 0) return fail("max_iterations: expected an integer >= 1");
+  if (max_evaluations == 0) return fail("max_evaluations: expected an integer >= 1");
+  if (!(max_seconds > 0.0)) return fail("max_seconds: expected a number > 0");
+  if (max_starts == 0) return fail("max_starts: expected an integer >= 1");
+  if (start_candidates == 0) return fail("start_candidates: expected an integer >= 1");
+  return true;
+}
+
+ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
+  ContactTargets targets;
+  const auto n = static_cast<Eigen::Index>(grasp.size());
+  targets.points.resize(3, n);
+  targets.normals.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    targets.points.col(i) << object.point(grasp[static_cast<std::size_t>(i)]), 0.0;
+    targets.normals.col(i) << object.normal(grasp[static_cast<std::size_t>(i)]), 0.0;
+  }
+  return targets;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Ends the walk early: a limit was reached or a reachable grasp found.
+struct StopSearch {
+  SearchStatus status;
+};
+
+// Accumulates the wall time of one phase while in scope.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& seconds) : seconds_(seconds), begin_(Clock::now()) {}
+  ~PhaseTimer() { seconds_ += std::chrono::duration<double>(Clock::now() - begin_).count(); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& seconds_;
+  Clock::time_point begin_;
+};
+
+// A node of the list L: a grasp to expand, ordered by cost, then by queueing order.
+struct Node {
+  double cost;
+  std::size_t order;
+  Grasp grasp;
+  bool operator>(const Node& other) const {
+    return cost != other.cost ? cost > other.cost : order > other.order;
+  }
+};
+
+class Search {
+ public:
+  Search(const WrenchModel& wrenches, const Hand& hand, const ForceClosureTest& fc_test,
+         const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options)
+      : wrenches_(wrenches), object_(wrenches.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
+        ik_(ik), options_(options), random_(options.seed), assignments_(hand.distinct_assignments()),
+        began_(Clock::now()) {
+    std::vector<std::size_t> permutation(hand.finger_count());
+    std::iota(permutation.begin(), permutation.end(), std::size_t{0});
+    do all_permutations_.push_back(permutation);
+    while (std::next_permutation(permutation.begin(), permutation.end()));
+  }
+
+  SearchResult run() {
+    try {
+      for (std::size_t start = 0; start < options_.max_starts; ++start) explore_from_start(start);
+      result_.status = SearchStatus::exhausted;
+      result_.message = "explored the graspable region of " + std::to_string(result_.starts.size()) +
+                        " start(s) without finding a reachable grasp";
+    } catch (const StopSearch& stop) {
+      result_.status = stop.status;
+    }
+    if (result_.status != SearchStatus::found && best_.has_value()) report_grasp(*best_, best_assignment_);
+    result_.timing = {{"start_selection", start_seconds_}, {"icrs", icrs_seconds_}, {"sampling", sampling_seconds_},
+                      {"cost", cost_seconds_}, {"search", seconds_since_begin()}};
+    return std::move(result_);
+  }
+
+ private:
+  double seconds_since_begin() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
+
+  void check_time() {
+    if (seconds_since_begin() > options_.max_seconds) {
+      result_.message = "stopped after max_seconds = " + std::to_string(options_.max_seconds) + " s";
+      throw StopSearch{SearchStatus::time_limit};
+    }
+  }
+
+  // The cost R of a grasp (finger order), evaluated once per grasp.
+  const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
+    if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
+    if (result_.evaluations >= options_.max_evaluations) {
+      result_.message = "stopped after max_evaluations = " + std::to_string(options_.max_evaluations);
+      throw StopSearch{SearchStatus::evaluation_limit};
+    }
+    PhaseTimer timer(cost_seconds_);
+    IkRequest request{contact_targets(object_, grasp), warm_start, options_.reach_tolerance};
+    ++result_.evaluations;
+    const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
+    if (!best_ || ik.cost < costs_.at(*best_).cost) {
+      best_ = grasp;
+      best_assignment_ = current_assignment_;
+    }
+    return ik;
+  }
+
+  bool reachable(const IkResult& ik) const { return ik.status == IkStatus::solved; }
+
+  [[noreturn]] void found(const Grasp& grasp) {
+    report_grasp(grasp, current_assignment_);
+    result_.message = "reachable grasp " + grasp.to_string() + " with R = " + std::to_string(result_.ik.cost);
+    throw StopSearch{SearchStatus::found};
+  }
+
+  void report_grasp(const Grasp& grasp, std::size_t assignment) {
+    result_.has_grasp = true;
+    result_.grasp = grasp;
+    result_.assignment = assignments_[assignment];
+    result_.ik = costs_.at(grasp);
+    result_.quality = evaluate_grasp_quality(wrenches_, grasp);
+    result_.hand = hand_.describe(result_.ik.variables);
+  }
+
+  // Whether some finger ordering of `grasp` lies in a box explored so far (boxes
+  // [0, box_count)).
+  bool covered(const Grasp& grasp, std::size_t box_count) const {
+    for (std::size_t b = 0; b < box_count; ++b)
+      for (const auto& permutation : all_permutations_)
+        if (explored_[b].contains(grasp.permuted(permutation))) return true;
+    return false;
+  }
+
+  // DESIGN §1.6 step 1 (and step 4, restarts): the best-ε FC grasp among
+  // start_candidates random FC grasps of distinct contacts outside every explored box.
+  std::optional<Grasp> pick_start() {
+    PhaseTimer timer(start_seconds_);
+    const std::size_t fingers = hand_.finger_count();
+    std::uniform_int_distribution<std::size_t> contact(0, object_.size() - 1);
+    const std::size_t max_draws = 200 * options_.start_candidates + 10000;
+    std::optional<Grasp> best;
+    double best_epsilon = -std::numeric_limits<double>::infinity();
+    std::size_t candidates = 0;
+    GraspWrenches w;
+    for (std::size_t draw = 0; draw < max_draws && candidates < options_.start_candidates; ++draw) {
+      if (draw % 256 == 0) check_time();
+      Grasp grasp;
+      for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
+      std::vector<std::size_t> sorted = grasp.to_vector();
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
+      if (covered(grasp, explored_.size())) continue;
+      wrenches_.grasp_wrenches(grasp, w);
+      ++result_.fc_calls;
+      if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status != FcStatus::force_closure) continue;
+      ++candidates;
+      const double epsilon = evaluate_grasp_quality(wrenches_, grasp).epsilon;
+      if (epsilon > best_epsilon) {
+        best_epsilon = epsilon;
+        best = grasp;
+      }
+    }
+    return best;
+  }
+
+  void explore_from_start(std::size_t start) {
+    std::optional<Grasp> g0;
+    if (start == 0 && options_.start) {
+      g0 = options_.start;
+      GraspWrenches w;
+      wrenches_.grasp_wrenches(*g0, w);
+      ++result_.fc_calls;
+      const FcResult fc = fc_test_.evaluate(w, kPlanarWrenchesPerContact);
+      if (fc.status != FcStatus::force_closure) {
+        result_.message = "the given start " + g0->to_string() + " is not force closure (" + to_string(fc.status) +
+                          (fc.message.empty() ? "" : ": " + fc.message) + ")";
+        throw StopSearch{SearchStatus::no_start};
+      }
+    } else {
+      g0 = pick_start();
+    }
+    if (!g0) {
+      if (start == 0) {
+        result_.message = "no force-closure grasp found among random grasps to start from";
+        throw StopSearch{SearchStatus::no_start};
+      }
+      result_.message = "no force-closure start left outside the " + std::to_string(explored_.size()) +
+                        " boxes explored";
+      throw StopSearch{SearchStatus::exhausted};
+    }
+    result_.starts.push_back(*g0);
+
+    // DESIGN §1.6 step 2: every distinct finger assignment, cheapest first.
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t a = 0; a < assignments_.size(); ++a) {
+      current_assignment_ = a;
+      const IkResult& ik = cost(g0->permuted(assignments_[a]), nullptr);
+      order.emplace_back(ik.cost, a);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    if (start == 0) result_.first_start_ik = costs_.at(g0->permuted(assignments_[order.front().second]));
+    for (const auto& [seed_cost, a] : order) {
+      current_assignment_ = a;
+      walk(g0->permuted(assignments_[a]), start);
+    }
+  }
+
+  // DESIGN §1.6 steps 2-3 from one grasp in finger order.
+  void walk(const Grasp& g0, std::size_t start) {
+    if (reachable(cost(g0, nullptr))) found(g0);
+    std::priority_queue<Node, std::vector<Node>, std::greater<>> list;
+    std::unordered_set<Grasp, GraspHash> queued{g0};
+    std::size_t order = 0;
+    list.push({costs_.at(g0).cost, order++, g0});
+    std::vector<Grasp> candidates;
+    while (!list.empty()) {
+      if (result_.iterations >= options_.max_iterations) {
+        result_.message = "stopped after max_iterations = " + std::to_string(options_.max_iterations) + " ICRS";
+        throw StopSearch{SearchStatus::iteration_limit};
+      }
+      check_time();
+      const Node node = list.top();
+      list.pop();
+      ++result_.iterations;
+      IndependentContactRegions regions = [&] {
+        PhaseTimer timer(icrs_seconds_);
+        return compute_independent_contact_regions(wrenches_, node.grasp, options_.quality_ratio);
+      }();
+      if (regions.status != FcStatus::force_closure) continue;  // a vertex FC only within rounding
+      const GraspBox box = regions.box;
+      result_.icrs.push_back({std::move(regions), node.cost, start, current_assignment_});
+      explored_.push_back(box);
+      const Eigen::VectorXd parent = costs_.at(node.grasp).variables;
+
+      {
+        PhaseTimer timer(sampling_seconds_);
+        sampler_.sample(box, random_, candidates);
+      }
+      for (const Grasp& sample : candidates)
+        if (reachable(cost(sample, &parent))) found(sample);
+
+      box.vertices(candidates);
+      for (const Grasp& vertex : candidates) {
+        const IkResult& ik = cost(vertex, &parent);
+        if (reachable(ik)) found(vertex);
+        // A vertex inside an earlier box stands for ground already covered (DESIGN §1.6).
+        if (queued.count(vertex) || covered_by_earlier_box(vertex)) continue;
+        queued.insert(vertex);
+        list.push({ik.cost, order++, vertex});
+      }
+    }
+  }
+
+  bool covered_by_earlier_box(const Grasp& grasp) const {
+    for (std::size_t b = 0; b + 1 < explored_.size(); ++b)
+      if (explored_[b].contains(grasp)) return true;
+    return false;
+  }
+
+  const WrenchModel& wrenches_;
+  const Object& object_;
+  const Hand& hand_;
+  const ForceClosureTest& fc_test_;
+  const BoxSampler& sampler_;
+  const IkSolver& ik_;
+  const SearchOptions& options_;
+  RandomEngine random_;
+  std::vector<std::vector<std::size_t>> assignments_;
+  std::vector<std::vector<std::size_t>> all_permutations_;
+  Clock::time_point began_;
+
+  SearchResult result_;
+  std::unordered_map<Grasp, IkResult, GraspHash> costs_;
+  std::vector<GraspBox> explored_;
+  std::optional<Grasp> best_;
+  std::size_t best_assignment_ = 0;
+  std::size_t current_assignment_ = 0;
+  double start_seconds_ = 0, icrs_seconds_ = 0, sampling_seconds_ = 0, cost_seconds_ = 0;
+};
+
+}  // namespace
+
+SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Hand& hand, const ForceClosureTest& fc_test,
+                                    const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options) {
+  return Search(wrenches, hand, fc_test, sampler, ik, options).run();
+}
+
+}  // namespace reachgrasp

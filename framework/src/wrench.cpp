@@ -1,0 +1,37 @@
+#include "reachgrasp/wrench.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace reachgrasp {
+
+WrenchModel::WrenchModel(const Object& object, double friction)
+    : object_(&object), friction_(friction) {
+  if (!std::isfinite(friction) || friction < 0.0)
+    throw std::invalid_argument("WrenchModel: friction must be finite and >= 0");
+  const double rho = object.torque_scale();
+  wrenches_.resize(object.size());
+  for (std::size_t k = 0; k < object.size(); ++k) {
+    const Eigen::Vector2d& p = object.point(k);
+    const Eigen::Vector2d& n = object.normal(k);
+    const Eigen::Vector2d t(n.y(), -n.x());
+    for (int edge = 0; edge < 2; ++edge) {
+      const Eigen::Vector2d f = (n + (edge == 0 ? friction : -friction) * t).normalized();
+      wrenches_[k].col(edge) << f.x(), f.y(), (p.x() * f.y() - p.y() * f.x()) / rho;
+    }
+  }
+}
+
+void WrenchModel::grasp_wrenches(const Grasp& grasp, GraspWrenches& out) const {
+  out.resize(kPlanarWrenchDimension, kPlanarWrenchesPerContact * static_cast<Eigen::Index>(grasp.size()));
+  for (std::size_t i = 0; i < grasp.size(); ++i)
+    out.middleCols<2>(2 * static_cast<Eigen::Index>(i)) = wrenches_.at(grasp[i]);
+}
+
+GraspWrenches WrenchModel::grasp_wrenches(const Grasp& grasp) const {
+  GraspWrenches out;
+  grasp_wrenches(grasp, out);
+  return out;
+}
+
+}  // namespace reachgrasp

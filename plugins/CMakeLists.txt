@@ -1,0 +1,10 @@
+# Every folder here with a CMakeLists.txt is one plugin: adding a plugin is adding a folder.
+foreach(kind hands fc_tests samplers ik)
+  file(GLOB plugin_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*")
+  list(SORT plugin_dirs)
+  foreach(dir ${plugin_dirs})
+    if(EXISTS "${dir}/CMakeLists.txt")
+      add_subdirectory("${dir}")
+    endif()
+  endforeach()
+endforeach()

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(fc_test qhull SOURCES qhull_test.cpp)

@@ -1,0 +1,45 @@
+// Force closure by the convex hull of the primitive wrenches (qhull, DESIGN §1.3):
+// FC iff the hull is full-dimensional and every facet has offset b < −tolerance.
+// Its margin is the Ferrari–Canny ε = min(−b).
+#include <cmath>
+
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/value_semantic.hpp>
+
+#include "reachgrasp/convex_hull.hpp"
+#include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/plugin_export.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+
+class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
+ public:
+  void declare_options(po::options_description& options) override {
+    options.add_options()("tolerance", po::value(&tolerance_)->default_value(tolerance_),
+                          "smallest ε that counts as force closure (wrench units, >= 0)");
+  }
+  std::optional<reachgrasp::OptionProblem> validate() const override {
+    if (!(std::isfinite(tolerance_) && tolerance_ >= 0.0))
+      return reachgrasp::OptionProblem{"tolerance", "expected a finite number >= 0"};
+    return std::nullopt;
+  }
+
+ protected:
+  reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+    const reachgrasp::ConvexHull hull(wrenches);
+    if (!hull.full_dimensional()) return {reachgrasp::FcStatus::degenerate, hull.origin_depth(), hull.message()};
+    const double epsilon = hull.origin_depth();
+    return {epsilon > tolerance_ ? reachgrasp::FcStatus::force_closure : reachgrasp::FcStatus::not_force_closure,
+            epsilon, {}};
+  }
+
+ private:
+  double tolerance_ = 1e-9;
+};
+
+}  // namespace
+
+REACHGRASP_PLUGIN(fc_test, qhull, "origin strictly inside the qhull convex hull of the primitive wrenches; margin = Ferrari-Canny epsilon",
+                  QhullForceClosureTest)

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(hand two_finger_opening SOURCES two_finger_opening.cpp)

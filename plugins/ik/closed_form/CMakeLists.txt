@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(ik closed_form SOURCES closed_form_ik.cpp)

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(sampler grid SOURCES grid_sampler.cpp)

@@ -1,0 +1,78 @@
+// B grasps on a regular pattern in the box (the paper's choice, §3.3).
+//
+// Each finger's region gets k_i evenly spaced contacts, lo and hi included (k_i >= 2
+// where the region has 2 contacts or more), with k_i grown on the axis of widest spacing
+// until the grid has at least B points. The box corners come first, then the other grid
+// points, taken at an even stride when there are more than B.
+#include <algorithm>
+#include <cmath>
+
+#include "reachgrasp/plugin_export.hpp"
+#include "reachgrasp/sampler.hpp"
+
+namespace {
+
+class GridSampler final : public reachgrasp::BoxSampler {
+ protected:
+  void do_sample(const reachgrasp::GraspBox& box, reachgrasp::RandomEngine&,
+                 std::vector<reachgrasp::Grasp>& out) const override {
+    const std::size_t n = box.finger_count();
+    const double wanted = std::min<double>(static_cast<double>(samples()), box.grasp_count());
+    std::vector<std::size_t> counts(n);
+    for (std::size_t i = 0; i < n; ++i) counts[i] = std::min<std::size_t>(2, box.region(i).length());
+    const auto grid_size = [&] {
+      double size = 1.0;
+      for (std::size_t c : counts) size *= static_cast<double>(c);
+      return size;
+    };
+    while (grid_size() < wanted) {
+      std::size_t widest = 0;
+      double widest_spacing = -1.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (counts[i] >= box.region(i).length()) continue;
+        const double spacing = static_cast<double>(box.region(i).length()) / static_cast<double>(counts[i]);
+        if (spacing > widest_spacing) {
+          widest_spacing = spacing;
+          widest = i;
+        }
+      }
+      ++counts[widest];
+    }
+    // Grid point `index` (mixed radix over counts, finger 0 fastest).
+    const auto grid_point = [&](std::size_t index) {
+      reachgrasp::Grasp grasp;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = index % counts[i];
+        index /= counts[i];
+        const std::size_t last = box.region(i).length() - 1;
+        const std::size_t offset =
+            counts[i] == 1 ? last / 2 : static_cast<std::size_t>(std::llround(static_cast<double>(j * last) / static_cast<double>(counts[i] - 1)));
+        grasp.push_back(box.region(i).at(offset));
+      }
+      return grasp;
+    };
+    const auto is_corner = [&](std::size_t index) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t j = index % counts[i];
+        index /= counts[i];
+        if (j != 0 && j + 1 != counts[i]) return false;
+      }
+      return true;
+    };
+    const auto total = static_cast<std::size_t>(grid_size());
+    const auto target = static_cast<std::size_t>(wanted);
+    std::vector<std::size_t> corners, interior;
+    for (std::size_t index = 0; index < total; ++index) (is_corner(index) ? corners : interior).push_back(index);
+    for (std::size_t c = 0; c < corners.size() && out.size() < target; ++c) out.push_back(grid_point(corners[c]));
+    const std::size_t rest = target - out.size();
+    for (std::size_t r = 0; r < rest; ++r) {
+      const std::size_t pick = rest == 1 ? interior.size() / 2 : r * (interior.size() - 1) / (rest - 1);
+      out.push_back(grid_point(interior[pick]));
+    }
+  }
+};
+
+}  // namespace
+
+REACHGRASP_PLUGIN(sampler, grid, "B grasps on a regular grid over the box, corners first (the paper's pattern)",
+                  GridSampler)

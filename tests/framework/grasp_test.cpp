@@ -1,0 +1,62 @@
+#include "reachgrasp/grasp.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+namespace reachgrasp {
+namespace {
+
+TEST(CircularInterval, WrapsPastTheEndOfTheContour) {
+  const CircularInterval interval = CircularInterval::from_bounds(198, 3, 200);
+  EXPECT_EQ(interval.length(), 6u);
+  EXPECT_EQ(interval.hi(), 3u);
+  for (std::size_t k : {198u, 199u, 0u, 1u, 2u, 3u}) EXPECT_TRUE(interval.contains(k)) << k;
+  for (std::size_t k : {197u, 4u, 100u}) EXPECT_FALSE(interval.contains(k)) << k;
+  EXPECT_EQ(interval.at(2), 0u);
+}
+
+TEST(CircularInterval, WholeContourEndsJustBeforeItsStart) {
+  const CircularInterval ring(5, 10, 10);
+  EXPECT_EQ(ring.hi(), 4u);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_TRUE(ring.contains(k));
+}
+
+TEST(CircularInterval, RejectsEmptyOrOversizedIntervals) {
+  EXPECT_THROW(CircularInterval(0, 0, 10), std::invalid_argument);
+  EXPECT_THROW(CircularInterval(0, 11, 10), std::invalid_argument);
+  EXPECT_THROW(CircularInterval(10, 1, 10), std::invalid_argument);
+}
+
+TEST(GraspBox, VerticesAreTheDistinctCorners) {
+  const GraspBox box({CircularInterval::from_bounds(10, 20, 100), CircularInterval::from_bounds(95, 4, 100)});
+  std::vector<Grasp> corners;
+  box.vertices(corners);
+  ASSERT_EQ(corners.size(), 4u);
+  EXPECT_EQ(corners[0], Grasp({10, 95}));
+  EXPECT_EQ(corners[1], Grasp({20, 95}));
+  EXPECT_EQ(corners[2], Grasp({10, 4}));
+  EXPECT_EQ(corners[3], Grasp({20, 4}));
+  for (const Grasp& g : corners) EXPECT_TRUE(box.contains(g));
+  EXPECT_FALSE(box.contains(Grasp({21, 95})));
+  EXPECT_FALSE(box.contains(Grasp({10, 94})));
+  EXPECT_DOUBLE_EQ(box.grasp_count(), 11.0 * 10.0);
+}
+
+TEST(GraspBox, OnePointRegionsHaveOneCorner) {
+  const GraspBox box({CircularInterval(7, 1, 50), CircularInterval(3, 5, 50), CircularInterval(9, 1, 50)});
+  std::vector<Grasp> corners;
+  box.vertices(corners);
+  EXPECT_EQ(corners.size(), 2u);
+}
+
+TEST(Grasp, PermutedGivesFingerIItsAssignedContact) {
+  const Grasp g({4, 8, 15});
+  EXPECT_EQ(g.permuted({2, 0, 1}), Grasp({15, 4, 8}));
+  EXPECT_EQ(g.to_string(), "(4, 8, 15)");
+  EXPECT_TRUE(Grasp({1, 2}) < Grasp({1, 3}));
+  EXPECT_NE(GraspHash{}(Grasp({1, 2})), GraspHash{}(Grasp({2, 1})));
+}
+
+}  // namespace
+}  // namespace reachgrasp
