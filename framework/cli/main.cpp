@@ -1,1 +1,177 @@
-int main() { return 0; }
+// The reachgrasp command: run, check, plugins (DESIGN §3).
+//
+// Exit status: 0 found (run) or done; 1 searched and not found (run); 2 bad input or
+// configuration (nothing written); 3 an internal error (a bug: please report it).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "reachgrasp/error.hpp"
+#include "reachgrasp/experiment.hpp"
+#include "reachgrasp/figure.hpp"
+#include "reachgrasp/result.hpp"
+#include "reachgrasp/search.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace reachgrasp;
+
+namespace {
+
+constexpr int kExitFound = 0;
+constexpr int kExitNotFound = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+
+const char* kUsage =
+    "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
+    "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
+    "       reachgrasp plugins [--plugin-path DIR]...\n"
+    "       reachgrasp --help | --version\n";
+
+struct CommandLine {
+  std::string experiment;
+  std::vector<std::string> overrides;
+  std::string out;
+  std::string contacts;
+  std::vector<std::string> plugin_paths;
+};
+
+// Parses the arguments after the command word against that command's options.
+CommandLine parse(const std::string& command, const std::vector<std::string>& args, bool& help) {
+  CommandLine line;
+  po::options_description options("options of 'reachgrasp " + command + "'");
+  options.add_options()("help,h", "this help")(
+      "plugin-path", po::value(&line.plugin_paths)->composing(),
+      "directory searched for plugins before REACHGRASP_PLUGIN_PATH and the installed ones (repeatable)");
+  if (command != "plugins") {
+    options.add_options()("experiment", po::value(&line.experiment), "the experiment file (INI)")(
+        "set", po::value(&line.overrides)->composing(), "override a key: --set section.key=value (repeatable)");
+  }
+  if (command == "run") options.add_options()("out", po::value(&line.out), "output directory (default out/<experiment name>)");
+  if (command == "check") options.add_options()("contacts", po::value(&line.contacts), "contact indices i,j,... in finger order");
+  po::positional_options_description positional;
+  if (command != "plugins") positional.add("experiment", 1);
+  po::variables_map values;
+  try {
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), values);
+    po::notify(values);
+  } catch (const po::error& error) {
+    throw InputError(std::string("reachgrasp ") + command + ": " + error.what() + "\n" + kUsage);
+  }
+  help = values.count("help") > 0;
+  if (help) std::cout << kUsage << "\n" << options << "\n";
+  else if (command != "plugins" && line.experiment.empty())
+    throw InputError("reachgrasp " + command + ": missing EXPERIMENT file\n" + kUsage);
+  else if (command == "check" && line.contacts.empty())
+    throw InputError("reachgrasp check: missing --contacts i,j,...\n" + std::string(kUsage));
+  return line;
+}
+
+std::vector<fs::path> plugin_path(const CommandLine& line) {
+  return PluginLoader::default_search_path({line.plugin_paths.begin(), line.plugin_paths.end()});
+}
+
+double seconds_since(std::chrono::steady_clock::time_point begin) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
+int run(const CommandLine& line) {
+  const auto begin = std::chrono::steady_clock::now();
+  const PluginLoader loader(plugin_path(line));
+  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  const double setup_seconds = seconds_since(begin);
+  const fs::path out = line.out.empty() ? fs::path("out") / fs::path(line.experiment).stem() : fs::path(line.out);
+
+  const WrenchModel wrenches(*experiment.object, experiment.friction);
+  const SearchResult result = search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test,
+                                                     *experiment.sampler, *experiment.ik, experiment.search);
+  std::vector<std::pair<std::string, std::string>> files;
+  FigureOptions figure;
+  figure.friction = experiment.friction;
+  figure.finger_names = experiment.hand->finger_names();
+  figure.title = fs::path(line.experiment).filename().string() + ": " + to_string(result.status);
+  if (experiment.output.figure) files.emplace_back("figure.svg", render_figure_svg(*experiment.object, result, figure));
+  const double total_seconds = seconds_since(begin);
+  files.insert(files.begin(), {"result.json", result_json(experiment, result, {{"setup", setup_seconds},
+                                                                               {"total", total_seconds}})});
+  write_files_atomically(out, files);
+
+  const bool found = result.status == SearchStatus::found;
+  std::ostringstream summary;
+  summary << (found ? "found" : "not found") << " (" << to_string(result.status) << "): " << result.message << ".";
+  if (result.has_grasp)
+    summary << " " << (found ? "Grasp" : "Cheapest grasp evaluated") << " " << result.grasp.to_string() << ", R = "
+            << result.ik.cost << ", epsilon = " << result.quality.epsilon << ".";
+  summary << " " << result.icrs.size() << " ICRS from " << result.starts.size() << " start(s), "
+          << result.evaluations << " cost evaluations, " << result.fc_calls << " FC tests; search "
+          << result.timing.back().seconds << " s, total " << total_seconds << " s. Wrote " << (out / "result.json").string()
+          << (experiment.output.figure ? " and figure.svg" : "") << ".";
+  std::cout << summary.str() << "\n";
+  return found ? kExitFound : kExitNotFound;
+}
+
+int check(const CommandLine& line) {
+  const PluginLoader loader(plugin_path(line));
+  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
+  check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
+  std::cout << check_json(experiment, check_grasp(experiment, grasp));
+  return 0;
+}
+
+int plugins(const CommandLine& line) {
+  const PluginLoader loader(plugin_path(line));
+  std::cout << "plugin search path:\n";
+  for (const fs::path& dir : loader.search_path()) std::cout << "  " << dir.string() << "\n";
+  for (const PluginInfo& info : loader.discover()) {
+    const PluginPtr<Plugin> plugin = loader.load_plugin(info.kind, info.name);
+    po::options_description options("  options");
+    plugin->declare_options(options);
+    std::cout << "\n[" << info.kind << "] plugin = " << info.name << "\n  " << info.summary << "\n  library: "
+              << info.file.string() << "\n";
+    if (options.options().empty()) std::cout << "  options: none\n";
+    else std::cout << options;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) throw InputError(std::string("reachgrasp: missing command\n") + kUsage);
+    const std::string command = args.front();
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (command == "--version") {
+      std::cout << "reachgrasp " << REACHGRASP_VERSION_STRING << "\n";
+      return 0;
+    }
+    if (command != "run" && command != "check" && command != "plugins")
+      throw InputError("reachgrasp: unknown command '" + command + "'\n" + kUsage);
+    args.erase(args.begin());
+    bool help = false;
+    const CommandLine line = parse(command, args, help);
+    if (help) return 0;
+    if (command == "run") return run(line);
+    if (command == "check") return check(line);
+    return plugins(line);
+  } catch (const InputError& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::cerr << "internal error: " << error.what() << "\n";
+    return kExitInternal;
+  }
+}

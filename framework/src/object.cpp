@@ -7,9 +7,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
-#include <iterator>
-#include <limits>
 #include <functional>
 #include <numbers>
 #include <numeric>
@@ -91,14 +90,17 @@ Object resample_polygon(const std::vector<Vector2d>& vertices, std::size_t n,
 struct SmoothCurve {
   std::function<Vector2d(double)> position;
   std::function<Vector2d(double)> derivative;
+  // Parameter cells of the arc-length table; ~100 across the sharpest feature of the
+  // curve keep the arc-length error near 1e-11 relative.
+  std::size_t cells = 8192;
 };
 
 // Samples a smooth curve by arc length, centred on its area centroid.
 Object resample_smooth(const SmoothCurve& curve, std::size_t n, std::string description) {
-  // Cumulative arc length on a grid of `cells` parameter cells, each integrated by
-  // 5-point Gauss–Legendre: relative error far below 1e-12 for the shapes offered.
-  constexpr std::size_t cells = 8192;
-  constexpr double h = 2.0 * std::numbers::pi / cells;
+  // Cumulative arc length over parameter cells, each integrated by 5-point
+  // Gauss–Legendre: relative error ~1e-12 when the cells resolve the curve.
+  const std::size_t cells = curve.cells;
+  const double h = 2.0 * std::numbers::pi / static_cast<double>(cells);
   const auto speed = [&](double t) { return curve.derivative(t).norm(); };
   const auto arc_length = [&](double t0, double t1) {
     constexpr std::array<double, 5> node = {0.0, 0.5384693101056831, -0.5384693101056831,
@@ -159,14 +161,16 @@ struct FileContour {
   std::vector<int> lines;
 };
 
-// Parses a whole token as a finite double; std::from_chars with an optional '+'.
+// Parses a whole token as a double (locale-independent; an optional leading '+').
+// Overflow gives ±inf, underflow 0 or a subnormal; nullopt when it is not a number.
 std::optional<double> parse_number(std::string_view token) {
   if (token.size() > 1 && token[0] == '+' && token[1] != '-' && token[1] != '+')
     token.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (end != token.data() + token.size() || error == std::errc::invalid_argument) return {};
-  if (error == std::errc::result_out_of_range) return std::numeric_limits<double>::infinity();
+  if (error == std::errc::result_out_of_range)
+    return std::strtod(std::string(token).c_str(), nullptr);
   return value;
 }
 
@@ -183,9 +187,7 @@ std::vector<std::pair<int, std::vector<double>>> read_rows(const std::filesystem
   std::ifstream in(file);
   if (!in) throw InputError(name + ": cannot open the file for reading");
 
-  std::istringstream layout_words{std::string(layout)};
-  const auto columns = static_cast<std::size_t>(std::distance(
-      std::istream_iterator<std::string>(layout_words), std::istream_iterator<std::string>()));
+  const auto columns = static_cast<std::size_t>(std::count(layout.begin(), layout.end(), ' ') + 1);
 
   std::vector<std::pair<int, std::vector<double>>> rows;
   std::string text;
@@ -239,16 +241,16 @@ bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
 void check_simple_polygon(const FileContour& contour, const std::string& name) {
   const std::vector<Vector2d>& v = contour.points;
   const std::size_t n = v.size();
-  const auto at = [&](std::size_t k) { return name + ":" + std::to_string(contour.lines[k]) + ": "; };
   const auto line = [&](std::size_t k) { return std::to_string(contour.lines[k]); };
+  const auto at = [&](std::size_t k) { return name + ":" + line(k) + ": "; };
   if (n < 3)
     throw InputError(name + ": " + std::to_string(n) +
                      (n == 1 ? " vertex" : " vertices") + ": a polygon needs at least 3");
 
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t later = std::max(k, (k + 1) % n);
     const std::size_t earlier = std::min(k, (k + 1) % n);
-    if (v[k] == v[(k + 1) % n])
+    const std::size_t later = std::max(k, (k + 1) % n);
+    if (v[earlier] == v[later])
       throw InputError(at(later) + "vertex " + format(v[later]) + " repeats the vertex of line " +
                        line(earlier) + " (consecutive vertices must differ)");
   }
@@ -260,7 +262,8 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
   const bool collinear = std::all_of(v.begin(), v.end(), [&](const Vector2d& p) {
     return std::abs(cross(p - v[0], span)) <= 1e-12 * span.squaredNorm();
   });
-  if (collinear) throw InputError(name + ": the polygon has zero area (all vertices are collinear)");
+  if (collinear)
+    throw InputError(name + ": the polygon has zero area (all vertices are collinear)");
 
   // Neighbouring edges meet at their shared vertex; they intersect only by doubling back.
   for (std::size_t k = 0; k < n; ++k) {
@@ -277,7 +280,8 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
   std::iota(order.begin(), order.end(), 0);
   const auto min_x = [&](std::size_t j) { return std::min(v[j].x(), v[(j + 1) % n].x()); };
   const auto max_x = [&](std::size_t j) { return std::max(v[j].x(), v[(j + 1) % n].x()); };
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return min_x(i) < min_x(j); });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t i, std::size_t j) { return min_x(i) < min_x(j); });
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t q = p + 1; q < n && min_x(order[q]) <= max_x(order[p]); ++q) {
       const std::size_t i = std::min(order[p], order[q]);
@@ -307,7 +311,8 @@ FileContour read_contour(const std::filesystem::path& file, std::string_view lay
     if (values.size() == 4) {
       const Vector2d normal(values[2], values[3]);
       if (normal.norm() == 0)
-        throw InputError(name + ":" + std::to_string(line) + ": zero-length normal " + format(normal));
+        throw InputError(name + ":" + std::to_string(line) + ": zero-length normal " +
+                         format(normal));
       contour.normals.push_back(normal.normalized());
     }
   }
@@ -404,7 +409,9 @@ void validate(const ObjectSpec& spec) {
 
 Object::Object(std::vector<Eigen::Vector2d> points, std::vector<Eigen::Vector2d> normals,
                std::string description)
-    : points_(std::move(points)), normals_(std::move(normals)), description_(std::move(description)) {
+    : points_(std::move(points)),
+      normals_(std::move(normals)),
+      description_(std::move(description)) {
   const std::string where = "object \"" + description_ + "\": ";
   if (points_.size() != normals_.size())
     throw InputError(where + std::to_string(points_.size()) + " points but " +
@@ -434,18 +441,19 @@ Object make_object(const ObjectSpec& spec) {
   if (spec.shape == "rectangle") {
     const double x = 0.5 * spec.width;
     const double y = 0.5 * spec.height;
-    return resample_polygon({{-x, -y}, {x, -y}, {x, y}, {-x, y}}, spec.points,
-                            "rectangle " + format(spec.width) + " x " + format(spec.height) + n_points);
+    return resample_polygon(
+        {{-x, -y}, {x, -y}, {x, y}, {-x, y}}, spec.points,
+        "rectangle " + format(spec.width) + " x " + format(spec.height) + n_points);
   }
   if (spec.shape == "trapezium") {
     const double y = 0.5 * spec.height;
-    std::vector<Vector2d> vertices = {
-        {-0.5 * spec.bottom, -y}, {0.5 * spec.bottom, -y}, {0.5 * spec.top, y}, {-0.5 * spec.top, y}};
+    std::vector<Vector2d> vertices = {{-0.5 * spec.bottom, -y}, {0.5 * spec.bottom, -y},
+                                      {0.5 * spec.top, y}, {-0.5 * spec.top, y}};
     const Vector2d centroid = area_centroid(vertices);
     for (Vector2d& v : vertices) v -= centroid;
     return resample_polygon(vertices, spec.points,
-                            "trapezium bottom " + format(spec.bottom) + ", top " + format(spec.top) +
-                                ", height " + format(spec.height) + n_points);
+                            "trapezium bottom " + format(spec.bottom) + ", top " +
+                                format(spec.top) + ", height " + format(spec.height) + n_points);
   }
   if (spec.shape == "ellipse") {
     const double a = spec.a;
@@ -466,12 +474,15 @@ Object make_object(const ObjectSpec& spec) {
       const double denominator = 1.0 + eps * std::cos(m * phi);
       return p * eps * m * std::sin(m * phi) / (denominator * denominator);
     };
-    const SmoothCurve star{
+    SmoothCurve star{
         [=](double phi) { return Vector2d(r(phi) * Vector2d(std::cos(phi), std::sin(phi))); },
         [=](double phi) {
           const Vector2d radial(std::cos(phi), std::sin(phi));
           return Vector2d(dr(phi) * radial + r(phi) * left_of(radial));
         }};
+    // A lobe's tip is ~sqrt(1 - eps) / m wide in φ.
+    star.cells = static_cast<std::size_t>(
+        std::clamp(1024.0 * m / std::sqrt(1.0 - eps), 8192.0, 2097152.0));
     return resample_smooth(star, spec.points,
                            "star scale " + format(spec.scale) + ", p " + format(spec.p) + ", eps " +
                                format(spec.eps) + ", m " + std::to_string(spec.m) + n_points);

@@ -58,6 +58,7 @@ ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
 
 // Ends the walk early: a limit was reached or a reachable grasp found.
 struct StopSearch {
@@ -82,6 +83,7 @@ struct Node {
   double cost;
   std::size_t order;
   Grasp grasp;
+  std::size_t parent_box;  // index of the box whose vertex it is (none for a start)
   bool operator>(const Node& other) const {
     return cost != other.cost ? cost > other.cost : order > other.order;
   }
@@ -250,7 +252,7 @@ class Search {
     std::priority_queue<Node, std::vector<Node>, std::greater<>> list;
     std::unordered_set<Grasp, GraspHash> queued{g0};
     std::size_t order = 0;
-    list.push({costs_.at(g0).cost, order++, g0});
+    list.push({costs_.at(g0).cost, order++, g0, kNoBox});
     std::vector<Grasp> candidates;
     while (!list.empty()) {
       if (result_.iterations >= options_.max_iterations) {
@@ -260,6 +262,9 @@ class Search {
       check_time();
       const Node node = list.top();
       list.pop();
+      // A vertex inside a box other than its own stands for ground already covered
+      // (DESIGN §1.6): boxes computed since it was queued may have covered it.
+      if (covered_by_other_box(node.grasp, node.parent_box)) continue;
       ++result_.iterations;
       IndependentContactRegions regions = [&] {
         PhaseTimer timer(icrs_seconds_);
@@ -268,6 +273,7 @@ class Search {
       if (regions.status != FcStatus::force_closure) continue;  // a vertex FC only within rounding
       const GraspBox box = regions.box;
       result_.icrs.push_back({std::move(regions), node.cost, start, current_assignment_});
+      const std::size_t box_index = explored_.size();
       explored_.push_back(box);
       const Eigen::VectorXd parent = costs_.at(node.grasp).variables;
 
@@ -282,17 +288,17 @@ class Search {
       for (const Grasp& vertex : candidates) {
         const IkResult& ik = cost(vertex, &parent);
         if (reachable(ik)) found(vertex);
-        // A vertex inside an earlier box stands for ground already covered (DESIGN §1.6).
-        if (queued.count(vertex) || covered_by_earlier_box(vertex)) continue;
+        if (queued.count(vertex) || covered_by_other_box(vertex, box_index)) continue;
         queued.insert(vertex);
-        list.push({ik.cost, order++, vertex});
+        list.push({ik.cost, order++, vertex, box_index});
       }
     }
   }
 
-  bool covered_by_earlier_box(const Grasp& grasp) const {
-    for (std::size_t b = 0; b + 1 < explored_.size(); ++b)
-      if (explored_[b].contains(grasp)) return true;
+  // Whether `grasp` lies in an explored box other than box `own`.
+  bool covered_by_other_box(const Grasp& grasp, std::size_t own) const {
+    for (std::size_t b = 0; b < explored_.size(); ++b)
+      if (b != own && explored_[b].contains(grasp)) return true;
     return false;
   }
 

@@ -433,7 +433,8 @@ TEST_F(ObjectFileTest, PolygonErrors) {
     EXPECT_TRUE(contains(message, file.string())) << message;
     for (const std::string& part : parts) EXPECT_TRUE(contains(message, part)) << message;
   };
-  EXPECT_TRUE(contains(error_of(polygon(directory_ / "missing.txt")), "missing.txt"));
+  EXPECT_TRUE(
+      contains(error_of(polygon(directory_ / "missing.txt")), "missing.txt: no such file"));
   expect_error("empty.txt", "# nothing\n\n", {"no vertices"});
   expect_error("three.txt", "0 0\n1 0\n# c\n1 1 1\n", {"three.txt:4:", "\"1 1 1\""});
   expect_error("text.txt", "0 0\n1 x\n1 1\n", {"text.txt:2:", "\"1 x\""});
@@ -445,7 +446,8 @@ TEST_F(ObjectFileTest, PolygonErrors) {
                {"self-intersect", "line 1 to line 2", "line 3 to line 4"});
   expect_error("collinear.txt", "0 0\n1 0\n2 0\n", {"zero area"});
   expect_error("duplicate.txt", "0 0\n1 0\n1 0\n0 1\n", {"duplicate.txt:3:", "repeats", "line 2"});
-  expect_error("spike.txt", "0 0\n2 0\n2 2\n2 1\n", {"self-intersect", "spike.txt:3:", "line 2 to line 3"});
+  expect_error("spike.txt", "0 0\n2 0\n2 2\n2 1\n",
+               {"self-intersect", "spike.txt:3:", "line 2 to line 3"});
   expect_error("touch.txt", "0 0\n4 0\n4 4\n2 0\n0 4\n", {"self-intersect"});
 }
 

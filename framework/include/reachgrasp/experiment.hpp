@@ -1,0 +1,65 @@
+#pragma once
+// Experiment files: INI sections [object] [contact] [hand] [fc_test] [sampler] [ik]
+// [search] [output], read with Boost.Program_options (DESIGN §3).
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/grasp.hpp"
+#include "reachgrasp/hand.hpp"
+#include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/object.hpp"
+#include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/sampler.hpp"
+#include "reachgrasp/search.hpp"
+
+namespace reachgrasp {
+
+// The [output] section.
+struct OutputOptions {
+  bool figure = true;  // write figure.svg beside result.json
+};
+
+// One key of the effective configuration: its value (defaults included) and origin.
+struct ConfigEntry {
+  std::string section;
+  std::string key;
+  std::string value;
+  std::string origin;  // "FILE:LINE", "--set", or "default"
+};
+
+// A parsed and validated experiment, with its plugins loaded and its object built.
+struct Experiment {
+  std::filesystem::path file;
+  ObjectSpec object_spec;
+  std::shared_ptr<const Object> object;
+  double friction = 0.5;  // [contact] friction: Coulomb μ, finite, >= 0
+  SearchOptions search;
+  OutputOptions output;
+  PluginPtr<Hand> hand;
+  PluginPtr<ForceClosureTest> fc_test;
+  PluginPtr<BoxSampler> sampler;
+  PluginPtr<IkSolver> ik;
+  std::vector<ConfigEntry> config;  // every key of every section, in section order
+
+  // "FILE:LINE: [section] key = value" for messages about a key, or "FILE: [section] key".
+  std::string where(const std::string& section, const std::string& key) const;
+};
+
+// Reads an experiment file, applies `overrides` ("section.key=value", from --set),
+// loads the plugins, validates every value and builds the object. Unknown sections or
+// keys, values of the wrong type or out of range, plugin combinations a plugin declares
+// it cannot handle: InputError naming the file, line, key and what was expected.
+Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                           const PluginLoader& loader);
+
+// Parses contact indices "i,j,..." (non-negative integers); InputError naming `where`.
+Grasp parse_contacts(const std::string& text, const std::string& where);
+
+// Checks a grasp against a hand and an object: one contact per finger, each < points.
+void check_contacts(const Grasp& grasp, std::size_t fingers, std::size_t points, const std::string& where);
+
+}  // namespace reachgrasp

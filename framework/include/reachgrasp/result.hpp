@@ -1,0 +1,37 @@
+#pragma once
+// result.json, the `check` report, and writing output files all or nothing (DESIGN §3).
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reachgrasp/experiment.hpp"
+#include "reachgrasp/search.hpp"
+
+namespace reachgrasp {
+
+// The result.json document of a run (pretty-printed, keys sorted, deterministic for
+// the same input apart from "timing"). `timing` is added to the search's own phases.
+std::string result_json(const Experiment& experiment, const SearchResult& result,
+                        const std::vector<PhaseTiming>& timing);
+
+// What `reachgrasp check` reports about one grasp (finger order): a one-line JSON
+// object with force_closure, epsilon, cost and the IK status.
+struct GraspCheck {
+  Grasp grasp;
+  FcResult fc;           // the experiment's FC test
+  GraspQuality quality;  // ε from the hull
+  IkResult ik;           // the experiment's IK solver
+  HandConfiguration hand;
+};
+GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp);
+std::string check_json(const Experiment& experiment, const GraspCheck& check);
+
+// Writes every (file name, content) pair into `directory` (created if needed) through
+// temporary files renamed into place once all are written: a reader sees each file
+// complete or not at all. Throws std::runtime_error naming the file on I/O failure.
+void write_files_atomically(const std::filesystem::path& directory,
+                            const std::vector<std::pair<std::string, std::string>>& files);
+
+}  // namespace reachgrasp

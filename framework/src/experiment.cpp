@@ -1,0 +1,370 @@
+#include "reachgrasp/experiment.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+#include "reachgrasp/error.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace reachgrasp {
+namespace {
+
+const std::array<const char*, 8> kSections = {"object", "contact", "hand", "fc_test",
+                                              "sampler", "ik", "search", "output"};
+
+bool is_section(const std::string& name) {
+  return std::find(kSections.begin(), kSections.end(), name) != kSections.end();
+}
+
+std::string known_sections() {
+  std::string list;
+  for (const char* s : kSections) list += (list.empty() ? "" : ", ") + std::string(s);
+  return list;
+}
+
+std::string trim(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return {};
+  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
+}
+
+struct RawEntry {
+  std::string section;
+  std::string key;
+  std::string value;
+  std::string origin;  // "FILE:LINE" or "--set"
+};
+
+// The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
+// as text; Boost.Program_options gives them their types per section below.
+std::vector<RawEntry> read_entries(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the experiment file");
+  std::vector<RawEntry> entries;
+  std::string section;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string origin = file.string() + ":" + std::to_string(number);
+    line = trim(line.substr(0, line.find_first_of("#;")));
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']') throw InputError(origin + ": expected a section header like [object], got '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      if (!is_section(section))
+        throw InputError(origin + ": unknown section [" + section + "] (sections: " + known_sections() + ")");
+      continue;
+    }
+    const auto equals = line.find('=');
+    if (equals == std::string::npos)
+      throw InputError(origin + ": expected 'key = value', got '" + line + "'");
+    if (section.empty()) throw InputError(origin + ": key outside any section: '" + line + "'");
+    RawEntry entry{section, trim(line.substr(0, equals)), trim(line.substr(equals + 1)), origin};
+    if (entry.key.empty()) throw InputError(origin + ": missing key before '='");
+    for (const RawEntry& previous : entries)
+      if (previous.section == entry.section && previous.key == entry.key)
+        throw InputError(origin + ": [" + section + "] " + entry.key + " is set twice (first at " +
+                         previous.origin + ")");
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+void apply_override(const std::string& text, std::vector<RawEntry>& entries) {
+  const std::string origin = "--set " + text;
+  const auto equals = text.find('=');
+  const auto dot = text.find('.');
+  if (equals == std::string::npos || dot == std::string::npos || dot > equals)
+    throw InputError(origin + ": expected --set section.key=value");
+  RawEntry entry{trim(text.substr(0, dot)), trim(text.substr(dot + 1, equals - dot - 1)),
+                 trim(text.substr(equals + 1)), origin};
+  if (!is_section(entry.section))
+    throw InputError(origin + ": unknown section '" + entry.section + "' (sections: " + known_sections() + ")");
+  if (entry.key.empty()) throw InputError(origin + ": missing key");
+  for (RawEntry& existing : entries)
+    if (existing.section == entry.section && existing.key == entry.key) {
+      existing = std::move(entry);
+      return;
+    }
+  entries.push_back(std::move(entry));
+}
+
+template <class T>
+bool holds(const po::value_semantic* semantic) {
+  return dynamic_cast<const po::typed_value<T>*>(semantic) != nullptr;
+}
+
+std::string expected_value(const po::value_semantic* semantic) {
+  if (holds<double>(semantic)) return "a number";
+  if (holds<int>(semantic) || holds<long>(semantic)) return "an integer";
+  if (holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic))
+    return "a non-negative integer";
+  if (holds<bool>(semantic)) return "true or false";
+  return "a valid value";
+}
+
+bool is_unsigned(const po::value_semantic* semantic) {
+  return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
+}
+
+std::string format_double(double value) {
+  std::array<char, 64> buffer{};
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
+  return std::string(buffer.data(), end);
+}
+
+std::string any_to_string(const boost::any& value) {
+  if (const auto* v = boost::any_cast<double>(&value)) return format_double(*v);
+  if (const auto* v = boost::any_cast<int>(&value)) return std::to_string(*v);
+  if (const auto* v = boost::any_cast<long>(&value)) return std::to_string(*v);
+  if (const auto* v = boost::any_cast<unsigned>(&value)) return std::to_string(*v);
+  if (const auto* v = boost::any_cast<unsigned long>(&value)) return std::to_string(*v);
+  if (const auto* v = boost::any_cast<unsigned long long>(&value)) return std::to_string(*v);
+  if (const auto* v = boost::any_cast<bool>(&value)) return *v ? "true" : "false";
+  if (const auto* v = boost::any_cast<std::string>(&value)) return *v;
+  return "?";
+}
+
+std::string known_keys(const po::options_description& options) {
+  std::string list;
+  for (const auto& option : options.options()) list += (list.empty() ? "" : ", ") + option->long_name();
+  return list;
+}
+
+// Gives the entries of one section their types through `options` (whose values are
+// bound to fields), applies the defaults, and records the effective configuration.
+// Returns the keys that were set explicitly.
+std::set<std::string> store_section(const std::string& section, const po::options_description& options,
+                                    const std::vector<RawEntry>& entries, std::vector<ConfigEntry>& config) {
+  po::variables_map values;
+  std::set<std::string> given;
+  std::map<std::string, std::string> origins;
+  for (const RawEntry& entry : entries) {
+    if (entry.section != section) continue;
+    const std::string where = entry.origin + ": [" + section + "] " + entry.key + " = " + entry.value;
+    const po::option_description* description = options.find_nothrow(entry.key, false);
+    if (description == nullptr)
+      throw InputError(entry.origin + ": [" + section + "] unknown key '" + entry.key + "' (known keys: " +
+                       known_keys(options) + ")");
+    const po::value_semantic* semantic = description->semantic().get();
+    // lexical_cast reads "-1" as a huge unsigned value; refuse it here.
+    if (is_unsigned(semantic) && entry.value.find('-') != std::string::npos)
+      throw InputError(where + ": expected " + expected_value(semantic));
+    po::parsed_options parsed(&options);
+    parsed.options.emplace_back(entry.key, std::vector<std::string>{entry.value});
+    try {
+      po::store(parsed, values);
+    } catch (const po::error&) {
+      throw InputError(where + ": expected " + expected_value(semantic));
+    }
+    given.insert(entry.key);
+    origins[entry.key] = entry.origin;
+  }
+  po::store(po::parsed_options(&options), values);  // the defaults of keys not given
+  po::notify(values);
+  for (const auto& option : options.options()) {
+    const std::string& key = option->long_name();
+    if (!values.count(key)) continue;
+    config.push_back({section, key, any_to_string(values[key].value()),
+                      origins.count(key) ? origins[key] : std::string("default")});
+  }
+  return given;
+}
+
+std::string location_of(const std::vector<ConfigEntry>& config, const std::string& file, const std::string& section,
+                        const std::string& key) {
+  for (const ConfigEntry& entry : config)
+    if (entry.section == section && entry.key == key) {
+      const std::string origin = entry.origin == "default" ? file : entry.origin;
+      return origin + ": [" + section + "] " + key + " = " + entry.value;
+    }
+  return file + ": [" + section + "] " + key;
+}
+
+// Loads the plugin named by the section's `plugin` key (or the default) and stores the
+// section's other keys into the plugin's own options.
+template <class Interface>
+PluginPtr<Interface> configure_plugin(const std::string& section, const char* default_name,
+                                      const std::vector<RawEntry>& entries, const std::string& file,
+                                      const PluginLoader& loader, std::vector<ConfigEntry>& config) {
+  std::string name = default_name ? default_name : "";
+  std::string origin = file;
+  for (const RawEntry& entry : entries)
+    if (entry.section == section && entry.key == "plugin") {
+      name = entry.value;
+      origin = entry.origin;
+    }
+  const auto list_available = [&] {
+    std::string list;
+    for (const std::string& n : loader.available(Interface::kKind)) list += (list.empty() ? "" : ", ") + n;
+    return list.empty() ? std::string("none found") : list;
+  };
+  if (name.empty())
+    throw InputError(origin + ": [" + section + "] plugin is required (available: " + list_available() + ")");
+  PluginPtr<Interface> plugin;
+  try {
+    plugin = loader.load<Interface>(name);
+  } catch (const InputError& error) {
+    throw InputError(origin + ": [" + section + "] plugin = " + name + ": " + error.what());
+  }
+  std::string plugin_name;
+  po::options_description options("[" + section + "] " + name);
+  options.add_options()("plugin", po::value(&plugin_name)->default_value(name), "the plugin of this section");
+  plugin->declare_options(options);
+  store_section(section, options, entries, config);
+  if (const auto problem = plugin->validate())
+    throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
+  return plugin;
+}
+
+void require(bool ok, const std::vector<ConfigEntry>& config, const std::string& file, const std::string& section,
+             const std::string& key, const std::string& expected) {
+  if (!ok) throw InputError(location_of(config, file, section, key) + ": expected " + expected);
+}
+
+}  // namespace
+
+std::string Experiment::where(const std::string& section, const std::string& key) const {
+  return location_of(config, file.string(), section, key);
+}
+
+Grasp parse_contacts(const std::string& text, const std::string& where) {
+  Grasp grasp;
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    item = trim(item);
+    std::size_t value = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size())
+      throw InputError(where + ": expected contact indices 'i,j,...' (non-negative integers), got '" + text + "'");
+    if (grasp.size() == kMaxFingers)
+      throw InputError(where + ": more than " + std::to_string(kMaxFingers) + " contacts");
+    grasp.push_back(value);
+  }
+  if (grasp.size() == 0) throw InputError(where + ": expected contact indices 'i,j,...', got nothing");
+  return grasp;
+}
+
+void check_contacts(const Grasp& grasp, std::size_t fingers, std::size_t points, const std::string& where) {
+  if (grasp.size() != fingers)
+    throw InputError(where + ": expected " + std::to_string(fingers) + " contacts (one per finger), got " +
+                     std::to_string(grasp.size()));
+  for (std::size_t i = 0; i < grasp.size(); ++i)
+    if (grasp[i] >= points)
+      throw InputError(where + ": contact " + std::to_string(grasp[i]) + " is out of range: the object has " +
+                       std::to_string(points) + " points (0.." + std::to_string(points - 1) + ")");
+}
+
+Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides,
+                           const PluginLoader& loader) {
+  std::vector<RawEntry> entries = read_entries(file);
+  for (const std::string& text : overrides) apply_override(text, entries);
+  const std::string name = file.string();
+
+  Experiment experiment;
+  experiment.file = file;
+  std::vector<ConfigEntry>& config = experiment.config;
+
+  // [object]
+  ObjectSpec& spec = experiment.object_spec;
+  std::string object_file;
+  {
+    po::options_description options("[object]");
+    options.add_options()
+        ("shape", po::value(&spec.shape)->default_value(""), "rectangle | trapezium | ellipse | star | polygon | point_file")
+        ("points", po::value(&spec.points)->default_value(spec.points), "boundary points after resampling (>= 8)")
+        ("width", po::value(&spec.width)->default_value(spec.width), "rectangle: extent along x")
+        ("height", po::value(&spec.height)->default_value(spec.height), "rectangle, trapezium: extent along y")
+        ("bottom", po::value(&spec.bottom)->default_value(spec.bottom), "trapezium: bottom edge length")
+        ("top", po::value(&spec.top)->default_value(spec.top), "trapezium: top edge length")
+        ("a", po::value(&spec.a)->default_value(spec.a), "ellipse: semi-axis along x")
+        ("b", po::value(&spec.b)->default_value(spec.b), "ellipse: semi-axis along y")
+        ("scale", po::value(&spec.scale)->default_value(spec.scale), "star: scale of r(phi)")
+        ("p", po::value(&spec.p)->default_value(spec.p), "star: r(phi) = p / (1 + eps cos(m phi))")
+        ("eps", po::value(&spec.eps)->default_value(spec.eps), "star: eccentricity, 0 <= eps < 1")
+        ("m", po::value(&spec.m)->default_value(spec.m), "star: number of lobes")
+        ("file", po::value(&object_file)->default_value(""), "polygon, point_file: data file, relative to the experiment file");
+    spec.given_keys = store_section("object", options, entries, config);
+    spec.origin = name;
+    if (!object_file.empty()) spec.file = fs::path(object_file).is_absolute() ? fs::path(object_file)
+                                                                               : file.parent_path() / object_file;
+    require(!spec.shape.empty(), config, name, "object", "shape",
+            "a shape: rectangle, trapezium, ellipse, star, polygon or point_file");
+  }
+  // [contact]
+  {
+    po::options_description options("[contact]");
+    options.add_options()("friction", po::value(&experiment.friction)->default_value(experiment.friction),
+                          "Coulomb friction coefficient mu (>= 0; 0 is frictionless)");
+    store_section("contact", options, entries, config);
+    require(std::isfinite(experiment.friction) && experiment.friction >= 0.0, config, name, "contact", "friction",
+            "a finite friction coefficient >= 0");
+  }
+  // Plugins.
+  experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, loader, config);
+  experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", "qhull", entries, name, loader, config);
+  experiment.sampler = configure_plugin<BoxSampler>("sampler", "grid", entries, name, loader, config);
+  experiment.ik = configure_plugin<IkSolver>("ik", "closed_form", entries, name, loader, config);
+  // [search]
+  SearchOptions& search = experiment.search;
+  std::string start;
+  {
+    po::options_description options("[search]");
+    options.add_options()
+        ("seed", po::value(&search.seed)->default_value(search.seed), "seed of all randomness of the run")
+        ("quality_ratio", po::value(&search.quality_ratio)->default_value(search.quality_ratio), "rho / epsilon0 of each ICRS, in (0, 1]")
+        ("reach_tolerance", po::value(&search.reach_tolerance)->default_value(search.reach_tolerance), "reachable when R <= this (object units)")
+        ("max_iterations", po::value(&search.max_iterations)->default_value(search.max_iterations), "ICRS computed, at most")
+        ("max_evaluations", po::value(&search.max_evaluations)->default_value(search.max_evaluations), "reachability costs evaluated, at most")
+        ("max_seconds", po::value(&search.max_seconds)->default_value(search.max_seconds), "wall time of the search (s), at most")
+        ("max_starts", po::value(&search.max_starts)->default_value(search.max_starts), "starting FC grasps, at most")
+        ("start_candidates", po::value(&search.start_candidates)->default_value(search.start_candidates), "random FC grasps to pick each start from")
+        ("start", po::value(&start)->default_value(""), "first start 'i,j,...' in finger order (default: random)");
+    store_section("search", options, entries, config);
+    std::string why;
+    if (!search.IsValid(&why)) {
+      const auto colon = why.find(':');
+      throw InputError(location_of(config, name, "search", why.substr(0, colon)) + ":" + why.substr(colon + 1));
+    }
+  }
+  // [output]
+  {
+    po::options_description options("[output]");
+    options.add_options()("figure", po::value(&experiment.output.figure)->default_value(experiment.output.figure),
+                          "write figure.svg");
+    store_section("output", options, entries, config);
+  }
+
+  // The object, then what depends on it and on the plugins together.
+  experiment.object = std::make_shared<const Object>(make_object(spec));
+  if (!start.empty()) {
+    const std::string where = location_of(config, name, "search", "start");
+    search.start = parse_contacts(start, where);
+    check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);
+  }
+  if (experiment.hand->finger_count() > kMaxFingers)
+    throw InputError(location_of(config, name, "hand", "plugin") + ": hands of more than " +
+                     std::to_string(kMaxFingers) + " fingers are not supported");
+  const Capability ik = experiment.ik->supports(*experiment.hand);
+  if (!ik.supported)
+    throw InputError(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
+                     experiment.hand->name() + ": " + ik.reason);
+  const Capability fc = experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact,
+                                                     kPlanarWrenchDimension);
+  if (!fc.supported)
+    throw InputError(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +
+                     experiment.hand->name() + ": " + fc.reason);
+  return experiment;
+}
+
+}  // namespace reachgrasp

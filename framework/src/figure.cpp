@@ -1,0 +1,489 @@
+// The figure of a search result (figure.hpp): a hand-written SVG document, two panels
+// (object plane; grasp space for two fingers), a legend and a caption.
+
+#include "reachgrasp/figure.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "reachgrasp/object.hpp"
+#include "reachgrasp/search.hpp"
+
+namespace reachgrasp {
+namespace {
+
+using Eigen::Vector2d;
+
+constexpr double kPanel = 480.0;       // side of a panel, px
+constexpr double kMargin = 40.0;       // around the document
+constexpr double kGap = 90.0;          // between the panels: room for the u2 axis labels
+constexpr double kTop = 48.0;          // room for the title
+constexpr double kBelowPanels = 56.0;  // room for the u1 axis labels
+constexpr double kLine = 18.0;         // caption line height
+constexpr double kInset = 16.0;        // object panel: free border inside the frame
+constexpr double kConeLength = 0.12;   // friction cone edges, fraction of the object size
+
+constexpr std::array<const char*, 8> kFingerColours = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd",
+                                                       "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+constexpr const char* kBoxColour = "#1f77b4";
+constexpr const char* kHandColour = "#555555";
+
+const char* finger_colour(std::size_t finger) { return kFingerColours[finger % kFingerColours.size()]; }
+
+// A coordinate: 2 decimals, trailing zeros dropped, never "-0".
+std::string num(double v) {
+  if (!std::isfinite(v)) return "0";
+  v = std::clamp(v, -1e9, 1e9);
+  std::array<char, 32> buffer{};
+  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::fixed, 2);
+  std::string s(buffer.data(), r.ptr);
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
+// A value in the caption: 4 significant digits ("0.1234", "1.5e-07", "inf").
+std::string value(double v) {
+  std::array<char, 32> buffer{};
+  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v, std::chars_format::general, 4);
+  return std::string(buffer.data(), r.ptr);
+}
+
+// Text and attribute values.
+std::string escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string points_attribute(const std::vector<Vector2d>& pixels) {
+  std::string out;
+  for (const Vector2d& p : pixels) {
+    if (!out.empty()) out += ' ';
+    out += num(p.x()) + ',' + num(p.y());
+  }
+  return out;
+}
+
+// Object plane to pixels: equal scale on both axes, y up, a box of the plane centred in
+// the panel.
+struct PlaneView {
+  double left = 0, top = 0;
+  Vector2d centre = Vector2d::Zero();
+  double scale = 1.0;
+  Vector2d operator()(const Vector2d& p) const {
+    return {left + 0.5 * kPanel + (p.x() - centre.x()) * scale, top + 0.5 * kPanel - (p.y() - centre.y()) * scale};
+  }
+};
+
+// Grasp space to pixels: contact index u in [0, N] along an axis, origin bottom-left.
+struct GraspView {
+  double left = 0, top = 0, n = 1;
+  double x(double u) const { return left + u * kPanel / n; }
+  double y(double u) const { return top + kPanel - u * kPanel / n; }
+};
+
+struct Bounds {
+  Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Vector2d hi = -lo;
+  void add(const Vector2d& p) {
+    if (!p.allFinite()) return;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double extent() const { return std::max(hi.x() - lo.x(), hi.y() - lo.y()); }
+};
+
+struct Cone {
+  Vector2d apex, plus, minus;  // contact and the ends of its two edges
+};
+
+// Edges along (n ± μ t)/‖n ± μ t‖, t = n rotated by -90° (as WrenchModel).
+Cone friction_cone(const Object& object, std::size_t k, double friction, double length) {
+  const Vector2d& p = object.point(k);
+  const Vector2d& n = object.normal(k);
+  const Vector2d t(n.y(), -n.x());
+  return {p, p + length * (n + friction * t).normalized(), p + length * (n - friction * t).normalized()};
+}
+
+// The stroke of an ICR: through its points, from halfway to the contour point before lo
+// to halfway to the one after hi, so a one-point region still has a length. The whole
+// contour is returned as it is (drawn closed).
+std::vector<Vector2d> icr_path(const Object& object, const CircularInterval& region) {
+  std::vector<Vector2d> path;
+  if (region.length() == object.size()) {
+    for (std::size_t i = 0; i < region.length(); ++i) path.push_back(object.point(region.at(i)));
+    return path;
+  }
+  path.push_back(0.5 * (object.point(object.previous(region.lo())) + object.point(region.lo())));
+  for (std::size_t i = 0; i < region.length(); ++i) path.push_back(object.point(region.at(i)));
+  path.push_back(0.5 * (object.point(region.hi()) + object.point(object.next(region.hi()))));
+  return path;
+}
+
+// The non-wrapping pieces [first, last] of a circular interval: one, or two when it
+// wraps past N-1.
+std::vector<std::pair<std::size_t, std::size_t>> pieces(const CircularInterval& region) {
+  const std::size_t n = region.ring_size();
+  if (region.lo() + region.length() <= n) return {{region.lo(), region.lo() + region.length() - 1}};
+  return {{region.lo(), n - 1}, {0, region.hi()}};
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("render_figure_svg: " + what);
+}
+
+void check_grasp(const Grasp& grasp, std::size_t n, const std::string& what) {
+  for (std::size_t i = 0; i < grasp.size(); ++i)
+    require(grasp[i] < n, what + " " + grasp.to_string() + " has a contact outside 0.." + std::to_string(n - 1));
+}
+
+std::size_t finger_count_of(const SearchResult& result, const FigureOptions& options) {
+  if (result.has_grasp) return result.grasp.size();
+  if (!result.starts.empty()) return result.starts.front().size();
+  if (!result.icrs.empty()) return result.icrs.front().regions.box.finger_count();
+  if (!result.hand.fingertips.empty()) return result.hand.fingertips.size();
+  return options.finger_names.size();
+}
+
+class Figure {
+ public:
+  Figure(const Object& object, const SearchResult& result, const FigureOptions& options)
+      : object_(object), result_(result), options_(options), fingers_(finger_count_of(result, options)) {
+    const std::size_t n = object.size();
+    require(std::isfinite(options.friction) && options.friction >= 0,
+            "friction " + value(options.friction) + ": expected a finite value >= 0");
+    if (result.has_grasp) check_grasp(result.grasp, n, "grasp");
+    for (const Grasp& start : result.starts) check_grasp(start, n, "start");
+    for (std::size_t j = 0; j < result.icrs.size(); ++j)
+      for (const CircularInterval& region : result.icrs[j].regions.box.regions())
+        require(region.ring_size() == n, "ICRS " + std::to_string(j + 1) + " has an interval of a ring of " +
+                                             std::to_string(region.ring_size()) + " points, the object has " +
+                                             std::to_string(n));
+    two_panels_ = fingers_ == 2;
+    width_ = 2 * kMargin + kPanel + (two_panels_ ? kGap + kPanel : 0.0);
+  }
+
+  std::string render() {
+    object_panel();
+    if (two_panels_) grasp_space_panel();
+    double y = kTop + kPanel + kBelowPanels;
+    y = legend(y);
+    y = caption(y + 10);
+    const double height = y + kMargin / 2;
+
+    std::ostringstream svg;
+    svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width_) << "\" height=\"" << num(height)
+        << "\" viewBox=\"0 0 " << num(width_) << ' ' << num(height)
+        << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+        << "<rect class=\"background\" x=\"0\" y=\"0\" width=\"" << num(width_) << "\" height=\"" << num(height)
+        << "\" fill=\"#ffffff\"/>\n";
+    if (!options_.title.empty())
+      svg << "<text class=\"title\" x=\"" << num(kMargin) << "\" y=\"28\" font-size=\"15\" font-weight=\"bold\">"
+          << escape(options_.title) << "</text>\n";
+    svg << body_.str() << "</svg>\n";
+    return svg.str();
+  }
+
+ private:
+  std::string finger_name(std::size_t i) const {
+    return i < options_.finger_names.size() ? options_.finger_names[i] : "finger " + std::to_string(i);
+  }
+
+  void text(double x, double y, std::string_view content, std::string_view attributes = "") {
+    body_ << "<text x=\"" << num(x) << "\" y=\"" << num(y) << '"' << (attributes.empty() ? "" : " ") << attributes
+          << '>' << escape(content) << "</text>\n";
+  }
+
+  void circle(const Vector2d& c, double r, std::string_view attributes) {
+    body_ << "<circle " << attributes << " cx=\"" << num(c.x()) << "\" cy=\"" << num(c.y()) << "\" r=\"" << num(r)
+          << "\"/>\n";
+  }
+
+  void line(const Vector2d& a, const Vector2d& b, std::string_view attributes) {
+    body_ << "<line " << attributes << " x1=\"" << num(a.x()) << "\" y1=\"" << num(a.y()) << "\" x2=\""
+          << num(b.x()) << "\" y2=\"" << num(b.y()) << "\"/>\n";
+  }
+
+  // A cross of half-size h px: a white halo under a coloured stroke.
+  void cross(const Vector2d& c, double h, const char* colour, std::size_t finger) {
+    const std::string d = "M" + num(c.x() - h) + ' ' + num(c.y() - h) + "L" + num(c.x() + h) + ' ' +
+                          num(c.y() + h) + "M" + num(c.x() - h) + ' ' + num(c.y() + h) + "L" + num(c.x() + h) +
+                          ' ' + num(c.y() - h);
+    body_ << "<g class=\"fingertip\" data-finger=\"" << finger << "\" fill=\"none\">\n"
+          << "<path d=\"" << d << "\" stroke=\"#ffffff\" stroke-width=\"4\"/>\n"
+          << "<path d=\"" << d << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n</g>\n";
+  }
+
+  void object_panel() {
+    const Object& object = object_;
+    const SearchResult& result = result_;
+    Bounds object_bounds;
+    for (const Vector2d& p : object.points()) object_bounds.add(p);
+    const double object_size = object_bounds.extent() > 0 ? object_bounds.extent() : object.torque_scale();
+    const double cone_length = kConeLength * object_size;
+
+    std::vector<Cone> cones;
+    if (result.has_grasp)
+      for (std::size_t i = 0; i < result.grasp.size(); ++i)
+        cones.push_back(friction_cone(object, result.grasp[i], options_.friction, cone_length));
+
+    Bounds bounds = object_bounds;
+    for (const Cone& cone : cones) bounds.add(cone.plus), bounds.add(cone.minus);
+    for (const Eigen::Vector3d& tip : result.hand.fingertips) bounds.add(tip.head<2>());
+    for (const auto& link : result.hand.links)
+      for (const Eigen::Vector3d& p : link) bounds.add(p.head<2>());
+
+    PlaneView view;
+    view.left = kMargin;
+    view.top = kTop;
+    view.centre = 0.5 * (bounds.lo + bounds.hi);
+    view.scale = (kPanel - 2 * kInset) / (bounds.extent() > 0 ? bounds.extent() : 1.0);
+
+    body_ << "<g class=\"panel-object\">\n"
+          << "<rect class=\"frame\" x=\"" << num(view.left) << "\" y=\"" << num(view.top) << "\" width=\""
+          << num(kPanel) << "\" height=\"" << num(kPanel) << "\" fill=\"none\" stroke=\"#cccccc\"/>\n";
+
+    std::vector<Vector2d> contour;
+    for (const Vector2d& p : object.points()) contour.push_back(view(p));
+    body_ << "<polygon class=\"boundary\" points=\"" << points_attribute(contour)
+          << "\" fill=\"#f2f2f2\" stroke=\"#333333\" stroke-width=\"1\"/>\n";
+    body_ << "<g class=\"points\" fill=\"#333333\">\n";
+    for (const Vector2d& p : contour) circle(p, 1.2, "class=\"point\"");
+    body_ << "</g>\n";
+
+    // Every ICR of every ICRS, in generation order.
+    body_ << "<g class=\"icrs\" fill=\"none\" stroke-width=\"7\" stroke-opacity=\"0.35\" stroke-linejoin=\"round\">\n";
+    for (std::size_t j = 0; j < result.icrs.size(); ++j) {
+      const GraspBox& box = result.icrs[j].regions.box;
+      for (std::size_t i = 0; i < box.finger_count(); ++i) {
+        std::vector<Vector2d> path = icr_path(object, box.region(i));
+        for (Vector2d& p : path) p = view(p);
+        const bool closed = box.region(i).length() == object.size();
+        body_ << '<' << (closed ? "polygon" : "polyline") << " class=\"icr\" data-icrs=\"" << j + 1
+              << "\" data-finger=\"" << i << "\" stroke=\"" << finger_colour(i) << "\" points=\""
+              << points_attribute(path) << "\"/>\n";
+      }
+    }
+    body_ << "</g>\n";
+
+    // The hand, projected on the object plane.
+    body_ << "<g class=\"hand\" stroke=\"" << kHandColour << "\" fill=\"" << kHandColour << "\">\n";
+    for (const auto& link : result.hand.links) {
+      std::vector<Vector2d> path;
+      for (const Eigen::Vector3d& p : link)
+        if (p.head<2>().allFinite()) path.push_back(view(p.head<2>()));
+      body_ << "<polyline class=\"link\" fill=\"none\" stroke-width=\"2.5\" stroke-opacity=\"0.8\" "
+               "stroke-linejoin=\"round\" points=\""
+            << points_attribute(path) << "\"/>\n";
+      for (const Vector2d& p : path) circle(p, 2.5, "class=\"joint\" stroke=\"none\"");
+    }
+    body_ << "</g>\n";
+
+    for (std::size_t i = 0; i < cones.size(); ++i) {
+      const Vector2d apex = view(cones[i].apex), plus = view(cones[i].plus), minus = view(cones[i].minus);
+      body_ << "<g class=\"cone\" data-finger=\"" << i << "\" stroke=\"" << finger_colour(i) << "\">\n"
+            << "<polygon class=\"cone-wedge\" points=\"" << points_attribute({apex, plus, minus})
+            << "\" fill=\"" << finger_colour(i) << "\" fill-opacity=\"0.15\" stroke=\"none\"/>\n";
+      line(apex, plus, "class=\"cone-edge\" stroke-width=\"1.5\"");
+      line(apex, minus, "class=\"cone-edge\" stroke-width=\"1.5\"");
+      body_ << "</g>\n";
+    }
+
+    // The first start: hollow circles, "#1" outside the object (along the outward normal).
+    if (!result.starts.empty()) {
+      const Grasp& start = result.starts.front();
+      body_ << "<g class=\"first-start\">\n";
+      for (std::size_t i = 0; i < start.size(); ++i) {
+        const Vector2d c = view(object.point(start[i]));
+        const Vector2d& n = object.normal(start[i]);
+        circle(c, 6, "class=\"start\" data-finger=\"" + std::to_string(i) + "\" fill=\"none\" stroke=\"" +
+                         finger_colour(i) + "\" stroke-width=\"2\"");
+        const Vector2d label = c + 16 * Vector2d(-n.x(), n.y());
+        text(label.x(), label.y(), "#1", "class=\"start-label\" text-anchor=\"middle\" dominant-baseline=\"central\"");
+      }
+      body_ << "</g>\n";
+    }
+
+    for (std::size_t i = 0; i < cones.size(); ++i)
+      circle(view(cones[i].apex), 5,
+             "class=\"contact\" data-finger=\"" + std::to_string(i) + "\" fill=\"" + finger_colour(i) +
+                 "\" stroke=\"#000000\" stroke-width=\"1\"");
+
+    for (std::size_t i = 0; i < result.hand.fingertips.size(); ++i)
+      if (result.hand.fingertips[i].head<2>().allFinite())
+        cross(view(result.hand.fingertips[i].head<2>()), 5, finger_colour(i), i);
+
+    body_ << "</g>\n";
+  }
+
+  void grasp_space_panel() {
+    const SearchResult& result = result_;
+    GraspView view;
+    view.left = kMargin + kPanel + kGap;
+    view.top = kTop;
+    view.n = static_cast<double>(object_.size());
+    const double cell = kPanel / view.n;
+
+    body_ << "<g class=\"panel-grasp-space\">\n"
+          << "<rect class=\"frame\" x=\"" << num(view.left) << "\" y=\"" << num(view.top) << "\" width=\""
+          << num(kPanel) << "\" height=\"" << num(kPanel) << "\" fill=\"#ffffff\" stroke=\"#333333\"/>\n";
+
+    body_ << "<g class=\"boxes\" fill=\"" << kBoxColour << "\" fill-opacity=\"0.08\" stroke=\"" << kBoxColour
+          << "\" stroke-width=\"1\">\n";
+    for (std::size_t j = 0; j < result.icrs.size(); ++j) {
+      const GraspBox& box = result.icrs[j].regions.box;
+      if (box.finger_count() != 2) continue;
+      const std::string number = std::to_string(j + 1);
+      for (const auto& [u1_first, u1_last] : pieces(box.region(0)))
+        for (const auto& [u2_first, u2_last] : pieces(box.region(1))) {
+          const double x = view.x(static_cast<double>(u1_first));
+          const double y = view.y(static_cast<double>(u2_last + 1));
+          const double w = static_cast<double>(u1_last + 1 - u1_first) * cell;
+          const double h = static_cast<double>(u2_last + 1 - u2_first) * cell;
+          body_ << "<rect class=\"box\" data-box=\"" << number << "\" x=\"" << num(x) << "\" y=\"" << num(y)
+                << "\" width=\"" << num(w) << "\" height=\"" << num(h) << "\"/>\n";
+          text(x + w / 2, y + h / 2, number,
+               "class=\"box-label\" data-box=\"" + number +
+                   "\" font-size=\"10\" fill=\"#000000\" fill-opacity=\"1\" stroke=\"none\" text-anchor=\"middle\" "
+                   "dominant-baseline=\"central\"");
+        }
+    }
+    body_ << "</g>\n";
+
+    const auto centre = [&](const Grasp& g) {
+      return Vector2d(view.x(static_cast<double>(g[0]) + 0.5), view.y(static_cast<double>(g[1]) + 0.5));
+    };
+    if (!result.starts.empty() && result.starts.front().size() == 2) {
+      const Vector2d c = centre(result.starts.front());
+      circle(c, 6, "class=\"start\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"");
+      text(c.x() + 9, c.y() - 9, "#1", "class=\"start-label\"");
+    }
+    if (result.has_grasp && result.grasp.size() == 2)
+      circle(centre(result.grasp), 4, "class=\"final-grasp\" fill=\"#000000\"");
+
+    // Axes: ticks at 0, N/4, N/2, 3N/4, N; u1 horizontal, u2 vertical.
+    body_ << "<g class=\"axes\" stroke=\"#333333\">\n";
+    const double bottom = view.top + kPanel;
+    for (int q = 0; q <= 4; ++q) {
+      const double u = view.n * q / 4.0;
+      const std::string label = value(u);
+      line({view.x(u), bottom}, {view.x(u), bottom + 5}, "class=\"tick\"");
+      text(view.x(u), bottom + 18, label, "class=\"tick-label\" stroke=\"none\" text-anchor=\"middle\"");
+      line({view.left - 5, view.y(u)}, {view.left, view.y(u)}, "class=\"tick\"");
+      text(view.left - 8, view.y(u), label,
+           "class=\"tick-label\" stroke=\"none\" text-anchor=\"end\" dominant-baseline=\"central\"");
+    }
+    const double mid_x = view.left + kPanel / 2, mid_y = view.top + kPanel / 2;
+    text(mid_x, bottom + 36, "u1: contact of " + finger_name(0),
+         "class=\"axis-label\" stroke=\"none\" text-anchor=\"middle\"");
+    const double label_x = view.left - 48;
+    text(label_x, mid_y, "u2: contact of " + finger_name(1),
+         "class=\"axis-label\" stroke=\"none\" text-anchor=\"middle\" transform=\"rotate(-90 " + num(label_x) + ' ' +
+             num(mid_y) + ")\"");
+    body_ << "</g>\n</g>\n";
+  }
+
+  // One row (wrapping when full) of entries: each finger's colour and name, then the
+  // symbols. Returns the y below it.
+  double legend(double y) {
+    body_ << "<g class=\"legend\">\n";
+    double x = kMargin;
+    const auto entry = [&](const std::string& label, const auto& draw_symbol) {
+      const double width = 26 + 6.5 * static_cast<double>(label.size()) + 18;
+      if (x > kMargin && x + width > width_ - kMargin) x = kMargin, y += kLine;
+      draw_symbol(Vector2d(x + 9, y - 4));
+      text(x + 24, y, label);
+      x += width;
+    };
+    for (std::size_t i = 0; i < fingers_; ++i)
+      entry(finger_name(i), [&](const Vector2d& c) {
+        body_ << "<rect class=\"swatch\" data-finger=\"" << i << "\" x=\"" << num(c.x() - 9) << "\" y=\""
+              << num(c.y() - 4) << "\" width=\"18\" height=\"8\" fill=\"" << finger_colour(i)
+              << "\" fill-opacity=\"0.6\"/>\n";
+      });
+    entry("first start (#1)", [&](const Vector2d& c) {
+      circle(c, 5, "fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"");
+    });
+    entry("final contact, friction cone", [&](const Vector2d& c) { circle(c, 4.5, "fill=\"#000000\""); });
+    entry("fingertip", [&](const Vector2d& c) {
+      body_ << "<path d=\"M" << num(c.x() - 4) << ' ' << num(c.y() - 4) << "L" << num(c.x() + 4) << ' '
+            << num(c.y() + 4) << "M" << num(c.x() - 4) << ' ' << num(c.y() + 4) << "L" << num(c.x() + 4) << ' '
+            << num(c.y() - 4) << "\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
+    });
+    entry("hand", [&](const Vector2d& c) {
+      line(c - Vector2d(9, 0), c + Vector2d(9, 0), "stroke=\"" + std::string(kHandColour) + "\" stroke-width=\"2.5\"");
+    });
+    body_ << "</g>\n";
+    return y + kLine;
+  }
+
+  // Status, contacts, R, ε, ICRS; returns the y below it.
+  double caption(double y) {
+    const SearchResult& result = result_;
+    std::vector<std::string> lines;
+    lines.push_back("status: " + std::string(to_string(result.status)) +
+                    (result.message.empty() ? "" : " (" + result.message + ")"));
+    if (result.has_grasp) {
+      std::string contacts = "contacts: " + result.grasp.to_string();
+      if (result.status != SearchStatus::found) contacts += ", the cheapest grasp evaluated";
+      lines.push_back(contacts);
+      lines.push_back("R = " + value(result.ik.cost) + ", ε = " + value(result.quality.epsilon) + " (" +
+                      to_string(result.quality.status) + ")");
+    } else {
+      lines.push_back("contacts: none");
+    }
+    std::string search = "ICRS: " + std::to_string(result.icrs.size()) +
+                         ", iterations: " + std::to_string(result.iterations) +
+                         ", evaluations: " + std::to_string(result.evaluations) +
+                         ", starts: " + std::to_string(result.starts.size());
+    if (!result.starts.empty()) search += ", first start #1: " + result.starts.front().to_string();
+    lines.push_back(search);
+    lines.push_back("object: " + object_.description() + ", N = " + std::to_string(object_.size()) +
+                    ", μ = " + value(options_.friction));
+
+    body_ << "<g class=\"caption\">\n";
+    for (const std::string& line : lines) {
+      y += kLine;
+      text(kMargin, y, line);
+    }
+    body_ << "</g>\n";
+    return y;
+  }
+
+  const Object& object_;
+  const SearchResult& result_;
+  const FigureOptions& options_;
+  std::size_t fingers_;
+  bool two_panels_ = false;
+  double width_ = 0;
+  std::ostringstream body_;
+};
+
+}  // namespace
+
+std::string render_figure_svg(const Object& object, const SearchResult& result, const FigureOptions& options) {
+  return Figure(object, result, options).render();
+}
+
+}  // namespace reachgrasp

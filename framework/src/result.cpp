@@ -1,0 +1,173 @@
+#include "reachgrasp/result.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "reachgrasp/fc_test.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace reachgrasp {
+namespace {
+
+// Non-finite numbers (the cost of a failed IK, ε of a flat hull) are null in JSON.
+json number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+json vector_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  json out = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(number(v[i]));
+  return out;
+}
+
+json hand_json(const HandConfiguration& hand) {
+  json out;
+  out["joints"] = hand.joints;
+  out["joint_names"] = hand.joint_names;
+  out["fingertips"] = json::array();
+  for (const Eigen::Vector3d& tip : hand.fingertips) out["fingertips"].push_back(vector_json(tip));
+  if (hand.wrist) {
+    json rows = json::array();
+    for (int r = 0; r < 4; ++r) rows.push_back(vector_json(hand.wrist->row(r).transpose()));
+    out["wrist"] = rows;
+  }
+  for (const auto& [key, values] : hand.extras) out[key] = values;
+  return out;
+}
+
+json ik_json(const IkResult& ik) {
+  return {{"status", to_string(ik.status)},
+          {"cost", number(ik.cost)},
+          {"finger_distance", vector_json(ik.finger_distance)},
+          {"iterations", ik.iterations},
+          {"message", ik.message}};
+}
+
+json config_json(const Experiment& experiment) {
+  json out = json::object();
+  for (const ConfigEntry& entry : experiment.config) out[entry.section][entry.key] = entry.value;
+  return out;
+}
+
+json regions_json(const GraspBox& box) {
+  json out = json::array();
+  for (const CircularInterval& region : box.regions()) out.push_back({region.lo(), region.hi()});
+  return out;
+}
+
+}  // namespace
+
+std::string result_json(const Experiment& experiment, const SearchResult& result,
+                        const std::vector<PhaseTiming>& timing) {
+  const Object& object = *experiment.object;
+  json doc;
+  doc["status"] = result.status == SearchStatus::found ? "found" : "not_found";
+  doc["message"] = result.message;
+  doc["experiment"] = experiment.file.string();
+
+  json& obj = doc["object"];
+  obj["description"] = object.description();
+  obj["torque_scale"] = object.torque_scale();
+  obj["points"] = json::array();
+  obj["normals"] = json::array();
+  for (std::size_t k = 0; k < object.size(); ++k) {
+    obj["points"].push_back({object.point(k).x(), object.point(k).y()});
+    obj["normals"].push_back({object.normal(k).x(), object.normal(k).y()});
+  }
+  doc["contact"]["friction"] = experiment.friction;
+
+  if (result.has_grasp) {
+    json& grasp = doc["grasp"];
+    grasp["contacts"] = result.grasp.to_vector();
+    grasp["fingers"] = experiment.hand->finger_names();
+    grasp["assignment"] = result.assignment;
+    grasp["cost"] = number(result.ik.cost);
+    grasp["reachable"] = result.ik.status == IkStatus::solved;
+    grasp["epsilon"] = number(result.quality.epsilon);
+    grasp["force_closure"] = result.quality.status == FcStatus::force_closure;
+    grasp["ik"] = ik_json(result.ik);
+    grasp["hand"] = hand_json(result.hand);
+  } else {
+    doc["grasp"] = nullptr;
+  }
+
+  json& search = doc["search"];
+  search["termination"] = to_string(result.status);
+  search["iterations"] = result.iterations;
+  search["evaluations"] = result.evaluations;
+  search["fc_calls"] = result.fc_calls;
+  search["starts"] = json::array();
+  for (const Grasp& start : result.starts) search["starts"].push_back(start.to_vector());
+  search["icrs"] = json::array();
+  for (const IcrsRecord& record : result.icrs)
+    search["icrs"].push_back({{"seed", record.regions.seed.to_vector()},
+                              {"regions", regions_json(record.regions.box)},
+                              {"seed_cost", number(record.seed_cost)},
+                              {"seed_epsilon", number(record.regions.seed_quality)},
+                              {"guaranteed_epsilon", number(record.regions.guaranteed_quality)},
+                              {"start", record.start},
+                              {"assignment", record.assignment}});
+
+  json& times = doc["timing"];
+  for (const PhaseTiming& phase : result.timing) times[phase.phase] = phase.seconds;
+  for (const PhaseTiming& phase : timing) times[phase.phase] = phase.seconds;
+  doc["config"] = config_json(experiment);
+  return doc.dump(1) + "\n";
+}
+
+GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
+  const WrenchModel wrenches(*experiment.object, experiment.friction);
+  GraspCheck check;
+  check.grasp = grasp;
+  check.fc = experiment.fc_test->evaluate(wrenches.grasp_wrenches(grasp), kPlanarWrenchesPerContact);
+  check.quality = evaluate_grasp_quality(wrenches, grasp);
+  check.ik = experiment.ik->solve(*experiment.hand,
+                                  {contact_targets(*experiment.object, grasp), nullptr, experiment.search.reach_tolerance});
+  if (check.ik.status != IkStatus::failed) check.hand = experiment.hand->describe(check.ik.variables);
+  return check;
+}
+
+std::string check_json(const Experiment& experiment, const GraspCheck& check) {
+  json doc;
+  doc["contacts"] = check.grasp.to_vector();
+  doc["fingers"] = experiment.hand->finger_names();
+  doc["force_closure"] = check.fc.status == FcStatus::force_closure;
+  doc["fc_status"] = to_string(check.fc.status);
+  doc["fc_margin"] = number(check.fc.margin);
+  doc["fc_message"] = check.fc.message;
+  doc["epsilon"] = number(check.quality.epsilon);
+  doc["cost"] = number(check.ik.cost);
+  doc["reachable"] = check.ik.status == IkStatus::solved;
+  doc["ik_status"] = to_string(check.ik.status);
+  doc["ik"] = ik_json(check.ik);
+  doc["hand"] = hand_json(check.hand);
+  return doc.dump() + "\n";
+}
+
+void write_files_atomically(const fs::path& directory, const std::vector<std::pair<std::string, std::string>>& files) {
+  fs::create_directories(directory);
+  std::vector<std::pair<fs::path, fs::path>> staged;
+  const auto discard = [&] {
+    for (const auto& [temporary, final_path] : staged) fs::remove(temporary);
+  };
+  for (const auto& [file_name, content] : files) {
+    const fs::path final_path = directory / file_name;
+    const fs::path temporary = directory / ("." + file_name + ".tmp" + std::to_string(::getpid()));
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) {
+      discard();
+      fs::remove(temporary);
+      throw std::runtime_error("cannot write " + final_path.string());
+    }
+    staged.emplace_back(temporary, final_path);
+  }
+  for (const auto& [temporary, final_path] : staged) fs::rename(temporary, final_path);
+}
+
+}  // namespace reachgrasp
