@@ -14,3 +14,25 @@ add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
 target_link_libraries(framework_tests PRIVATE reachgrasp GTest::gtest_main)
 target_compile_definitions(framework_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
 gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 60)
+
+# Libraries the loader must refuse (never installed).
+foreach(bad bad_abi no_factory)
+  add_library(reachgrasp_hand_${bad} MODULE plugins/${bad}.cpp)
+  target_link_libraries(reachgrasp_hand_${bad} PRIVATE reachgrasp)
+  set_target_properties(reachgrasp_hand_${bad} PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/test_plugins")
+endforeach()
+
+# End-to-end tests: the command as a user runs it.
+file(GLOB E2E_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp")
+add_executable(e2e_tests ${E2E_TEST_SOURCES})
+target_link_libraries(e2e_tests PRIVATE reachgrasp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
+  REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
+add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory)
+gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
+
+# An out-of-tree hand plugin builds against the INSTALLED package and runs an experiment.
+add_test(NAME out_of_tree_plugin
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)

@@ -46,6 +46,8 @@ ObjectSpec ellipse() {
   return spec;
 }
 
+void PrintTo(const GuaranteeCase& c, std::ostream* os) { *os << c.name; }
+
 class IcrGuarantee : public ::testing::TestWithParam<GuaranteeCase> {};
 
 TEST_P(IcrGuarantee, EveryGraspOfEveryBoxIsForceClosureWithAtLeastRho) {
@@ -128,10 +130,17 @@ TEST(IndependentContactRegions, FourFingerBoxesKeepTheGuaranteeOnSampledGrasps) 
 TEST(IndependentContactRegions, SeedThatIsNotForceClosureGivesNoBox) {
   const Object object = make_object(rectangle());
   const WrenchModel wrenches(object, 0.5);
-  // Two neighbouring points of the bottom face: not FC.
-  const IndependentContactRegions icrs = compute_independent_contact_regions(wrenches, Grasp{10, 11}, 0.5);
+  // One point of the bottom face and one of the right face: full-dimensional, not FC.
+  const IndependentContactRegions icrs = compute_independent_contact_regions(wrenches, Grasp{10, 80}, 0.5);
   EXPECT_EQ(icrs.status, FcStatus::not_force_closure);
   EXPECT_EQ(icrs.box.finger_count(), 0u);
+}
+
+TEST(IndependentContactRegions, TwoContactsOnOneFaceAreDegenerate) {
+  const Object object = make_object(rectangle());
+  const WrenchModel wrenches(object, 0.5);
+  // Same normal, so every primitive wrench has the same f_y: a flat wrench set.
+  EXPECT_EQ(compute_independent_contact_regions(wrenches, Grasp{10, 11}, 0.5).status, FcStatus::degenerate);
 }
 
 TEST(IndependentContactRegions, FrictionlessTwoFingerGraspIsDegenerate) {

@@ -1,0 +1,144 @@
+// Bad input, as a user meets it: exit 2, a message naming the problem and where, and
+// no result files. Plus the plugin listing and the command's own options.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "command.hpp"
+
+namespace reachgrasp::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  const char* name;
+  std::vector<std::string> extra_args;  // added after `run EXPERIMENT`
+  std::vector<std::string> expected;    // substrings of the message
+  std::string experiment_text;          // if set, the experiment file to use instead of ex1a
+  std::string object_file_text;         // if set, written as object.txt beside it
+};
+
+const std::string kEx1a = "ex1a_rectangle_open6.1";
+
+std::string polygon_experiment(const std::string& shape) {
+  return "[object]\nshape = " + shape + "\nfile = object.txt\n[contact]\nfriction = 0.5\n"
+         "[hand]\nplugin = two_finger_opening\n";
+}
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+class RejectsBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(RejectsBadInput, WithExit2AMessageAndNoFiles) {
+  const BadInput& c = GetParam();
+  const fs::path dir = scratch_directory(std::string("bad_") + c.name);
+  std::string experiment = paper_experiment(kEx1a);
+  if (!c.experiment_text.empty()) {
+    experiment = (dir / "experiment.ini").string();
+    std::ofstream(experiment) << c.experiment_text;
+  }
+  if (!c.object_file_text.empty()) std::ofstream(dir / "object.txt") << c.object_file_text;
+  const fs::path out = dir / "out";
+  std::vector<std::string> args = {"run", experiment, "--out", out.string()};
+  args.insert(args.end(), c.extra_args.begin(), c.extra_args.end());
+  const CommandResult result = run_command(args);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  for (const std::string& text : c.expected) EXPECT_NE(result.err.find(text), std::string::npos)
+      << "message lacks '" << text << "':\n" << result.err;
+  EXPECT_FALSE(fs::exists(out)) << "bad input left output behind";
+  EXPECT_TRUE(result.out.empty()) << result.out;
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, RejectsBadInput,
+    ::testing::Values(
+        BadInput{"unknown_plugin", {"--set", "hand.plugin=nope"}, {"unknown hand plugin 'nope'", "two_finger_opening", "--set"}},
+        BadInput{"unknown_plugin_in_file", {}, {"experiment.ini:2", "unknown fc_test plugin 'hull'", "qhull"},
+                 "[fc_test]\nplugin = hull\n[object]\nshape = rectangle\n[hand]\nplugin = two_finger_opening\n"},
+        BadInput{"unknown_key", {"--set", "hand.max_openin=3"}, {"[hand] unknown key 'max_openin'", "max_opening"}},
+        BadInput{"unknown_key_in_file", {}, {"experiment.ini:4", "[object] unknown key 'widht'"},
+                 "[object]\nshape = rectangle\n\nwidht = 3\n[hand]\nplugin = two_finger_opening\n"},
+        BadInput{"unknown_section", {}, {"experiment.ini:1", "unknown section [objects]"}, "[objects]\nshape = rectangle\n"},
+        BadInput{"wrong_type", {"--set", "hand.max_opening=wide"}, {"[hand] max_opening = wide", "expected a number"}},
+        BadInput{"wrong_type_integer", {"--set", "object.points=2.5"}, {"[object] points = 2.5", "integer"}},
+        BadInput{"negative_integer", {"--set", "search.max_iterations=-5"}, {"max_iterations = -5", "non-negative integer"}},
+        BadInput{"negative_friction", {"--set", "contact.friction=-0.1"}, {"[contact] friction = -0.1", ">= 0"}},
+        BadInput{"nan_friction", {"--set", "contact.friction=nan"}, {"[contact] friction = nan", "finite"}},
+        BadInput{"infinite_friction", {"--set", "contact.friction=inf"}, {"[contact] friction = inf", "finite"}},
+        BadInput{"invalid_plugin_option", {"--set", "hand.max_opening=-1"}, {"[hand] max_opening = -1", "> 0"}},
+        BadInput{"too_few_points", {"--set", "object.points=3"}, {"points", "too few points"}},
+        BadInput{"key_not_for_shape", {"--set", "object.a=3"}, {"a", "does not apply to shape rectangle"}},
+        BadInput{"missing_object_file", {}, {"object.txt"}, polygon_experiment("polygon")},
+        BadInput{"empty_object_file", {}, {"object.txt", "no vertices"}, polygon_experiment("polygon"), "# only a comment\n"},
+        BadInput{"nan_vertex", {}, {"object.txt:2"}, polygon_experiment("polygon"), "0 0\nnan 1\n1 1\n"},
+        BadInput{"too_few_vertices", {}, {"object.txt", "3"}, polygon_experiment("polygon"), "0 0\n1 1\n"},
+        BadInput{"self_intersecting", {}, {"object.txt", "self-intersect"}, polygon_experiment("polygon"),
+                 "0 0\n2 2\n2 0\n0 2\n"},
+        BadInput{"outward_normals", {}, {"object.txt:1"}, polygon_experiment("point_file"),
+                 "0 0 0 -1\n1 0 1 0\n1 1 0 1\n0 1 -1 0\n"},
+        BadInput{"start_wrong_count", {"--set", "search.start=1,2,3"}, {"[search] start = 1,2,3", "expected 2 contacts"}},
+        BadInput{"start_out_of_range", {"--set", "search.start=1,200"}, {"[search] start = 1,200", "out of range"}},
+        BadInput{"bad_override", {"--set", "hand"}, {"--set hand", "section.key=value"}},
+        BadInput{"wrong_abi", {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR, "--set", "hand.plugin=bad_abi"},
+                 {"libreachgrasp_hand_bad_abi.so", "ABI version"}},
+        BadInput{"no_factory", {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR, "--set", "hand.plugin=no_factory"},
+                 {"libreachgrasp_hand_no_factory.so", "reachgrasp_create_plugin"}}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, MissingExperimentFileIsBadInput) {
+  const CommandResult result = run_command({"run", "/nonexistent/nowhere.ini", "--out", "/tmp/reachgrasp_never"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("nowhere.ini: cannot read"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists("/tmp/reachgrasp_never"));
+}
+
+TEST(Cli, CheckRejectsContactsOfTheWrongCountOrOutOfRange) {
+  const CommandResult count = run_command({"check", paper_experiment(kEx1a), "--contacts", "1,2,3"});
+  EXPECT_EQ(count.exit_code, 2);
+  EXPECT_NE(count.err.find("--contacts 1,2,3: expected 2 contacts"), std::string::npos) << count.err;
+  const CommandResult range = run_command({"check", paper_experiment(kEx1a), "--contacts", "5,200"});
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_NE(range.err.find("contact 200 is out of range"), std::string::npos) << range.err;
+  const CommandResult text = run_command({"check", paper_experiment(kEx1a), "--contacts", "5,x"});
+  EXPECT_EQ(text.exit_code, 2);
+  EXPECT_NE(text.err.find("non-negative integers"), std::string::npos) << text.err;
+  EXPECT_TRUE(count.out.empty() && range.out.empty() && text.out.empty());
+}
+
+TEST(Cli, PluginsListsTheFourPluginsEachFromItsOwnLibrary) {
+  const CommandResult result = run_command({"plugins"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* line : {"[hand] plugin = two_finger_opening", "[fc_test] plugin = qhull",
+                           "[sampler] plugin = grid", "[ik] plugin = closed_form"})
+    EXPECT_NE(result.out.find(line), std::string::npos) << line << "\n" << result.out;
+  for (const char* library : {"libreachgrasp_hand_two_finger_opening.so", "libreachgrasp_fc_test_qhull.so",
+                              "libreachgrasp_sampler_grid.so", "libreachgrasp_ik_closed_form.so"})
+    EXPECT_NE(result.out.find(library), std::string::npos) << library;
+  // Options are listed with their defaults.
+  EXPECT_NE(result.out.find("max_opening"), std::string::npos);
+  EXPECT_NE(result.out.find("samples"), std::string::npos);
+}
+
+TEST(Cli, PluginsRefusesABrokenLibraryInTheSearchPathNamingIt) {
+  const CommandResult result = run_command({"plugins", "--plugin-path", REACHGRASP_TEST_PLUGIN_DIR});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("libreachgrasp_hand_bad_abi.so"), std::string::npos) << result.err;
+}
+
+TEST(Cli, HelpVersionAndUnknownCommand) {
+  EXPECT_EQ(run_command({"--help"}).exit_code, 0);
+  const CommandResult version = run_command({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("reachgrasp "), std::string::npos);
+  const CommandResult unknown = run_command({"fly"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'fly'"), std::string::npos);
+  EXPECT_EQ(run_command({}).exit_code, 2);
+  EXPECT_EQ(run_command({"run", paper_experiment(kEx1a), "--frobnicate"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace reachgrasp::testing
