@@ -13,6 +13,7 @@
 #include <boost/program_options.hpp>
 
 #include "reachgrasp/error.hpp"
+#include "reachgrasp/options.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -117,14 +118,8 @@ bool is_unsigned(const po::value_semantic* semantic) {
   return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
 }
 
-std::string format_double(double value) {
-  std::array<char, 64> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
-  return std::string(buffer.data(), end);
-}
-
 std::string any_to_string(const boost::any& value) {
-  if (const auto* v = boost::any_cast<double>(&value)) return format_double(*v);
+  if (const auto* v = boost::any_cast<double>(&value)) return format_number(*v);
   if (const auto* v = boost::any_cast<int>(&value)) return std::to_string(*v);
   if (const auto* v = boost::any_cast<long>(&value)) return std::to_string(*v);
   if (const auto* v = boost::any_cast<unsigned>(&value)) return std::to_string(*v);
@@ -282,17 +277,17 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     po::options_description options("[object]");
     options.add_options()
         ("shape", po::value(&spec.shape)->default_value(""), "rectangle | trapezium | ellipse | star | polygon | point_file")
-        ("points", po::value(&spec.points)->default_value(spec.points), "boundary points after resampling (>= 8)")
-        ("width", po::value(&spec.width)->default_value(spec.width), "rectangle: extent along x")
-        ("height", po::value(&spec.height)->default_value(spec.height), "rectangle, trapezium: extent along y")
-        ("bottom", po::value(&spec.bottom)->default_value(spec.bottom), "trapezium: bottom edge length")
-        ("top", po::value(&spec.top)->default_value(spec.top), "trapezium: top edge length")
-        ("a", po::value(&spec.a)->default_value(spec.a), "ellipse: semi-axis along x")
-        ("b", po::value(&spec.b)->default_value(spec.b), "ellipse: semi-axis along y")
-        ("scale", po::value(&spec.scale)->default_value(spec.scale), "star: scale of r(phi)")
-        ("p", po::value(&spec.p)->default_value(spec.p), "star: r(phi) = p / (1 + eps cos(m phi))")
-        ("eps", po::value(&spec.eps)->default_value(spec.eps), "star: eccentricity, 0 <= eps < 1")
-        ("m", po::value(&spec.m)->default_value(spec.m), "star: number of lobes")
+        ("points", option(&spec.points), "boundary points after resampling (>= 8)")
+        ("width", option(&spec.width), "rectangle: extent along x")
+        ("height", option(&spec.height), "rectangle, trapezium: extent along y")
+        ("bottom", option(&spec.bottom), "trapezium: bottom edge length")
+        ("top", option(&spec.top), "trapezium: top edge length")
+        ("a", option(&spec.a), "ellipse: semi-axis along x")
+        ("b", option(&spec.b), "ellipse: semi-axis along y")
+        ("scale", option(&spec.scale), "star: scale of r(phi)")
+        ("p", option(&spec.p), "star: r(phi) = p / (1 + eps cos(m phi))")
+        ("eps", option(&spec.eps), "star: eccentricity, 0 <= eps < 1")
+        ("m", option(&spec.m), "star: number of lobes")
         ("file", po::value(&object_file)->default_value(""), "polygon, point_file: data file, relative to the experiment file");
     spec.given_keys = store_section("object", options, entries, config);
     spec.origin = name;
@@ -304,7 +299,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // [contact]
   {
     po::options_description options("[contact]");
-    options.add_options()("friction", po::value(&experiment.friction)->default_value(experiment.friction),
+    options.add_options()("friction", option(&experiment.friction),
                           "Coulomb friction coefficient mu (>= 0; 0 is frictionless)");
     store_section("contact", options, entries, config);
     require(std::isfinite(experiment.friction) && experiment.friction >= 0.0, config, name, "contact", "friction",
@@ -321,14 +316,14 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   {
     po::options_description options("[search]");
     options.add_options()
-        ("seed", po::value(&search.seed)->default_value(search.seed), "seed of all randomness of the run")
-        ("quality_ratio", po::value(&search.quality_ratio)->default_value(search.quality_ratio), "rho / epsilon0 of each ICRS, in (0, 1]")
-        ("reach_tolerance", po::value(&search.reach_tolerance)->default_value(search.reach_tolerance), "reachable when R <= this (object units)")
-        ("max_iterations", po::value(&search.max_iterations)->default_value(search.max_iterations), "ICRS computed, at most")
-        ("max_evaluations", po::value(&search.max_evaluations)->default_value(search.max_evaluations), "reachability costs evaluated, at most")
-        ("max_seconds", po::value(&search.max_seconds)->default_value(search.max_seconds), "wall time of the search (s), at most")
-        ("max_starts", po::value(&search.max_starts)->default_value(search.max_starts), "starting FC grasps, at most")
-        ("start_candidates", po::value(&search.start_candidates)->default_value(search.start_candidates), "random FC grasps to pick each start from")
+        ("seed", option(&search.seed), "seed of all randomness of the run")
+        ("quality_ratio", option(&search.quality_ratio), "rho / epsilon0 of each ICRS, in (0, 1]")
+        ("reach_tolerance", option(&search.reach_tolerance), "reachable when R <= this (object units)")
+        ("max_iterations", option(&search.max_iterations), "ICRS computed, at most")
+        ("max_evaluations", option(&search.max_evaluations), "reachability costs evaluated, at most")
+        ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")
+        ("max_starts", option(&search.max_starts), "starting FC grasps, at most")
+        ("start_candidates", option(&search.start_candidates), "random FC grasps to pick each start from")
         ("start", po::value(&start)->default_value(""), "first start 'i,j,...' in finger order (default: random)");
     store_section("search", options, entries, config);
     std::string why;
@@ -340,7 +335,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // [output]
   {
     po::options_description options("[output]");
-    options.add_options()("figure", po::value(&experiment.output.figure)->default_value(experiment.output.figure),
+    options.add_options()("figure", option(&experiment.output.figure),
                           "write figure.svg");
     store_section("output", options, entries, config);
   }

@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include <boost/program_options/options_description.hpp>
-#include <boost/program_options/value_semantic.hpp>
 
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin.hpp"
 #include "reachgrasp/sampler.hpp"
 
@@ -69,7 +69,7 @@ FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wre
 BoxSampler::~BoxSampler() = default;
 
 void BoxSampler::declare_options(po::options_description& options) {
-  options.add_options()("samples", po::value(&samples_)->default_value(samples_),
+  options.add_options()("samples", option(&samples_),
                         "B, grasps tested in each box before its vertices (>= 0)");
 }
 

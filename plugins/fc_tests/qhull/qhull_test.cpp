@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include <boost/program_options/options_description.hpp>
-#include <boost/program_options/value_semantic.hpp>
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
 namespace po = boost::program_options;
@@ -17,7 +17,7 @@ namespace {
 class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
  public:
   void declare_options(po::options_description& options) override {
-    options.add_options()("tolerance", po::value(&tolerance_)->default_value(tolerance_),
+    options.add_options()("tolerance", reachgrasp::option(&tolerance_),
                           "smallest ε that counts as force closure (wrench units, >= 0)");
   }
   std::optional<reachgrasp::OptionProblem> validate() const override {

@@ -8,9 +8,9 @@
 #include <limits>
 
 #include <boost/program_options/options_description.hpp>
-#include <boost/program_options/value_semantic.hpp>
 
 #include "reachgrasp/hand.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
 namespace po = boost::program_options;
@@ -20,7 +20,7 @@ namespace {
 class TwoFingerOpeningHand final : public reachgrasp::Hand {
  public:
   void declare_options(po::options_description& options) override {
-    options.add_options()("max_opening", po::value(&max_opening_)->default_value(max_opening_),
+    options.add_options()("max_opening", reachgrasp::option(&max_opening_),
                           "L, largest distance between the two fingertips (object units, > 0)");
   }
   std::optional<reachgrasp::OptionProblem> validate() const override {
