@@ -15,7 +15,6 @@ function(reachgrasp_add_plugin kind name)
   endif()
   # The framework headers are C++20; a project that does not set CMAKE_CXX_STANDARD
   # would otherwise compile them with its compiler's default (C++17 for GCC 11/12).
-  target_compile_features(${target} PRIVATE cxx_std_20)
   set_target_properties(${target} PROPERTIES
     PREFIX "lib"
     CXX_VISIBILITY_PRESET hidden

@@ -11,6 +11,7 @@ target_link_libraries(reachgrasp
   PUBLIC Eigen3::Eigen Boost::program_options
   PRIVATE Qhull::qhullcpp Qhull::qhull_r Boost::filesystem nlohmann_json::nlohmann_json
           ${CMAKE_DL_LIBS})
+target_compile_features(reachgrasp PUBLIC cxx_std_20)
 target_compile_definitions(reachgrasp
   PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include <boost/program_options/options_description.hpp>
-#include <boost/program_options/value_semantic.hpp>
 
 #include "reachgrasp/hand.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
 namespace po = boost::program_options;
@@ -34,7 +34,7 @@ class ParallelJawHand final : public reachgrasp::Hand {
  public:
   // [hand] max_width = ... in an experiment file.
   void declare_options(po::options_description& options) override {
-    options.add_options()("max_width", po::value(&max_width_)->default_value(max_width_),
+    options.add_options()("max_width", reachgrasp::option(&max_width_),
                           "widest jaw opening, distance between the two jaws (object units, > 0)");
   }
   std::optional<reachgrasp::OptionProblem> validate() const override {
