@@ -45,6 +45,9 @@ if(REACHGRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(REACHGRASP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 # --- install: headers, library, plugins, CMake package ----------------------
 include(CMakePackageConfigHelpers)

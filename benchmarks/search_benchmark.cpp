@@ -1,0 +1,35 @@
+// Wall time of one full search per paper example (DESIGN §1.6), as the command runs it
+// but without reading the experiment or writing the result.
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "reachgrasp/experiment.hpp"
+#include "reachgrasp/search.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace {
+
+void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
+  const reachgrasp::PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const reachgrasp::Experiment experiment =
+      reachgrasp::load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + name + ".ini", {}, loader);
+  const reachgrasp::WrenchModel wrenches(*experiment.object, experiment.friction);
+  reachgrasp::SearchResult result;
+  for (auto _ : state) {
+    result = reachgrasp::search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler,
+                                                *experiment.ik, experiment.search);
+    benchmark::DoNotOptimize(result.evaluations);
+  }
+  state.counters["icrs"] = static_cast<double>(result.icrs.size());
+  state.counters["evaluations"] = static_cast<double>(result.evaluations);
+  state.SetLabel(reachgrasp::to_string(result.status));
+}
+
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a, std::string("ex1a_rectangle_open6.1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
