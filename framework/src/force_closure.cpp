@@ -13,8 +13,8 @@ const char* to_string(FcStatus status) {
   return "unknown";
 }
 
-GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {
-  const ConvexHull hull(wrenches.grasp_wrenches(grasp));
+GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance) {
+  const ConvexHull hull(wrenches);
   GraspQuality quality;
   quality.epsilon = hull.origin_depth();
   if (!hull.full_dimensional()) {
@@ -24,6 +24,10 @@ GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& gr
     quality.status = quality.epsilon > tolerance ? FcStatus::force_closure : FcStatus::not_force_closure;
   }
   return quality;
+}
+
+GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {
+  return evaluate_wrench_quality(wrenches.grasp_wrenches(grasp), tolerance);
 }
 
 }  // namespace reachgrasp

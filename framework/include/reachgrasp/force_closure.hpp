@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <Eigen/Core>
+
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/wrench.hpp"
 
@@ -24,8 +26,12 @@ struct GraspQuality {
   std::string message;  // why, when degenerate
 };
 
-// FC and ε of a grasp by the convex hull of its primitive wrenches. FC iff the hull is
-// full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
+// FC and ε of a wrench set (d x m, one wrench per column) by its convex hull: FC iff
+// the hull is full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
+GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
+                                     double tolerance = 1e-9);
+
+// The same for the primitive wrenches of a grasp.
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp,
                                     double tolerance = 1e-9);
 

@@ -5,7 +5,6 @@
 
 #include <boost/program_options/options_description.hpp>
 
-#include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
@@ -28,11 +27,8 @@ class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
 
  protected:
   reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
-    const reachgrasp::ConvexHull hull(wrenches);
-    if (!hull.full_dimensional()) return {reachgrasp::FcStatus::degenerate, hull.origin_depth(), hull.message()};
-    const double epsilon = hull.origin_depth();
-    return {epsilon > tolerance_ ? reachgrasp::FcStatus::force_closure : reachgrasp::FcStatus::not_force_closure,
-            epsilon, {}};
+    const reachgrasp::GraspQuality quality = reachgrasp::evaluate_wrench_quality(wrenches, tolerance_);
+    return {quality.status, quality.epsilon, quality.message};
   }
 
  private:

@@ -1,0 +1,106 @@
+// The search of DESIGN §1.6 with the in-tree plugins: limits, starts, restarts,
+// determinism. (The paper's examples themselves are in tests/e2e.)
+#include "reachgrasp/search.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "reachgrasp/experiment.hpp"
+#include "reachgrasp/wrench.hpp"
+
+namespace reachgrasp {
+namespace {
+
+SearchResult search(const std::string& example, const std::vector<std::string>& overrides) {
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const Experiment experiment = load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + example + ".ini",
+                                          overrides, loader);
+  const WrenchModel wrenches(*experiment.object, experiment.friction);
+  return search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
+                                experiment.search);
+}
+
+const std::string kUnreachable = "ex1b_rectangle_open2";
+
+TEST(Search, StopsAtTheIterationLimit) {
+  const SearchResult r = search(kUnreachable, {"search.max_iterations=5"});
+  EXPECT_EQ(r.status, SearchStatus::iteration_limit);
+  EXPECT_EQ(r.iterations, 5u);
+  EXPECT_EQ(r.icrs.size(), 5u);
+  EXPECT_TRUE(r.has_grasp);  // the cheapest grasp seen is still reported
+}
+
+TEST(Search, StopsAtTheEvaluationLimit) {
+  const SearchResult r = search(kUnreachable, {"search.max_evaluations=50"});
+  EXPECT_EQ(r.status, SearchStatus::evaluation_limit);
+  EXPECT_EQ(r.evaluations, 50u);
+}
+
+TEST(Search, StopsAtTheTimeLimit) {
+  const SearchResult r = search(kUnreachable, {"search.max_seconds=1e-9"});
+  EXPECT_EQ(r.status, SearchStatus::time_limit);
+}
+
+TEST(Search, FrictionlessTwoFingerGraspsAreNeverFcSoThereIsNoStart) {
+  const SearchResult r = search(kUnreachable, {"contact.friction=0", "search.start="});
+  EXPECT_EQ(r.status, SearchStatus::no_start);
+  EXPECT_FALSE(r.has_grasp);
+  EXPECT_GT(r.fc_calls, 0u);
+}
+
+TEST(Search, AGivenStartThatIsNotFcIsReported) {
+  const SearchResult r = search(kUnreachable, {"search.start=10,80"});
+  EXPECT_EQ(r.status, SearchStatus::no_start);
+  EXPECT_NE(r.message.find("(10, 80) is not force closure"), std::string::npos) << r.message;
+}
+
+TEST(Search, RestartsFromGraspsOutsideEveryExploredBox) {
+  const SearchResult r = search(kUnreachable, {"search.max_starts=3", "search.start="});
+  ASSERT_EQ(r.starts.size(), 3u);
+  EXPECT_EQ(r.status, SearchStatus::exhausted);
+  for (std::size_t s = 1; s < r.starts.size(); ++s)
+    for (const IcrsRecord& record : r.icrs) {
+      if (record.start >= s) continue;
+      const Grasp& g = r.starts[s];
+      EXPECT_FALSE(record.regions.box.contains(g) || record.regions.box.contains(Grasp{g[1], g[0]}))
+          << "start " << s << " " << g.to_string() << " lies in a box of start " << record.start;
+    }
+  // Starts are chosen by quality: each is FC with a reasonable ε, not a boundary grasp.
+  for (const IcrsRecord& record : r.icrs)
+    if (record.regions.seed == r.starts[record.start]) EXPECT_GT(record.regions.seed_quality, 0.05);
+}
+
+TEST(Search, IsReproducibleForASeedAndVariesWithIt) {
+  const SearchResult a = search(kUnreachable, {"search.start=", "search.max_starts=2"});
+  const SearchResult b = search(kUnreachable, {"search.start=", "search.max_starts=2"});
+  ASSERT_EQ(a.icrs.size(), b.icrs.size());
+  for (std::size_t i = 0; i < a.icrs.size(); ++i) EXPECT_EQ(a.icrs[i].regions.box.regions(), b.icrs[i].regions.box.regions());
+  EXPECT_EQ(a.starts, b.starts);
+  bool differs = false;
+  for (int seed = 2; seed < 6 && !differs; ++seed)
+    differs = search(kUnreachable, {"search.start=", "search.max_starts=1", "search.seed=" + std::to_string(seed)})
+                  .starts.front() != a.starts.front();
+  EXPECT_TRUE(differs) << "the seed does not drive the choice of start";
+}
+
+TEST(Search, EveryIcrsSeedIsTheStartOrAVertexOfAnEarlierBox) {
+  const SearchResult r = search(kUnreachable, {});
+  ASSERT_GT(r.icrs.size(), 1u);
+  EXPECT_EQ(r.icrs.front().regions.seed, r.starts.front());
+  std::vector<Grasp> corners;
+  for (std::size_t i = 1; i < r.icrs.size(); ++i) {
+    bool is_vertex = false;
+    for (std::size_t j = 0; j < i && !is_vertex; ++j) {
+      r.icrs[j].regions.box.vertices(corners);
+      is_vertex = std::find(corners.begin(), corners.end(), r.icrs[i].regions.seed) != corners.end();
+    }
+    EXPECT_TRUE(is_vertex) << "ICRS " << i << " seed " << r.icrs[i].regions.seed.to_string();
+  }
+  // No grasp is expanded twice.
+  for (std::size_t i = 0; i < r.icrs.size(); ++i)
+    for (std::size_t j = i + 1; j < r.icrs.size(); ++j) EXPECT_NE(r.icrs[i].regions.seed, r.icrs[j].regions.seed);
+}
+
+}  // namespace
+}  // namespace reachgrasp
