@@ -13,8 +13,7 @@ const char* to_string(FcStatus status) {
   return "unknown";
 }
 
-GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance) {
-  const ConvexHull hull(wrenches);
+GraspQuality hull_quality(const ConvexHull& hull, double tolerance) {
   GraspQuality quality;
   quality.epsilon = hull.origin_depth();
   if (!hull.full_dimensional()) {
@@ -24,6 +23,10 @@ GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wr
     quality.status = quality.epsilon > tolerance ? FcStatus::force_closure : FcStatus::not_force_closure;
   }
   return quality;
+}
+
+GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance) {
+  return hull_quality(ConvexHull(wrenches), tolerance);
 }
 
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {

@@ -36,18 +36,14 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
   IndependentContactRegions icrs;
   icrs.seed = seed;
   const ConvexHull hull(wrenches.grasp_wrenches(seed));
-  icrs.seed_quality = hull.origin_depth();
-  if (!hull.full_dimensional()) {
-    icrs.status = FcStatus::degenerate;
-    icrs.message = hull.message();
+  const GraspQuality quality = hull_quality(hull, tolerance);
+  icrs.status = quality.status;
+  icrs.seed_quality = quality.epsilon;
+  if (quality.status != FcStatus::force_closure) {
+    icrs.message = "seed grasp " + seed.to_string() + " is " + to_string(quality.status) +
+                   (quality.message.empty() ? "" : ": " + quality.message);
     return icrs;
   }
-  if (icrs.seed_quality <= tolerance) {
-    icrs.status = FcStatus::not_force_closure;
-    icrs.message = "seed grasp " + seed.to_string() + " is not force closure";
-    return icrs;
-  }
-  icrs.status = FcStatus::force_closure;
   const double rho = quality_ratio * icrs.seed_quality;
   icrs.guaranteed_quality = rho;
 

@@ -26,6 +26,11 @@ struct GraspQuality {
   std::string message;  // why, when degenerate
 };
 
+class ConvexHull;
+
+// FC and ε of a wrench set from its convex hull (DESIGN §1.3).
+GraspQuality hull_quality(const ConvexHull& hull, double tolerance = 1e-9);
+
 // FC and ε of a wrench set (d x m, one wrench per column) by its convex hull: FC iff
 // the hull is full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
 GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
