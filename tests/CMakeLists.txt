@@ -15,6 +15,16 @@ target_link_libraries(framework_tests PRIVATE reachgrasp GTest::gtest_main)
 target_compile_definitions(framework_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
 gtest_discover_tests(framework_tests DISCOVERY_TIMEOUT 60)
 
+# Conformance suites: one per plugin kind, parameterised over plugin names (TEST_P).
+file(GLOB CONFORMANCE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/conformance/*_test.cpp")
+if(CONFORMANCE_TEST_SOURCES)
+  add_executable(conformance_tests ${CONFORMANCE_TEST_SOURCES})
+  target_include_directories(conformance_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
+  target_link_libraries(conformance_tests PRIVATE reachgrasp GTest::gtest_main)
+  target_compile_definitions(conformance_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
+  gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # Libraries the loader must refuse (never installed).
 foreach(bad bad_abi no_factory)
   add_library(reachgrasp_hand_${bad} MODULE plugins/${bad}.cpp)

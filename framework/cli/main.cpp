@@ -137,6 +137,8 @@ int plugins(const CommandLine& line) {
     plugin->declare_options(options);
     std::cout << "\n[" << info.kind << "] plugin = " << info.name << "\n  " << info.summary << "\n  library: "
               << info.file.string() << "\n";
+    if (const std::string capabilities = plugin->capabilities(); !capabilities.empty())
+      std::cout << "  capabilities: " << capabilities << "\n";
     if (options.options().empty()) std::cout << "  options: none\n";
     else std::cout << options;
   }

@@ -25,6 +25,7 @@ const PluginDescriptor Plugin::kUnnamed{kPluginAbiVersion, "", "unnamed", ""};
 Plugin::~Plugin() = default;
 void Plugin::declare_options(po::options_description&) {}
 std::optional<OptionProblem> Plugin::validate() const { return std::nullopt; }
+std::string Plugin::capabilities() const { return {}; }
 
 void set_plugin_descriptor(Plugin& plugin, const PluginDescriptor& descriptor) {
   plugin.descriptor_ = &descriptor;

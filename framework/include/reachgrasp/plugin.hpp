@@ -49,6 +49,8 @@ class Plugin {
   virtual void declare_options(boost::program_options::options_description& options);
   // A problem with the current option values, or none. Called after the options are set.
   virtual std::optional<OptionProblem> validate() const;
+  // One line on what the plugin can handle (shown by `reachgrasp plugins`); empty: anything.
+  virtual std::string capabilities() const;
 
   const PluginDescriptor& descriptor() const { return *descriptor_; }
   const char* name() const { return descriptor_->name; }

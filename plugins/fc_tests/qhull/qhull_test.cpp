@@ -19,6 +19,7 @@ class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
     options.add_options()("tolerance", reachgrasp::option(&tolerance_),
                           "smallest ε that counts as force closure (wrench units, >= 0)");
   }
+  std::string capabilities() const override { return "any number of contacts, any wrench space (qhull)"; }
   std::optional<reachgrasp::OptionProblem> validate() const override {
     if (!(std::isfinite(tolerance_) && tolerance_ >= 0.0))
       return reachgrasp::OptionProblem{"tolerance", "expected a finite number >= 0"};

@@ -6,6 +6,7 @@ namespace {
 
 class ClosedFormIk final : public reachgrasp::IkSolver {
  public:
+  std::string capabilities() const override { return "hands with a closed-form inverse kinematics"; }
   reachgrasp::Capability supports(const reachgrasp::Hand& hand) const override {
     if (hand.has_closed_form()) return reachgrasp::Capability::yes();
     return reachgrasp::Capability::no(std::string("hand '") + hand.name() +

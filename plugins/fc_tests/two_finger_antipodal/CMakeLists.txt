@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(fc_test two_finger_antipodal SOURCES two_finger_antipodal.cpp)

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(sampler halton SOURCES halton_sampler.cpp)

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(sampler random SOURCES random_sampler.cpp)

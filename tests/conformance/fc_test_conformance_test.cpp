@@ -1,0 +1,183 @@
+// Conformance of every force-closure test plugin (DESIGN §1.3): known-answer grasps
+// written once, and agreement of all plugins with each other on random grasps of the
+// paper's objects. A new FC plugin joins by adding its name to kFcPlugins.
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/object.hpp"
+#include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/wrench.hpp"
+#include "wrench_oracle.hpp"
+
+namespace reachgrasp {
+namespace {
+
+const std::vector<std::string> kFcPlugins = {"qhull", "lp", "two_finger_antipodal"};
+
+PluginPtr<ForceClosureTest> load(const std::string& name) {
+  return PluginLoader({REACHGRASP_PLUGIN_DIR}).load<ForceClosureTest>(name);
+}
+
+ObjectSpec shape(const std::string& name) {
+  ObjectSpec spec;
+  spec.shape = name;
+  if (name == "rectangle") spec.width = 12, spec.height = 6;        // the paper's Example 1
+  if (name == "trapezium") spec.bottom = 10, spec.top = 4, spec.height = 8;  // Example 2
+  return spec;
+}
+
+bool supports(const ForceClosureTest& test, std::size_t fingers) {
+  return test.supports(fingers, kPlanarWrenchesPerContact, kPlanarWrenchDimension).supported;
+}
+
+// --- Known answers ----------------------------------------------------------------
+// Rectangle 12 x 6, 200 points, counter-clockwise from the bottom-left corner:
+// 0..66 bottom (x = -6 + 0.18 (k + 0.5)), 67..99 right, 100..166 top, 167..199 left.
+// Trapezium 10/4/8: 0..63 bottom, 64..118 right leg, 119..144 top, 145..199 left leg.
+struct KnownAnswer {
+  const char* name;
+  const char* object;
+  double friction;
+  Grasp grasp;
+  FcStatus expected;
+};
+
+void PrintTo(const KnownAnswer& c, std::ostream* os) { *os << c.name; }
+
+const KnownAnswer kKnownAnswers[] = {
+    {"pinch_straight_across", "rectangle", 0.5, {33, 133}, FcStatus::force_closure},
+    {"pinch_offset_enough_friction", "rectangle", 0.5, {33, 125}, FcStatus::force_closure},  // 1.38/6 < 0.5
+    {"pinch_offset_too_little_friction", "rectangle", 0.2, {33, 125}, FcStatus::not_force_closure},  // > 0.2
+    {"pinch_across_the_long_way", "rectangle", 0.3, {83, 183}, FcStatus::force_closure},
+    {"pinch_frictionless", "rectangle", 0.0, {33, 133}, FcStatus::degenerate},
+    {"coincident_contacts", "rectangle", 0.5, {33, 33}, FcStatus::degenerate},
+    {"two_on_one_face", "rectangle", 0.5, {10, 11}, FcStatus::degenerate},
+    {"bottom_and_side", "rectangle", 0.5, {10, 80}, FcStatus::not_force_closure},
+    {"three_fingers_left_right_top", "rectangle", 0.5, {183, 83, 133}, FcStatus::force_closure},
+    {"three_fingers_cannot_push_right", "rectangle", 0.5, {33, 83, 50}, FcStatus::not_force_closure},
+    {"three_fingers_on_one_face", "rectangle", 0.5, {10, 33, 60}, FcStatus::degenerate},
+    {"four_fingers_one_per_edge", "trapezium", 0.5, {32, 91, 132, 172}, FcStatus::force_closure},
+    {"four_fingers_legs_only_low_friction", "trapezium", 0.1, {70, 80, 190, 180}, FcStatus::not_force_closure},
+    // Frictionless form closure: left at y = -0.93, right at y = +0.93, bottom at
+    // x = -3.03, top at x = +3.03 balance every force and torque ...
+    {"four_frictionless_form_closure", "rectangle", 0.0, {188, 88, 16, 116}, FcStatus::force_closure},
+    // ... but with both vertical contacts on the bottom nothing pushes down.
+    {"four_frictionless_nothing_pushes_down", "rectangle", 0.0, {188, 88, 16, 50}, FcStatus::not_force_closure},
+};
+
+class FcKnownAnswers : public ::testing::TestWithParam<std::tuple<std::string, KnownAnswer>> {};
+
+TEST_P(FcKnownAnswers, MatchTheExpectedStatus) {
+  const auto& [plugin_name, c] = GetParam();
+  const PluginPtr<ForceClosureTest> test = load(plugin_name);
+  if (!supports(*test, c.grasp.size())) GTEST_SKIP() << plugin_name << " does not handle " << c.grasp.size() << " fingers";
+  const Object object = make_object(shape(c.object));
+  const WrenchModel wrenches(object, c.friction);
+  const GraspWrenches w = wrenches.grasp_wrenches(c.grasp);
+  // The known answer itself agrees with the brute-force oracle.
+  const double oracle = testing::brute_force_epsilon(w);
+  if (c.expected == FcStatus::degenerate) EXPECT_EQ(oracle, -std::numeric_limits<double>::infinity());
+  else EXPECT_EQ(oracle > 1e-9, c.expected == FcStatus::force_closure) << "oracle ε = " << oracle;
+
+  const FcResult result = test->evaluate(w, kPlanarWrenchesPerContact);
+  EXPECT_EQ(result.status, c.expected) << plugin_name << " on " << c.name << ": " << to_string(result.status) << " "
+                                       << result.message << " (margin " << result.margin << ")";
+  if (result.status == FcStatus::force_closure) EXPECT_GT(result.margin, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcKnownAnswers,
+                         ::testing::Combine(::testing::ValuesIn(kFcPlugins), ::testing::ValuesIn(kKnownAnswers)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param).name;
+                         });
+
+class FcRawWrenches : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FcRawWrenches, AFlatWrenchSetIsDegenerateAndAnOctahedronIsFc) {
+  const PluginPtr<ForceClosureTest> test = load(GetParam());
+  Eigen::MatrixXd flat(3, 4);
+  flat << 1, -1, 0.2, -0.3, 0.5, 0.4, -1, -0.6, 0, 0, 0, 0;
+  EXPECT_EQ(test->evaluate(flat, 2).status, FcStatus::degenerate);
+  if (!supports(*test, 3)) return;
+  Eigen::MatrixXd octahedron(3, 6);
+  octahedron << 1, -1, 0, 0, 0, 0, 0, 0, 1, -1, 0, 0, 0, 0, 0, 0, 1, -1;
+  EXPECT_EQ(test->evaluate(octahedron, 2).status, FcStatus::force_closure);
+  octahedron.row(0).array() += 1.5;  // origin now outside
+  EXPECT_EQ(test->evaluate(octahedron, 2).status, FcStatus::not_force_closure);
+}
+
+TEST_P(FcRawWrenches, NonFiniteWrenchesAreAStatusNotACrash) {
+  const PluginPtr<ForceClosureTest> test = load(GetParam());
+  Eigen::MatrixXd w = Eigen::MatrixXd::Identity(3, 4);
+  w(1, 3) = std::nan("");
+  EXPECT_EQ(test->evaluate(w, 2).status, FcStatus::degenerate);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcRawWrenches, ::testing::ValuesIn(kFcPlugins));
+
+TEST(FcCapabilities, TheAntipodalTestRefusesAnythingButTwoPlanarContactsWithAReason) {
+  const PluginPtr<ForceClosureTest> test = load("two_finger_antipodal");
+  EXPECT_TRUE(test->supports(2, 2, 3).supported);
+  const Capability four = test->supports(4, 2, 3);
+  EXPECT_FALSE(four.supported);
+  EXPECT_NE(four.reason.find("two planar"), std::string::npos) << four.reason;
+  EXPECT_FALSE(test->supports(2, 4, 6).supported);
+}
+
+// --- Agreement on random grasps ---------------------------------------------------------
+TEST(FcAgreement, AllPluginsAgreeOnRandomGraspsOfThePaperObjectsAwayFromTheBoundary) {
+  std::vector<PluginPtr<ForceClosureTest>> tests;
+  for (const std::string& name : kFcPlugins) tests.push_back(load(name));
+  std::mt19937_64 random(2026);
+  long compared = 0, near_boundary = 0, fc_grasps = 0;
+  std::map<std::string, long> disagreements;
+  for (const char* object_name : {"rectangle", "trapezium", "ellipse", "star"}) {
+    const Object object = make_object(shape(object_name));
+    std::uniform_int_distribution<std::size_t> contact(0, object.size() - 1);
+    for (double friction : {0.1, 0.3, 0.5, 1.0}) {
+      const WrenchModel wrenches(object, friction);
+      for (std::size_t fingers : {2u, 3u, 4u})
+        for (int trial = 0; trial < 2100; ++trial) {
+          Grasp grasp;
+          for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random));
+          const GraspWrenches w = wrenches.grasp_wrenches(grasp);
+          // Within tolerance of the FC boundary, tests may legitimately differ.
+          const double epsilon = testing::brute_force_epsilon(w);
+          if (std::isfinite(epsilon) && std::abs(epsilon) < 1e-6) {
+            ++near_boundary;
+            continue;
+          }
+          const bool expected = epsilon > 0.0;
+          fc_grasps += expected;
+          ++compared;
+          for (std::size_t t = 0; t < tests.size(); ++t) {
+            if (!supports(*tests[t], fingers)) continue;
+            const FcResult result = tests[t]->evaluate(w, kPlanarWrenchesPerContact);
+            if ((result.status == FcStatus::force_closure) != expected) {
+              if (++disagreements[kFcPlugins[t]] <= 3)
+                ADD_FAILURE() << kFcPlugins[t] << " says " << to_string(result.status) << " for " << grasp.to_string()
+                              << " on the " << object_name << " with mu = " << friction << " (oracle ε = " << epsilon
+                              << ")";
+            }
+            // The hull test's margin is ε itself: check it against the independent oracle.
+            if (kFcPlugins[t] == "qhull" && expected) EXPECT_NEAR(result.margin, epsilon, 1e-9) << grasp.to_string();
+          }
+        }
+    }
+  }
+  for (const auto& [name, count] : disagreements) ADD_FAILURE() << name << " disagreed on " << count << " grasps";
+  EXPECT_GE(compared + near_boundary, 100000);
+  EXPECT_GT(fc_grasps, 5000);  // the sample exercises both answers
+  std::cout << "[ FC agreement ] " << compared << " grasps compared (" << fc_grasps << " FC), " << near_boundary
+            << " within 1e-6 of the boundary skipped\n";
+  RecordProperty("compared", static_cast<int>(compared));
+  RecordProperty("near_boundary", static_cast<int>(near_boundary));
+}
+
+}  // namespace
+}  // namespace reachgrasp
