@@ -1,8 +1,11 @@
 find_package(benchmark REQUIRED)
-# One full search per paper example (the search alone: experiment loading and output
-# are outside the timed loop). Run: build/bin/search_benchmark
-add_executable(search_benchmark search_benchmark.cpp)
-target_link_libraries(search_benchmark PRIVATE reachgrasp benchmark::benchmark)
-target_compile_definitions(search_benchmark PRIVATE
-  REACHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  REACHGRASP_PLUGIN_DIR="${REACHGRASP_PLUGIN_OUTPUT_DIR}")
+# Google Benchmark programs, built with everything, run by hand:
+#   build/bin/fc_benchmark       one FC call per FC plugin, 2- and 4-finger planar grasps
+#   build/bin/search_benchmark   one full search per paper example (the search alone)
+foreach(bench fc_benchmark search_benchmark)
+  add_executable(${bench} ${bench}.cpp)
+  target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
+  target_compile_definitions(${bench} PRIVATE
+    REACHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    REACHGRASP_PLUGIN_DIR="${REACHGRASP_PLUGIN_OUTPUT_DIR}")
+endforeach()

@@ -25,12 +25,14 @@ if(CONFORMANCE_TEST_SOURCES)
   gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Libraries the loader must refuse (never installed).
-foreach(bad bad_abi no_factory)
-  add_library(reachgrasp_hand_${bad} MODULE plugins/${bad}.cpp)
-  target_link_libraries(reachgrasp_hand_${bad} PRIVATE reachgrasp)
-  set_target_properties(reachgrasp_hand_${bad} PROPERTIES
-    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/test_plugins")
+# Test-only plugin libraries (never installed): two the loader must refuse, and a hand
+# of free fingertips for runs with more than two fingers.
+foreach(test_hand bad_abi no_factory free_fingertips)
+  add_library(reachgrasp_hand_${test_hand} MODULE plugins/${test_hand}.cpp)
+  target_link_libraries(reachgrasp_hand_${test_hand} PRIVATE reachgrasp)
+  set_target_properties(reachgrasp_hand_${test_hand} PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/test_plugins"
+    CXX_VISIBILITY_PRESET hidden)
 endforeach()
 
 # End-to-end tests: the command as a user runs it.
@@ -39,7 +41,7 @@ add_executable(e2e_tests ${E2E_TEST_SOURCES})
 target_link_libraries(e2e_tests PRIVATE reachgrasp nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
-add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory)
+add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_hand_free_fingertips)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
 # An out-of-tree hand plugin builds against the INSTALLED package and runs an experiment.

@@ -84,6 +84,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bad_override", {"--set", "hand"}, {"--set hand", "section.key=value"}},
         BadInput{"wrong_abi", {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR, "--set", "hand.plugin=bad_abi"},
                  {"libreachgrasp_hand_bad_abi.so", "ABI version"}},
+        BadInput{"fc_test_cannot_handle_the_hand",
+                 {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR},
+                 {"experiment.ini:6: [fc_test] plugin = two_finger_antipodal",
+                  "cannot decide grasps of [hand] plugin = free_fingertips",
+                  "two planar frictional contacts only (got 3 contacts"},
+                 "[object]\nshape = rectangle\n[hand]\nplugin = free_fingertips\n[fc_test]\n"
+                 "plugin = two_finger_antipodal\n"},
         BadInput{"no_factory", {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR, "--set", "hand.plugin=no_factory"},
                  {"libreachgrasp_hand_no_factory.so", "reachgrasp_create_plugin"}}),
     [](const auto& info) { return std::string(info.param.name); });
