@@ -78,6 +78,9 @@ std::vector<NamedBox> test_boxes() {
       {"2 fingers, wrapped and length 1", GraspBox({CI::from_bounds(195, 7, 200), CI(0, 1, 200)})},
       {"2 fingers, whole contour", GraspBox({CI(150, 200, 200), CI(199, 200, 200)})},
       {"2 fingers, 10 x 10 (B = 100 exactly)", GraspBox({CI(95, 10, 100), CI(3, 10, 100)})},
+      // At B = 100 the grid's even stride over its interior points once missed every
+      // point of one grid value of finger 0 here (a gap along that finger).
+      {"2 fingers, 69 x 3", GraspBox({CI(150, 69, 200), CI::from_bounds(199, 1, 200)})},
       {"4 fingers, one grasp", GraspBox({CI(1, 1, 50), CI(2, 1, 50), CI(3, 1, 50), CI(49, 1, 50)})},
       {"4 fingers, small", GraspBox({CI(0, 2, 50), CI(10, 3, 50), CI(20, 1, 50), CI(48, 2, 50)})},
       {"4 fingers, large", GraspBox({CI(0, 100, 1000), CI(300, 150, 1000), CI(600, 120, 1000), CI(900, 90, 1000)})},
@@ -184,9 +187,10 @@ TEST_P(SamplerConformance, SamplesAreDistinctAndCoverASmallBox) {
         const std::vector<Grasp> out = run(*sampler, box.box, seed);
         const std::set<Grasp> unique(out.begin(), out.end());
         EXPECT_EQ(unique.size(), out.size()) << "repeats in " << box.name << ", B = " << b;
-        if (box.box.grasp_count() <= static_cast<double>(b))
+        if (box.box.grasp_count() <= static_cast<double>(b)) {
           EXPECT_EQ(unique.size(), static_cast<std::size_t>(box.box.grasp_count()))
               << "not all of the small box " << box.name << ", B = " << b;
+        }
       }
   }
 }

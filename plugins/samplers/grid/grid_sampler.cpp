@@ -3,7 +3,9 @@
 // Each finger's region gets k_i evenly spaced contacts, lo and hi included (k_i >= 2
 // where the region has 2 contacts or more), with k_i grown on the axis of widest spacing
 // until the grid has at least B points. The box corners come first, then the other grid
-// points, taken at an even stride when there are more than B.
+// points, taken at an even stride when there are more than B -- unless that stride
+// misses some grid value of a finger: then one point per value first, so that along each
+// finger the contacts used are the k_i evenly spaced ones.
 #include <algorithm>
 #include <cmath>
 
@@ -65,10 +67,40 @@ class GridSampler final : public reachgrasp::BoxSampler {
     for (std::size_t index = 0; index < total; ++index) (is_corner(index) ? corners : interior).push_back(index);
     for (std::size_t c = 0; c < corners.size() && out.size() < target; ++c) out.push_back(grid_point(corners[c]));
     const std::size_t rest = target - out.size();
-    for (std::size_t r = 0; r < rest; ++r) {
-      const std::size_t pick = rest == 1 ? interior.size() / 2 : r * (interior.size() - 1) / (rest - 1);
-      out.push_back(grid_point(interior[pick]));
+    const auto take_evenly = [](const std::vector<std::size_t>& from, std::size_t count, std::vector<std::size_t>& to) {
+      for (std::size_t r = 0; r < count; ++r)
+        to.push_back(from[count == 1 ? from.size() / 2 : r * (from.size() - 1) / (count - 1)]);
+    };
+    std::vector<std::size_t> picks;
+    take_evenly(interior, rest, picks);
+    // A stride in step with the grid's rows can miss every point of some finger's grid
+    // value, leaving a gap along that finger. Then take one point per value first (the
+    // diagonal: finger i at value 1 + t mod (k_i - 2)), and the stride over the others.
+    std::size_t diagonal = 0;
+    for (std::size_t c : counts) diagonal = std::max(diagonal, c > 2 ? c - 2 : 0);
+    const auto covers_every_value = [&] {
+      for (std::size_t i = 0, place = 1; i < n; place *= counts[i++]) {
+        std::vector<bool> seen(counts[i], false);
+        for (std::size_t index : picks) seen[index / place % counts[i]] = true;
+        for (std::size_t j = 1; j + 1 < counts[i]; ++j)
+          if (!seen[j]) return false;
+      }
+      return true;
+    };
+    if (rest >= diagonal && !covers_every_value()) {
+      picks.clear();
+      for (std::size_t t = 0; t < diagonal; ++t) {
+        std::size_t index = 0;
+        for (std::size_t i = 0, place = 1; i < n; place *= counts[i++])
+          if (counts[i] > 2) index += (1 + t % (counts[i] - 2)) * place;
+        picks.push_back(index);
+      }
+      std::vector<std::size_t> others;
+      for (std::size_t index : interior)
+        if (std::find(picks.begin(), picks.end(), index) == picks.end()) others.push_back(index);
+      take_evenly(others, rest - diagonal, picks);
     }
+    for (std::size_t index : picks) out.push_back(grid_point(index));
   }
 };
 

@@ -28,13 +28,15 @@ using reachgrasp::GraspBox;
 constexpr std::array<std::uint64_t, reachgrasp::kMaxFingers> kBases{2, 3, 5, 7, 11, 13, 17, 19};
 
 // floor(radical_inverse_base(index) * length), exactly (digit reversal in integers).
-std::size_t halton_offset(std::uint64_t index, std::uint64_t base, std::size_t length) {
+// reversed < scale <= base * index < 2^30 (index < 2^20 + 16 B + 256, B <= 10^6) and
+// length < 2^32 (contacts are 32-bit), so the product fits in 64 bits.
+std::size_t halton_offset(std::uint64_t index, std::uint64_t base, std::uint64_t length) {
   std::uint64_t reversed = 0, scale = 1;
   for (; index > 0; index /= base) {
     reversed = reversed * base + index % base;
     scale *= base;
   }
-  return static_cast<std::size_t>(static_cast<unsigned __int128>(reversed) * length / scale);
+  return static_cast<std::size_t>(reversed * length / scale);
 }
 
 // Calls add(grasp) for the grasps of the box in linear order until it returns false.
