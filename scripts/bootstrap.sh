@@ -9,7 +9,7 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 packages=(g++ cmake make ccache
           libboost-dev libboost-program-options-dev libboost-filesystem-dev
           libeigen3-dev libqhull-dev nlohmann-json3-dev
-          libglpk-dev
+          libglpk-dev libceres-dev libnlopt-cxx-dev
           libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
