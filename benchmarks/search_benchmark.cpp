@@ -6,7 +6,6 @@
 
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/search.hpp"
-#include "reachgrasp/wrench.hpp"
 
 namespace {
 
@@ -14,11 +13,9 @@ void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
   const reachgrasp::PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const reachgrasp::Experiment experiment =
       reachgrasp::load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + name + ".ini", {}, loader);
-  const reachgrasp::WrenchModel wrenches(*experiment.object, experiment.friction);
   reachgrasp::SearchResult result;
   for (auto _ : state) {
-    result = reachgrasp::search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler,
-                                                *experiment.ik, experiment.search);
+    result = reachgrasp::run_search(experiment);
     benchmark::DoNotOptimize(result.evaluations);
   }
   state.counters["icrs"] = static_cast<double>(result.icrs.size());

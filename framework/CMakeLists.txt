@@ -1,4 +1,12 @@
 # The framework library: everything but the plugins and the command.
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                OUTPUT_VARIABLE REACHGRASP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT REACHGRASP_GIT_COMMIT)
+  set(REACHGRASP_GIT_COMMIT "unknown")
+endif()
+
 file(GLOB REACHGRASP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(reachgrasp SHARED ${REACHGRASP_SOURCES})
 add_library(reachgrasp::reachgrasp ALIAS reachgrasp)
@@ -9,12 +17,14 @@ target_include_directories(reachgrasp PUBLIC
 # plugins fill in; everything else (qhull, Boost.DLL, JSON) stays private.
 target_link_libraries(reachgrasp
   PUBLIC Eigen3::Eigen Boost::program_options
-  PRIVATE Qhull::qhullcpp Qhull::qhull_r Boost::filesystem nlohmann_json::nlohmann_json
-          ${CMAKE_DL_LIBS})
+  PRIVATE Qhull::qhullcpp Qhull::qhull_r Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3
+          Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_features(reachgrasp PUBLIC cxx_std_20)
 target_compile_definitions(reachgrasp
   PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
+          REACHGRASP_GIT_COMMIT="${REACHGRASP_GIT_COMMIT}"
+          REACHGRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
           REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}")
 set_target_properties(reachgrasp PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -8,7 +8,7 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make ccache
           libboost-dev libboost-program-options-dev libboost-filesystem-dev
-          libeigen3-dev libqhull-dev nlohmann-json3-dev
+          libeigen3-dev libqhull-dev nlohmann-json3-dev libsqlite3-dev
           libglpk-dev libceres-dev libnlopt-cxx-dev
           libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()

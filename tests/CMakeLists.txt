@@ -38,6 +38,7 @@ endforeach()
 # End-to-end tests: the command as a user runs it.
 file(GLOB E2E_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp")
 add_executable(e2e_tests ${E2E_TEST_SOURCES})
+target_include_directories(e2e_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
 target_link_libraries(e2e_tests PRIVATE reachgrasp nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")

@@ -12,12 +12,12 @@
 
 #include <boost/program_options.hpp>
 
+#include "reachgrasp/bench.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/figure.hpp"
 #include "reachgrasp/result.hpp"
 #include "reachgrasp/search.hpp"
-#include "reachgrasp/wrench.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -34,10 +34,15 @@ const char* kUsage =
     "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
     "       reachgrasp plugins [--plugin-path DIR]...\n"
+    "       reachgrasp bench BENCH.ini [--out DIR] [--shard K/N] [--jobs J] [--plugin-path DIR]...\n"
+    "       reachgrasp bench merge OUT.db IN.db...\n"
+    "       reachgrasp bench summary BENCH.db\n"
     "       reachgrasp --help | --version\n";
 
 struct CommandLine {
-  std::string experiment;
+  std::string experiment;  // or the benchmark file
+  std::string shard;       // bench: K/N
+  std::size_t jobs = 1;    // bench
   std::vector<std::string> overrides;
   std::string out;
   std::string contacts;
@@ -51,11 +56,17 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
   options.add_options()("help,h", "this help")(
       "plugin-path", po::value(&line.plugin_paths)->composing(),
       "directory searched for plugins before REACHGRASP_PLUGIN_PATH and the installed ones (repeatable)");
-  if (command != "plugins") {
-    options.add_options()("experiment", po::value(&line.experiment), "the experiment file (INI)")(
-        "set", po::value(&line.overrides)->composing(), "override a key: --set section.key=value (repeatable)");
-  }
+  if (command != "plugins")
+    options.add_options()("experiment", po::value(&line.experiment),
+                          command == "bench" ? "the benchmark file" : "the experiment file (INI)");
+  if (command == "run" || command == "check")
+    options.add_options()("set", po::value(&line.overrides)->composing(),
+                          "override a key: --set section.key=value (repeatable)");
   if (command == "run") options.add_options()("out", po::value(&line.out), "output directory (default out/<experiment name>)");
+  if (command == "bench")
+    options.add_options()("out", po::value(&line.out), "output directory (default bench/<benchmark name>)")(
+        "shard", po::value(&line.shard), "run every N-th cell, the K-th of them: K/N")(
+        "jobs", po::value(&line.jobs), "cells run in parallel threads");
   if (command == "check") options.add_options()("contacts", po::value(&line.contacts), "contact indices i,j,... in finger order");
   po::positional_options_description positional;
   if (command != "plugins") positional.add("experiment", 1);
@@ -69,7 +80,8 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
   help = values.count("help") > 0;
   if (help) std::cout << kUsage << "\n" << options << "\n";
   else if (command != "plugins" && line.experiment.empty())
-    throw InputError("reachgrasp " + command + ": missing EXPERIMENT file\n" + kUsage);
+    throw InputError("reachgrasp " + command + ": missing " + (command == "bench" ? "BENCH" : "EXPERIMENT") +
+                     " file\n" + kUsage);
   else if (command == "check" && line.contacts.empty())
     throw InputError("reachgrasp check: missing --contacts i,j,...\n" + std::string(kUsage));
   return line;
@@ -90,9 +102,7 @@ int run(const CommandLine& line) {
   const double setup_seconds = seconds_since(begin);
   const fs::path out = line.out.empty() ? fs::path("out") / fs::path(line.experiment).stem() : fs::path(line.out);
 
-  const WrenchModel wrenches(*experiment.object, experiment.friction);
-  const SearchResult result = search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test,
-                                                     *experiment.sampler, *experiment.ik, experiment.search);
+  const SearchResult result = run_search(experiment);
   std::vector<std::pair<std::string, std::string>> files;
   FigureOptions figure;
   figure.friction = experiment.friction;
@@ -125,6 +135,26 @@ int check(const CommandLine& line) {
   check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
   std::cout << check_json(experiment, check_grasp(experiment, grasp));
   return 0;
+}
+
+int bench(const CommandLine& line, const std::string& command_line) {
+  BenchOptions options;
+  options.out = line.out.empty() ? fs::path("bench") / fs::path(line.experiment).stem() : fs::path(line.out);
+  options.jobs = line.jobs;
+  options.plugin_path = {line.plugin_paths.begin(), line.plugin_paths.end()};
+  options.command_line = command_line;
+  if (!line.shard.empty()) {
+    unsigned k = 0, n = 0;
+    char slash = 0, rest = 0;
+    if (std::sscanf(line.shard.c_str(), "%u%c%u%c", &k, &slash, &n, &rest) != 3 || slash != '/')
+      throw InputError("--shard " + line.shard + ": expected K/N, e.g. --shard 2/4");
+    options.shard = k;
+    options.shards = n;
+  }
+  const BenchSpec spec = read_bench_file(line.experiment);
+  const std::size_t failures = run_bench(spec, options, std::cerr, std::cout);
+  std::cout << "Wrote " << (options.out / "bench.db").string() << ", summary.txt and bench.svg.\n";
+  return failures == 0 ? 0 : kExitNotFound;
 }
 
 int plugins(const CommandLine& line) {
@@ -160,7 +190,19 @@ int main(int argc, char** argv) {
       std::cout << "reachgrasp " << REACHGRASP_VERSION_STRING << "\n";
       return 0;
     }
-    if (command != "run" && command != "check" && command != "plugins")
+    if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary")) {
+      const std::vector<std::string> files(args.begin() + 2, args.end());
+      if (args[1] == "summary") {
+        if (files.size() != 1) throw InputError(std::string("reachgrasp bench summary: expected one BENCH.db\n") + kUsage);
+        summarise_bench_database(files[0], std::cout);
+        return 0;
+      }
+      if (files.size() < 2) throw InputError(std::string("reachgrasp bench merge: expected OUT.db IN.db...\n") + kUsage);
+      merge_bench_databases(files[0], {files.begin() + 1, files.end()});
+      std::cout << "Merged " << files.size() - 1 << " database(s) into " << files[0] << ".\n";
+      return 0;
+    }
+    if (command != "run" && command != "check" && command != "plugins" && command != "bench")
       throw InputError("reachgrasp: unknown command '" + command + "'\n" + kUsage);
     args.erase(args.begin());
     bool help = false;
@@ -168,6 +210,11 @@ int main(int argc, char** argv) {
     if (help) return 0;
     if (command == "run") return run(line);
     if (command == "check") return check(line);
+    if (command == "bench") {
+      std::string command_line = "reachgrasp";
+      for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
+      return bench(line, command_line);
+    }
     return plugins(line);
   } catch (const InputError& error) {
     std::cerr << "error: " << error.what() << "\n";

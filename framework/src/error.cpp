@@ -6,4 +6,6 @@ InputError::InputError(const std::string& message) : std::runtime_error(message)
 
 InputError::~InputError() = default;
 
+UnsupportedCombination::~UnsupportedCombination() = default;
+
 }  // namespace reachgrasp

@@ -14,6 +14,7 @@
 
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/options.hpp"
+#include "reachgrasp/wrench.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -233,6 +234,12 @@ std::string Experiment::where(const std::string& section, const std::string& key
   return location_of(config, file.string(), section, key);
 }
 
+SearchResult run_search(const Experiment& experiment) {
+  const WrenchModel wrenches(*experiment.object, experiment.friction);
+  return search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
+                                experiment.search);
+}
+
 Grasp parse_contacts(const std::string& text, const std::string& where) {
   Grasp grasp;
   std::stringstream items(text);
@@ -352,12 +359,12 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
                      std::to_string(kMaxFingers) + " fingers are not supported");
   const Capability ik = experiment.ik->supports(*experiment.hand);
   if (!ik.supported)
-    throw InputError(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
+    throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
                      experiment.hand->name() + ": " + ik.reason);
   const Capability fc = experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact,
                                                      kPlanarWrenchDimension);
   if (!fc.supported)
-    throw InputError(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +
+    throw UnsupportedCombination(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +
                      experiment.hand->name() + ": " + fc.reason);
   return experiment;
 }

@@ -44,6 +44,7 @@ json ik_json(const IkResult& ik) {
           {"cost", number(ik.cost)},
           {"finger_distance", vector_json(ik.finger_distance)},
           {"iterations", ik.iterations},
+          {"starts", ik.starts},
           {"message", ik.message}};
 }
 
@@ -99,6 +100,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   search["termination"] = to_string(result.status);
   search["iterations"] = result.iterations;
   search["evaluations"] = result.evaluations;
+  search["ik_solves"] = result.ik_solves;
   search["fc_calls"] = result.fc_calls;
   search["starts"] = json::array();
   for (const Grasp& start : result.starts) search["starts"].push_back(start.to_vector());

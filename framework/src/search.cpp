@@ -138,6 +138,7 @@ class Search {
     IkRequest request{contact_targets(object_, grasp), warm_start, options_.reach_tolerance};
     ++result_.evaluations;
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
+    result_.ik_solves += static_cast<std::size_t>(ik.starts);
     if (!best_ || ik.cost < costs_.at(*best_).cost) {
       best_ = grasp;
       best_assignment_ = current_assignment_;

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "reachgrasp/experiment.hpp"
-#include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -16,9 +15,7 @@ SearchResult search(const std::string& example, const std::vector<std::string>& 
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const Experiment experiment = load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + example + ".ini",
                                           overrides, loader);
-  const WrenchModel wrenches(*experiment.object, experiment.friction);
-  return search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
-                                experiment.search);
+  return run_search(experiment);
 }
 
 const std::string kUnreachable = "ex1b_rectangle_open2";

@@ -17,4 +17,12 @@ class InputError : public std::runtime_error {
   ~InputError() override;
 };
 
+// A combination of plugins that one of them declares it cannot handle (a capability
+// refusal): bad input for `run`, a skipped cell for `bench`.
+class UnsupportedCombination : public InputError {
+ public:
+  using InputError::InputError;
+  ~UnsupportedCombination() override;
+};
+
 }  // namespace reachgrasp

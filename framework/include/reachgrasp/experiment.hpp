@@ -56,6 +56,9 @@ struct Experiment {
 Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                            const PluginLoader& loader);
 
+// Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
+SearchResult run_search(const Experiment& experiment);
+
 // Parses contact indices "i,j,..." (non-negative integers); InputError naming `where`.
 Grasp parse_contacts(const std::string& text, const std::string& where);
 

@@ -32,6 +32,7 @@ struct IkResult {
   FingerDistances finger_distance;  // ‖p_i − q_i‖ per finger, object units
   double cost = 0.0;             // R = Σ finger_distance (paper eq. 1); +inf when failed
   int iterations = 0;            // solver iterations, summed over starts
+  int starts = 1;                // local solves run (multi-start solvers: starts tried)
   std::string message;
 };
 

@@ -75,7 +75,8 @@ struct SearchResult {
   std::optional<IkResult> first_start_ik;  // the hand at the first start (figures)
   std::vector<IcrsRecord> icrs;
   std::size_t iterations = 0;   // ICRS computed
-  std::size_t evaluations = 0;  // reachability costs evaluated (IK solves)
+  std::size_t evaluations = 0;  // reachability costs evaluated (IK calls)
+  std::size_t ik_solves = 0;    // local IK solves run by those calls (IkResult::starts summed)
   std::size_t fc_calls = 0;     // FC test calls (start selection)
   std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
 };

@@ -1,0 +1,66 @@
+#pragma once
+// Comparative benchmarks: a benchmark file expands into cells (experiment × one value
+// per varied key), each run `runs` times; every run becomes a row of an SQLite
+// database (schema in README.md, "Benchmarks").
+
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace reachgrasp {
+
+// A benchmark file: INI-like `key = value` lines, `#` comments, no sections.
+//   experiment = PATH          repeatable, relative to the benchmark file
+//   runs = R                   runs per cell (>= 1, default 1)
+//   section.key = A B C        alternatives of an experiment key; `1..20` is a range
+//   reference = NAME:SECONDS   a reported time for experiment NAME (file stem), repeatable
+struct BenchSpec {
+  std::filesystem::path file;
+  std::vector<std::filesystem::path> experiments;
+  std::size_t runs = 1;
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;  // in file order
+  std::map<std::string, double> reference_seconds;                     // by experiment stem
+};
+
+// Reads and checks a benchmark file; InputError naming file, line and key.
+BenchSpec read_bench_file(const std::filesystem::path& file);
+
+// One combination: an experiment and one value for each axis (as --set overrides).
+struct BenchCell {
+  std::size_t index = 0;  // position in the Cartesian product, 0-based
+  std::filesystem::path experiment;
+  std::vector<std::string> overrides;  // "section.key=value"
+  std::string combination;             // "section.key=value section.key=value" (empty: none)
+};
+
+// The Cartesian product, experiments outermost, then the axes in file order (the last
+// axis varies fastest).
+std::vector<BenchCell> expand_cells(const BenchSpec& spec);
+
+struct BenchOptions {
+  std::filesystem::path out = "bench";     // directory of bench.db, summary.txt, plots
+  std::size_t shard = 1;                   // run the cells with index % shards == shard - 1
+  std::size_t shards = 1;
+  std::size_t jobs = 1;                    // cells run in parallel threads
+  std::vector<std::filesystem::path> plugin_path;  // as for `run`
+  std::string command_line;                // recorded in the header table
+};
+
+// Runs the shard's cells, writing one row per run (each in its own transaction, so an
+// interrupted benchmark keeps every finished row), then the summary and plots.
+// Progress goes to `progress` (a bar on a terminal), the summary to `summary`.
+// Returns the number of failed runs (errors, not "not found").
+std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress,
+                      std::ostream& summary);
+
+// Merges shard databases into a new database `out`; refuses overlapping rows.
+void merge_bench_databases(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
+
+// Prints the summary of a database and writes its plots beside it.
+void summarise_bench_database(const std::filesystem::path& database, std::ostream& summary);
+
+}  // namespace reachgrasp

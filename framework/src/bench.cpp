@@ -1,0 +1,485 @@
+#include "reachgrasp/bench.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "bench_database.hpp"
+#include "reachgrasp/error.hpp"
+#include "reachgrasp/experiment.hpp"
+#include "reachgrasp/options.hpp"
+
+namespace fs = std::filesystem;
+
+namespace reachgrasp {
+namespace {
+
+using bench::Database;
+using bench::Row;
+using bench::Value;
+
+std::string trim(const std::string& text) {
+  const auto begin = text.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return {};
+  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
+}
+
+// "1..20" → 1 2 ... 20; anything else is itself.
+void expand_value(const std::string& word, const std::string& where, std::vector<std::string>& out) {
+  const auto dots = word.find("..");
+  if (dots == std::string::npos) {
+    out.push_back(word);
+    return;
+  }
+  long first = 0, last = 0;
+  std::size_t used_first = 0, used_last = 0;
+  try {
+    first = std::stol(word.substr(0, dots), &used_first);
+    last = std::stol(word.substr(dots + 2), &used_last);
+  } catch (const std::exception&) {
+    used_first = 0;
+  }
+  if (used_first != dots || used_last != word.size() - dots - 2 || first > last || last - first > 100000)
+    throw InputError(where + ": expected a range FIRST..LAST of integers with FIRST <= LAST, got '" + word + "'");
+  for (long v = first; v <= last; ++v) out.push_back(std::to_string(v));
+}
+
+std::string header_value(const char* key) {
+  if (std::string(key) == "host") {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    return host;
+  }
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0) return trim(line.substr(line.find(':') + 1));
+  return "unknown";
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+double timing(const SearchResult& result, const std::string& phase) {
+  for (const PhaseTiming& t : result.timing)
+    if (t.phase == phase) return t.seconds;
+  return 0.0;
+}
+
+Value finite_or_null(double value) { return std::isfinite(value) ? Value(value) : Value(nullptr); }
+
+std::string config_json(const Experiment& experiment) {
+  nlohmann::json config = nlohmann::json::object();
+  for (const ConfigEntry& entry : experiment.config) config[entry.section][entry.key] = entry.value;
+  return config.dump();
+}
+
+std::string insert_sql(const std::string& table, std::size_t columns) {
+  std::string sql = "INSERT INTO " + table + " VALUES (";
+  for (std::size_t i = 1; i <= columns; ++i) sql += (i > 1 ? ",?" : "?") + std::to_string(i);
+  return sql + ")";
+}
+
+// Writes progress: a bar on a terminal, a line per run otherwise.
+class Progress {
+ public:
+  Progress(std::ostream& out, std::size_t total, bool terminal)
+      : out_(out), total_(total), terminal_(terminal), begin_(std::chrono::steady_clock::now()) {}
+
+  void finished(const std::string& what, bool failed) {
+    ++done_;
+    failures_ += failed;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
+    const double eta = done_ ? elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0.0;
+    std::ostringstream line;
+    line << done_ << "/" << total_ << " runs, " << failures_ << " failed, ETA " << std::fixed << std::setprecision(0)
+         << eta << " s";
+    if (terminal_) {
+      const std::size_t width = 30, filled = total_ ? width * done_ / total_ : width;
+      out_ << "\r[" << std::string(filled, '#') << std::string(width - filled, '-') << "] " << line.str() << "   "
+           << std::flush;
+      if (done_ == total_) out_ << "\n";
+    } else {
+      out_ << line.str() << ": " << what << "\n";
+    }
+  }
+
+ private:
+  std::ostream& out_;
+  std::size_t total_, done_ = 0, failures_ = 0;
+  bool terminal_;
+  std::chrono::steady_clock::time_point begin_;
+};
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const double position = q * static_cast<double>(values.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+}
+
+double as_double(const Value& value) {
+  if (const auto* d = std::get_if<double>(&value)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return static_cast<double>(*i);
+  return std::nan("");
+}
+
+std::string as_text(const Value& value) {
+  if (const auto* t = std::get_if<std::string>(&value)) return *t;
+  return {};
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+struct CombinationSummary {
+  std::string experiment, combination;
+  std::size_t runs = 0, found = 0;
+  double time_median = 0, time_q1 = 0, time_q3 = 0, evaluations_median = 0, evaluations_q1 = 0, evaluations_q3 = 0;
+};
+
+// Two horizontal bar charts, one row per combination: median time and success rate.
+std::string render_bench_svg(const std::vector<CombinationSummary>& rows) {
+  const auto label = [](const CombinationSummary& r) {
+    return r.experiment + (r.combination.empty() ? "" : "  " + r.combination);
+  };
+  std::size_t longest_label = 10;
+  double longest = 1e-9;
+  for (const auto& r : rows) {
+    longest = std::max(longest, r.time_q3);
+    longest_label = std::max(longest_label, label(r).size());
+  }
+  const int row_height = 18, bar_width = 260, top = 40;
+  const int label_width = 12 + static_cast<int>(6.3 * static_cast<double>(longest_label));
+  const int height = top + row_height * static_cast<int>(rows.size()) + 20;
+  const auto three_digits = [](double value) {
+    std::ostringstream text;
+    text << std::setprecision(3) << value;
+    return text.str();
+  };
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << label_width + 2 * bar_width + 80 << "\" height=\""
+      << height << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+      << "<text x=\"" << label_width << "\" y=\"20\" font-weight=\"bold\">median total time (s), IQR whisker</text>\n"
+      << "<text x=\"" << label_width + bar_width + 40 << "\" y=\"20\" font-weight=\"bold\">success rate</text>\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CombinationSummary& r = rows[i];
+    const int y = top + row_height * static_cast<int>(i);
+    const auto scale = [&](double t) { return label_width + static_cast<int>(bar_width * t / longest); };
+    const double rate = r.runs ? static_cast<double>(r.found) / static_cast<double>(r.runs) : 0.0;
+    svg << "<text x=\"" << label_width - 6 << "\" y=\"" << y + 12 << "\" text-anchor=\"end\">"
+        << escape(label(r)) << "</text>\n"
+        << "<rect class=\"time\" x=\"" << label_width << "\" y=\"" << y + 3 << "\" width=\""
+        << scale(r.time_median) - label_width << "\" height=\"12\" fill=\"#1f77b4\"/>\n"
+        << "<line x1=\"" << scale(r.time_q1) << "\" x2=\"" << scale(r.time_q3) << "\" y1=\"" << y + 9 << "\" y2=\""
+        << y + 9 << "\" stroke=\"black\"/>\n"
+        << "<text x=\"" << scale(r.time_q3) + 4 << "\" y=\"" << y + 12 << "\">" << three_digits(r.time_median)
+        << "</text>\n"
+        << "<rect class=\"success\" x=\"" << label_width + bar_width + 40 << "\" y=\"" << y + 3 << "\" width=\""
+        << static_cast<int>(100 * rate) << "\" height=\"12\" fill=\"#2ca02c\"/>\n"
+        << "<text x=\"" << label_width + bar_width + 146 << "\" y=\"" << y + 12 << "\">" << static_cast<int>(100 * rate)
+        << "%</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+std::vector<CombinationSummary> summarise(Database& db) {
+  std::vector<CombinationSummary> out;
+  const auto groups = db.query("SELECT experiment, combination, MIN(cell) FROM runs GROUP BY experiment, combination "
+                               "ORDER BY MIN(cell)");
+  for (const Row& group : groups) {
+    CombinationSummary s;
+    s.experiment = as_text(group[0]);
+    s.combination = as_text(group[1]);
+    std::vector<double> times, evaluations;
+    for (const Row& run : db.query("SELECT status, seconds_total, evaluations FROM runs WHERE experiment = ?1 AND "
+                                   "combination = ?2",
+                                   {s.experiment, s.combination})) {
+      ++s.runs;
+      s.found += as_text(run[0]) == "found";
+      times.push_back(as_double(run[1]));
+      evaluations.push_back(as_double(run[2]));
+    }
+    s.time_median = quantile(times, 0.5);
+    s.time_q1 = quantile(times, 0.25);
+    s.time_q3 = quantile(times, 0.75);
+    s.evaluations_median = quantile(evaluations, 0.5);
+    s.evaluations_q1 = quantile(evaluations, 0.25);
+    s.evaluations_q3 = quantile(evaluations, 0.75);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void write_summary(Database& db, std::ostream& out) {
+  std::map<std::string, double> references;
+  for (const Row& row : db.query("SELECT value FROM header WHERE key = 'reference'")) {
+    const std::string text = as_text(row[0]);
+    references[text.substr(0, text.find(':'))] = std::stod(text.substr(text.find(':') + 1));
+  }
+  const std::vector<CombinationSummary> rows = summarise(db);
+  std::ostringstream table;
+  table << std::left << std::setw(24) << "experiment" << std::setw(60) << "combination" << std::right << std::setw(6)
+        << "runs" << std::setw(8) << "found" << std::setw(28) << "time s, median [IQR]" << std::setw(24)
+        << "evaluations [IQR]" << std::setw(10) << "paper s" << std::setw(10) << "ratio" << "\n";
+  for (const CombinationSummary& s : rows) {
+    std::ostringstream time, evaluations;
+    time << std::setprecision(3) << s.time_median << " [" << s.time_q1 << ", " << s.time_q3 << "]";
+    evaluations << s.evaluations_median << " [" << s.evaluations_q1 << ", " << s.evaluations_q3 << "]";
+    table << std::left << std::setw(24) << s.experiment << std::setw(60) << (s.combination.empty() ? "-" : s.combination)
+          << std::right << std::setw(6) << s.runs << std::setw(7)
+          << static_cast<int>(std::lround(100.0 * static_cast<double>(s.found) / static_cast<double>(s.runs))) << "%"
+          << std::setw(28) << time.str() << std::setw(24) << evaluations.str();
+    if (references.count(s.experiment))
+      table << std::setw(10) << references[s.experiment] << std::setw(10) << std::setprecision(3)
+            << s.time_median / references[s.experiment];
+    table << "\n";
+  }
+  const auto skipped = db.query("SELECT experiment, combination, reason FROM skipped ORDER BY cell");
+  if (!skipped.empty()) {
+    table << "\nskipped (a plugin cannot handle the combination):\n";
+    for (const Row& row : skipped)
+      table << "  " << as_text(row[0]) << " " << as_text(row[1]) << ": " << as_text(row[2]) << "\n";
+  }
+  out << table.str();
+  const fs::path dir = db.file().parent_path();
+  std::ofstream(dir / "summary.txt") << table.str();
+  std::ofstream(dir / "bench.svg") << render_bench_svg(rows);
+}
+
+}  // namespace
+
+BenchSpec read_bench_file(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the benchmark file");
+  BenchSpec spec;
+  spec.file = file;
+  std::set<std::string> axis_keys;
+  std::string line;
+  bool runs_given = false;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string where = file.string() + ":" + std::to_string(number);
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto equals = line.find('=');
+    if (equals == std::string::npos) throw InputError(where + ": expected 'key = value', got '" + line + "'");
+    const std::string key = trim(line.substr(0, equals)), value = trim(line.substr(equals + 1));
+    const std::string at = where + ": " + key + " = " + value;
+    if (value.empty()) throw InputError(at + ": expected a value");
+    if (key == "experiment") {
+      const fs::path path = fs::path(value).is_absolute() ? fs::path(value) : file.parent_path() / value;
+      if (!fs::is_regular_file(path)) throw InputError(at + ": no such experiment file " + path.string());
+      spec.experiments.push_back(path);
+    } else if (key == "runs") {
+      std::size_t used = 0;
+      long runs = 0;
+      try {
+        runs = std::stol(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != value.size() || runs < 1 || runs > 100000 || runs_given)
+        throw InputError(at + (runs_given ? ": runs is set twice" : ": expected an integer >= 1"));
+      spec.runs = static_cast<std::size_t>(runs);
+      runs_given = true;
+    } else if (key == "reference") {
+      const auto colon = value.find(':');
+      double seconds = 0;
+      try {
+        seconds = colon == std::string::npos ? 0 : std::stod(value.substr(colon + 1));
+      } catch (const std::exception&) {
+      }
+      if (!(seconds > 0)) throw InputError(at + ": expected NAME:SECONDS, e.g. ex1a_rectangle_open6.1:2.1");
+      spec.reference_seconds[value.substr(0, colon)] = seconds;
+    } else if (key.find('.') != std::string::npos) {
+      if (!axis_keys.insert(key).second) throw InputError(at + ": " + key + " is set twice");
+      std::vector<std::string> values;
+      std::istringstream words(value);
+      for (std::string word; words >> word;) expand_value(word, at, values);
+      spec.axes.emplace_back(key, std::move(values));
+    } else {
+      throw InputError(at + ": unknown key '" + key +
+                       "' (expected experiment, runs, reference or an experiment key section.key)");
+    }
+  }
+  if (spec.experiments.empty()) throw InputError(file.string() + ": no 'experiment = PATH' line");
+  return spec;
+}
+
+std::vector<BenchCell> expand_cells(const BenchSpec& spec) {
+  std::vector<BenchCell> cells;
+  for (const fs::path& experiment : spec.experiments) {
+    std::vector<std::size_t> choice(spec.axes.size(), 0);
+    for (;;) {
+      BenchCell cell;
+      cell.index = cells.size();
+      cell.experiment = experiment;
+      for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+        const std::string setting = spec.axes[a].first + "=" + spec.axes[a].second[choice[a]];
+        cell.overrides.push_back(setting);
+        cell.combination += (cell.combination.empty() ? "" : " ") + setting;
+      }
+      cells.push_back(std::move(cell));
+      std::size_t a = spec.axes.size();
+      while (a > 0 && ++choice[a - 1] == spec.axes[a - 1].second.size()) choice[--a] = 0;
+      if (a == 0) break;
+    }
+  }
+  return cells;
+}
+
+std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress, std::ostream& summary) {
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
+    throw InputError("--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
+                     ": expected K/N with 1 <= K <= N");
+  if (options.jobs < 1 || options.jobs > 256) throw InputError("--jobs: expected 1..256");
+  const fs::path database_file = options.out / "bench.db";
+  if (fs::exists(database_file))
+    throw InputError(database_file.string() + ": exists already; choose another --out or remove it");
+
+  // Every cell of this shard is loaded first: bad input fails here, before anything is
+  // written; combinations a plugin refuses are skipped with the reason.
+  const PluginLoader loader(PluginLoader::default_search_path(options.plugin_path));
+  std::vector<BenchCell> cells;
+  std::vector<std::pair<BenchCell, std::string>> skipped;
+  for (BenchCell& cell : expand_cells(spec)) {
+    if (cell.index % options.shards != options.shard - 1) continue;
+    try {
+      load_experiment(cell.experiment, cell.overrides, loader);
+      cells.push_back(std::move(cell));
+    } catch (const UnsupportedCombination& refusal) {
+      skipped.emplace_back(std::move(cell), refusal.what());
+    }
+  }
+
+  fs::create_directories(options.out);
+  Database db(database_file, true);
+  db.execute(bench::kSchema);
+  const std::string shard = std::to_string(options.shard) + "/" + std::to_string(options.shards);
+  const std::vector<std::pair<std::string, std::string>> header = {
+      {"version", REACHGRASP_VERSION},
+      {"git_commit", REACHGRASP_GIT_COMMIT},
+      {"build_type", REACHGRASP_BUILD_TYPE},
+      {"compiler", __VERSION__},
+      {"host", header_value("host")},
+      {"cpu", header_value("cpu")},
+      {"start_time", utc_now()},
+      {"bench_file", spec.file.string()},
+      {"command_line", options.command_line},
+      {"runs_per_cell", std::to_string(spec.runs)},
+      {"jobs", std::to_string(options.jobs)}};
+  for (const auto& [key, value] : header) db.query(insert_sql("header", 3), {shard, key, value});
+  for (const auto& [name, seconds] : spec.reference_seconds)
+    db.query(insert_sql("header", 3), {shard, std::string("reference"), name + ":" + format_number(seconds)});
+  for (const auto& [cell, reason] : skipped)
+    db.query(insert_sql("skipped", 4), {static_cast<std::int64_t>(cell.index), cell.experiment.stem().string(),
+                                        cell.combination, reason});
+
+  struct Job {
+    const BenchCell* cell;
+    std::size_t run;
+  };
+  std::vector<Job> jobs;
+  for (const BenchCell& cell : cells)
+    for (std::size_t run = 1; run <= spec.runs; ++run) jobs.push_back({&cell, run});
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> failures{0};
+  std::mutex write;
+  Progress bar(progress, jobs.size(), ::isatty(STDERR_FILENO) && &progress == &std::cerr);
+  const auto worker = [&] {
+    for (std::size_t j; (j = next++) < jobs.size();) {
+      const BenchCell& cell = *jobs[j].cell;
+      Row row = {static_cast<std::int64_t>(cell.index), static_cast<std::int64_t>(jobs[j].run),
+                 cell.experiment.stem().string(), cell.combination};
+      bool failed = false;
+      try {
+        const auto begin = std::chrono::steady_clock::now();
+        const Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader);
+        const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        const SearchResult result = run_search(experiment);
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        row.insert(row.end(),
+                   {config_json(experiment), std::string(result.status == SearchStatus::found ? "found" : "not_found"),
+                    std::string(to_string(result.status)), static_cast<std::int64_t>(result.icrs.size()),
+                    static_cast<std::int64_t>(result.evaluations), static_cast<std::int64_t>(result.ik_solves),
+                    static_cast<std::int64_t>(result.fc_calls),
+                    result.has_grasp ? finite_or_null(result.ik.cost) : Value(nullptr),
+                    result.has_grasp ? finite_or_null(result.quality.epsilon) : Value(nullptr), total, setup,
+                    timing(result, "search"), timing(result, "start_selection"), timing(result, "icrs"),
+                    timing(result, "sampling"), timing(result, "cost")});
+      } catch (const std::exception& error) {
+        failed = true;
+        row.resize(4);
+        row.insert(row.end(), {std::string("{}"), std::string("error"), std::string(error.what())});
+        row.resize(bench::kRunColumns.size(), nullptr);
+      }
+      failures += failed;
+      const std::lock_guard<std::mutex> lock(write);
+      db.query(insert_sql("runs", bench::kRunColumns.size()), row);
+      bar.finished(cell.experiment.stem().string() + " " + cell.combination + " run " + std::to_string(jobs[j].run) +
+                       ": " + as_text(row[5]),
+                   failed);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < std::min(options.jobs, jobs.size()); ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& thread : threads) thread.join();
+  write_summary(db, summary);
+  return failures;
+}
+
+void merge_bench_databases(const fs::path& out, const std::vector<fs::path>& inputs) {
+  if (inputs.empty()) throw InputError("reachgrasp bench merge: no input databases");
+  if (fs::exists(out)) throw InputError(out.string() + ": exists already; merge writes a new database");
+  for (const fs::path& input : inputs)
+    if (!fs::is_regular_file(input)) throw InputError(input.string() + ": no such database");
+  const fs::path temporary = out.string() + ".tmp" + std::to_string(::getpid());
+  {
+    if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+    Database db(temporary, true);
+    db.execute(bench::kSchema);
+    for (const fs::path& input : inputs) {
+      db.query("ATTACH DATABASE ?1 AS input", {input.string()});
+      try {
+        db.execute("BEGIN; INSERT INTO header SELECT * FROM input.header; INSERT INTO runs SELECT * FROM input.runs; "
+                   "INSERT INTO skipped SELECT * FROM input.skipped; COMMIT;");
+      } catch (const std::exception& error) {
+        db.execute("ROLLBACK");
+        fs::remove(temporary);
+        throw InputError(input.string() + ": cannot be merged (overlapping shards?): " + error.what());
+      }
+      db.execute("DETACH DATABASE input");
+    }
+  }
+  fs::rename(temporary, out);
+}
+
+void summarise_bench_database(const fs::path& database, std::ostream& summary) {
+  if (!fs::is_regular_file(database)) throw InputError(database.string() + ": no such database");
+  Database db(database, false);
+  write_summary(db, summary);
+}
+
+}  // namespace reachgrasp
