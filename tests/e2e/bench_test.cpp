@@ -1,0 +1,100 @@
+// `reachgrasp bench`: shards merged hold the same runs as one unsharded benchmark
+// (timings aside), refused combinations are skipped with their reason, bad benchmark
+// files are bad input.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "command.hpp"
+
+namespace reachgrasp::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every run, timings and the header aside, as text rows in a fixed order.
+std::vector<std::string> runs_without_timings(const fs::path& database) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << database;
+  std::vector<std::string> rows;
+  const auto collect = [](void* out, int columns, char** values, char**) {
+    std::string row;
+    for (int c = 0; c < columns; ++c) row += std::string(values[c] ? values[c] : "NULL") + "|";
+    static_cast<std::vector<std::string>*>(out)->push_back(row);
+    return 0;
+  };
+  sqlite3_exec(db,
+               "SELECT cell, run, experiment, combination, config, status, termination, icrs, evaluations, "
+               "ik_solves, fc_calls, cost, epsilon FROM runs ORDER BY cell, run",
+               collect, &rows, nullptr);
+  sqlite3_exec(db, "SELECT 'skipped', cell, combination, reason FROM skipped ORDER BY cell", collect, &rows, nullptr);
+  sqlite3_close(db);
+  return rows;
+}
+
+fs::path write_bench_file(const fs::path& dir, const std::string& text) {
+  const fs::path file = dir / "bench.ini";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(Bench, TwoShardsMergedHoldTheSameRunsAsOneUnshardedBenchmark) {
+  const fs::path dir = scratch_directory("bench_shards");
+  // A 3-finger hand in one cell: the antipodal test refuses it, and the cell is skipped.
+  std::ofstream(dir / "three.ini") << "[object]\nshape = trapezium\nbottom = 10\ntop = 4\nheight = 8\n"
+                                      "[contact]\nfriction = 0.3\n[hand]\nplugin = free_fingertips\n";
+  const fs::path bench = write_bench_file(
+      dir, "experiment = " + paper_experiment("ex1a_rectangle_open6.1") + "\nexperiment = " +
+               paper_experiment("ex2_trapezium_open6.1") + "\nexperiment = three.ini\nruns = 2\n"
+               "fc_test.plugin = qhull two_finger_antipodal\nsampler.plugin = grid random\nsearch.seed = 1..2\n");
+  const std::string plugins = REACHGRASP_TEST_PLUGIN_DIR;
+  const CommandResult whole = run_command({"bench", bench.string(), "--out", (dir / "whole").string(), "--plugin-path", plugins});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_NE(whole.out.find("skipped"), std::string::npos) << whole.out;
+  for (const char* shard : {"1/2", "2/2"}) {
+    const CommandResult part = run_command({"bench", bench.string(), "--out", (dir / ("shard" + std::string(1, shard[0]))).string(),
+                                            "--shard", shard, "--jobs", "2", "--plugin-path", plugins});
+    ASSERT_EQ(part.exit_code, 0) << part.err;
+  }
+  const CommandResult merge = run_command({"bench", "merge", (dir / "merged.db").string(), (dir / "shard1/bench.db").string(),
+                                           (dir / "shard2/bench.db").string()});
+  ASSERT_EQ(merge.exit_code, 0) << merge.err;
+  const std::vector<std::string> expected = runs_without_timings(dir / "whole/bench.db");
+  // 3 experiments x 2 FC tests x 2 samplers x 2 seeds = 24 cells; the 4 antipodal cells
+  // of the 3-finger experiment are skipped: 20 x 2 runs + 4 skipped rows.
+  EXPECT_EQ(expected.size(), 20u * 2u + 4u);
+  EXPECT_EQ(runs_without_timings(dir / "merged.db"), expected);
+  // The skipped cells say why.
+  bool reason = false;
+  for (const std::string& row : expected) reason |= row.find("two planar frictional contacts only") != std::string::npos;
+  EXPECT_TRUE(reason);
+  // Merging a shard twice is refused.
+  const CommandResult twice = run_command({"bench", "merge", (dir / "twice.db").string(), (dir / "shard1/bench.db").string(),
+                                           (dir / "shard1/bench.db").string()});
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "twice.db"));
+  fs::remove_all(dir);
+}
+
+TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
+  const fs::path dir = scratch_directory("bench_bad");
+  const std::string ex1a = "experiment = " + paper_experiment("ex1a_rectangle_open6.1") + "\n";
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {ex1a + "colour = red\n", "bench.ini:2: colour = red: unknown key 'colour'"},
+           {ex1a + "runs = 0\n", "bench.ini:2: runs = 0: expected an integer >= 1"},
+           {ex1a + "search.seed = 5..2\n", "expected a range FIRST..LAST"},
+           {ex1a + "hand.max_openin = 3\n", "unknown key 'max_openin'"},
+           {"runs = 2\n", "no 'experiment = PATH' line"},
+           {"experiment = missing.ini\n", "no such experiment file"}}) {
+    const fs::path bench = write_bench_file(dir, text);
+    const CommandResult result = run_command({"bench", bench.string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(result.exit_code, 2) << text;
+    EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << text;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace reachgrasp::testing
