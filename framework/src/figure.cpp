@@ -227,9 +227,10 @@ class Figure {
 
   // A cross of half-size h px: a white halo under a coloured stroke.
   void cross(const Vector2d& c, double h, const char* colour, std::size_t finger) {
-    const std::string d = "M" + num(c.x() - h) + ' ' + num(c.y() - h) + "L" + num(c.x() + h) + ' ' +
-                          num(c.y() + h) + "M" + num(c.x() - h) + ' ' + num(c.y() + h) + "L" + num(c.x() + h) +
-                          ' ' + num(c.y() - h);
+    std::ostringstream path;
+    path << 'M' << num(c.x() - h) << ' ' << num(c.y() - h) << 'L' << num(c.x() + h) << ' ' << num(c.y() + h) << 'M'
+         << num(c.x() - h) << ' ' << num(c.y() + h) << 'L' << num(c.x() + h) << ' ' << num(c.y() - h);
+    const std::string d = path.str();
     body_ << "<g class=\"fingertip\" data-finger=\"" << finger << "\" fill=\"none\">\n"
           << "<path d=\"" << d << "\" stroke=\"#ffffff\" stroke-width=\"4\"/>\n"
           << "<path d=\"" << d << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n</g>\n";
