@@ -2,7 +2,9 @@
 //
 // Exit status: 0 found (run) or done; 1 searched and not found (run); 2 bad input or
 // configuration (nothing written); 3 an internal error (a bug: please report it).
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -29,6 +31,27 @@ constexpr int kExitFound = 0;
 constexpr int kExitNotFound = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
+
+// Set by SIGINT / SIGTERM: searches stop with status `interrupted`, results are still
+// written (run) or every finished row kept (bench), and the exit status is 128 + signal.
+std::atomic<bool> g_interrupt{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void on_signal(int signal) {
+  g_signal = signal;
+  g_interrupt.store(true);
+}
+
+void install_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+int interrupted_exit_code() { return 128 + static_cast<int>(g_signal); }
 
 const char* kUsage =
     "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
@@ -98,7 +121,8 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
-  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  experiment.search.interrupt = &g_interrupt;
   const double setup_seconds = seconds_since(begin);
   const fs::path out = line.out.empty() ? fs::path("out") / fs::path(line.experiment).stem() : fs::path(line.out);
 
@@ -125,6 +149,7 @@ int run(const CommandLine& line) {
           << result.timing.back().seconds << " s, total " << total_seconds << " s. Wrote " << (out / "result.json").string()
           << (experiment.output.figure ? " and figure.svg" : "") << ".";
   std::cout << summary.str() << "\n";
+  if (result.status == SearchStatus::interrupted) return interrupted_exit_code();
   return found ? kExitFound : kExitNotFound;
 }
 
@@ -143,6 +168,7 @@ int bench(const CommandLine& line, const std::string& command_line) {
   options.jobs = line.jobs;
   options.plugin_path = {line.plugin_paths.begin(), line.plugin_paths.end()};
   options.command_line = command_line;
+  options.interrupt = &g_interrupt;
   if (!line.shard.empty()) {
     unsigned k = 0, n = 0;
     char slash = 0, rest = 0;
@@ -154,6 +180,7 @@ int bench(const CommandLine& line, const std::string& command_line) {
   const BenchSpec spec = read_bench_file(line.experiment);
   const std::size_t failures = run_bench(spec, options, std::cerr, std::cout);
   std::cout << "Wrote " << (options.out / "bench.db").string() << ", summary.txt and bench.svg.\n";
+  if (g_interrupt.load()) return interrupted_exit_code();
   return failures == 0 ? 0 : kExitNotFound;
 }
 
@@ -178,6 +205,7 @@ int plugins(const CommandLine& line) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  install_signal_handlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty()) throw InputError(std::string("reachgrasp: missing command\n") + kUsage);

@@ -407,17 +407,20 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
   std::atomic<std::size_t> failures{0};
   std::mutex write;
   Progress bar(progress, jobs.size(), ::isatty(STDERR_FILENO) && &progress == &std::cerr);
+  const auto interrupted = [&] { return options.interrupt && options.interrupt->load(); };
   const auto worker = [&] {
-    for (std::size_t j; (j = next++) < jobs.size();) {
+    for (std::size_t j; !interrupted() && (j = next++) < jobs.size();) {
       const BenchCell& cell = *jobs[j].cell;
       Row row = {static_cast<std::int64_t>(cell.index), static_cast<std::int64_t>(jobs[j].run),
                  cell.experiment.stem().string(), cell.combination};
       bool failed = false;
       try {
         const auto begin = std::chrono::steady_clock::now();
-        const Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader);
+        Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader);
+        experiment.search.interrupt = options.interrupt;
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         const SearchResult result = run_search(experiment);
+        if (result.status == SearchStatus::interrupted) return;  // not a finished run
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         row.insert(row.end(),
                    {config_json(experiment), std::string(result.status == SearchStatus::found ? "found" : "not_found"),

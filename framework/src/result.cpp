@@ -66,7 +66,9 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
                         const std::vector<PhaseTiming>& timing) {
   const Object& object = *experiment.object;
   json doc;
-  doc["status"] = result.status == SearchStatus::found ? "found" : "not_found";
+  doc["status"] = result.status == SearchStatus::found         ? "found"
+                  : result.status == SearchStatus::interrupted ? "interrupted"
+                                                               : "not_found";
   doc["message"] = result.message;
   doc["experiment"] = experiment.file.string();
 

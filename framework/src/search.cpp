@@ -23,6 +23,7 @@ const char* to_string(SearchStatus status) {
     case SearchStatus::evaluation_limit: return "evaluation_limit";
     case SearchStatus::time_limit: return "time_limit";
     case SearchStatus::no_start: return "no_start";
+    case SearchStatus::interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -121,6 +122,10 @@ class Search {
   double seconds_since_begin() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
 
   void check_time() {
+    if (options_.interrupt && options_.interrupt->load()) {
+      result_.message = "interrupted";
+      throw StopSearch{SearchStatus::interrupted};
+    }
     if (seconds_since_begin() > options_.max_seconds) {
       result_.message = "stopped after max_seconds = " + std::to_string(options_.max_seconds) + " s";
       throw StopSearch{SearchStatus::time_limit};
@@ -130,6 +135,7 @@ class Search {
   // The cost R of a grasp (finger order), evaluated once per grasp.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
+    if (options_.interrupt && options_.interrupt->load()) check_time();
     if (result_.evaluations >= options_.max_evaluations) {
       result_.message = "stopped after max_evaluations = " + std::to_string(options_.max_evaluations);
       throw StopSearch{SearchStatus::evaluation_limit};

@@ -3,6 +3,7 @@
 // per varied key), each run `runs` times; every run becomes a row of an SQLite
 // database (schema in README.md, "Benchmarks").
 
+#include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
@@ -48,12 +49,14 @@ struct BenchOptions {
   std::size_t jobs = 1;                    // cells run in parallel threads
   std::vector<std::filesystem::path> plugin_path;  // as for `run`
   std::string command_line;                // recorded in the header table
+  const std::atomic<bool>* interrupt = nullptr;  // set (e.g. on SIGINT): finish no further run
 };
 
 // Runs the shard's cells, writing one row per run (each in its own transaction, so an
 // interrupted benchmark keeps every finished row), then the summary and plots.
 // Progress goes to `progress` (a bar on a terminal), the summary to `summary`.
-// Returns the number of failed runs (errors, not "not found").
+// Returns the number of failed runs (errors, not "not found"). When `interrupt` is set,
+// runs in flight stop, are not recorded, and no further run starts.
 std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress,
                       std::ostream& summary);
 

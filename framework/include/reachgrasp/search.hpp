@@ -1,6 +1,7 @@
 #pragma once
 // The search for a force-closure grasp reachable by a hand (DESIGN §1.6; paper §3.3).
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -30,6 +31,9 @@ struct SearchOptions {
   std::size_t max_starts = 10;          // starting FC grasps (graspable regions explored), >= 1
   std::size_t start_candidates = 100;   // random FC grasps drawn to pick a start from (best ε), >= 1
   std::optional<Grasp> start;           // the first start, in finger order (to reproduce a figure)
+  // Not from the experiment file: set by the caller (e.g. on SIGINT) to stop the search
+  // early with status `interrupted`. Checked between cost evaluations.
+  const std::atomic<bool>* interrupt = nullptr;
 
   // False, with the key and why, when a field is out of range.
   bool IsValid(std::string* why) const;
@@ -42,6 +46,7 @@ enum class SearchStatus {
   evaluation_limit,  // max_evaluations costs evaluated
   time_limit,        // max_seconds elapsed
   no_start,          // no force-closure grasp to start from was found
+  interrupted,       // SearchOptions::interrupt was set
 };
 const char* to_string(SearchStatus status);
 

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(hand sah SOURCES sah.cpp)
