@@ -326,6 +326,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("seed", option(&search.seed), "seed of all randomness of the run")
         ("quality_ratio", option(&search.quality_ratio), "rho / epsilon0 of each ICRS, in (0, 1]")
         ("reach_tolerance", option(&search.reach_tolerance), "reachable when R <= this (object units)")
+        ("finger_tolerance", option(&search.finger_tolerance), "... and every fingertip within this of its contact (object units; inf: no bound)")
         ("max_iterations", option(&search.max_iterations), "ICRS computed, at most")
         ("max_evaluations", option(&search.max_evaluations), "reachability costs evaluated, at most")
         ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")

@@ -133,7 +133,7 @@ IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
   hand.forward_kinematics(result.variables, kinematics, false);
   result.finger_distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
   result.cost = result.finger_distance.sum();
-  result.status = result.cost <= request.tolerance ? IkStatus::solved : IkStatus::approximate;
+  result.status = request.reached(result.finger_distance) ? IkStatus::solved : IkStatus::approximate;
   return result;
 }
 

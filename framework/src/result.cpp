@@ -129,8 +129,9 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   check.grasp = grasp;
   check.fc = experiment.fc_test->evaluate(wrenches.grasp_wrenches(grasp), kPlanarWrenchesPerContact);
   check.quality = evaluate_grasp_quality(wrenches, grasp);
-  check.ik = experiment.ik->solve(*experiment.hand,
-                                  {contact_targets(*experiment.object, grasp), nullptr, experiment.search.reach_tolerance});
+  check.ik = experiment.ik->solve(*experiment.hand, {contact_targets(*experiment.object, grasp), nullptr,
+                                                     experiment.search.reach_tolerance,
+                                                     experiment.search.finger_tolerance});
   if (check.ik.status != IkStatus::failed) check.hand = experiment.hand->describe(check.ik.variables);
   return check;
 }

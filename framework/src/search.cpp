@@ -36,6 +36,7 @@ bool SearchOptions::IsValid(std::string* why) const {
   if (!(quality_ratio > 0.0 && quality_ratio <= 1.0)) return fail("quality_ratio: expected a number in (0, 1]");
   if (!(std::isfinite(reach_tolerance) && reach_tolerance >= 0.0))
     return fail("reach_tolerance: expected a finite number >= 0");
+  if (!(finger_tolerance > 0.0)) return fail("finger_tolerance: expected a number > 0 (inf: no per-finger bound)");
   if (max_iterations == 0) return fail("max_iterations: expected an integer >= 1");
   if (max_evaluations == 0) return fail("max_evaluations: expected an integer >= 1");
   if (!(max_seconds > 0.0)) return fail("max_seconds: expected a number > 0");
@@ -141,7 +142,7 @@ class Search {
       throw StopSearch{SearchStatus::evaluation_limit};
     }
     PhaseTimer timer(cost_seconds_);
-    IkRequest request{contact_targets(object_, grasp), warm_start, options_.reach_tolerance};
+    IkRequest request{contact_targets(object_, grasp), warm_start, options_.reach_tolerance, options_.finger_tolerance};
     ++result_.evaluations;
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
     result_.ik_solves += static_cast<std::size_t>(ik.starts);

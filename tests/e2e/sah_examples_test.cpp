@@ -1,7 +1,8 @@
 // The paper's SAH examples (§4.2, Examples 3-5), run as a user runs them, and their
 // results checked independently: joints within the limits of the SAH reference, the
 // hand's FK of the reported joints and wrist gives the reported fingertips, every
-// fingertip within reach_tolerance of its contact, and the contacts FC by an oracle that
+// fingertip within finger_tolerance of its contact (R within reach_tolerance), and the
+// contacts FC by an oracle that
 // shares no code with the framework's hull.
 #include <cmath>
 
@@ -61,7 +62,7 @@ TEST_P(SahExample, FindsAReachableForceClosureGraspWithAConsistentHand) {
   FingertipKinematics fk;
   sah->forward_kinematics(q, fk, false);
 
-  const double tolerance = std::stod(r["config"]["search"]["reach_tolerance"].get<std::string>());
+  const double tolerance = std::stod(r["config"]["search"]["finger_tolerance"].get<std::string>());
   const double mu = r["contact"]["friction"];
   const double rho = r["object"]["torque_scale"];
   Eigen::Matrix3Xd wrenches(3, 8);
@@ -82,6 +83,7 @@ TEST_P(SahExample, FindsAReachableForceClosureGraspWithAConsistentHand) {
     }
   }
   EXPECT_NEAR(cost, grasp["cost"].get<double>(), 1e-6);
+  EXPECT_LE(cost, std::stod(r["config"]["search"]["reach_tolerance"].get<std::string>()));
   EXPECT_TRUE(grasp["force_closure"].get<bool>());
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
 }

@@ -2,6 +2,7 @@
 // The inverse-kinematics plugin interface and the reachability cost (DESIGN §1.5).
 
 #include <cstddef>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -24,6 +25,13 @@ struct IkRequest {
   ContactTargets targets;
   const Eigen::VectorXd* warm_start = nullptr;  // a configuration to start from, if any
   double tolerance = 1e-6;  // reach tolerance on the cost R, object units, >= 0
+  double finger_tolerance = std::numeric_limits<double>::infinity();  // on each ‖p_i − q_i‖, object units
+
+  // Whether fingertips this far from their contacts reach them: R <= tolerance and every
+  // distance <= finger_tolerance. The framework grades every solver with this.
+  bool reached(const Eigen::Ref<const Eigen::VectorXd>& finger_distance) const {
+    return finger_distance.sum() <= tolerance && finger_distance.maxCoeff() <= finger_tolerance;
+  }
 };
 
 struct IkResult {

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct SearchOptions {
   std::uint64_t seed = 1;               // drives all randomness of a run
   double quality_ratio = 0.5;           // ρ/ε0 of every ICRS, in (0, 1]
   double reach_tolerance = 1e-6;        // a grasp is reachable when R <= this (object units), >= 0
+  double finger_tolerance = std::numeric_limits<double>::infinity();  // ... and each fingertip within this, > 0
   std::size_t max_iterations = 1000;    // ICRS computed, in all, >= 1
   std::size_t max_evaluations = 100000; // reachability costs evaluated (IK solves), >= 1
   double max_seconds = 60.0;            // wall time of the search (s), > 0

@@ -1,0 +1,465 @@
+// Conformance of the generic IK solver plugins: one suite, parameterised over
+// (solver, hand). A new solver joins by adding its name to kSolvers, a new hand by adding
+// a row to kHands (the ranges its unbounded variables are drawn from, the tolerance).
+//
+// Every solve goes through IkSolver::solve, so the cost and the status are the
+// framework's own grading from the hand's forward kinematics.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/parsers.hpp>
+#include <boost/program_options/variables_map.hpp>
+#include <gtest/gtest.h>
+
+#include "reachgrasp/hand.hpp"
+#include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/plugin_loader.hpp"
+
+namespace reachgrasp {
+namespace {
+
+namespace po = boost::program_options;
+
+const std::string kSolvers[] = {"ceres", "nlopt"};
+
+struct HandCase {
+  std::string name;
+  // Random reachable configurations: bounded variables uniform within their bounds; the
+  // k-th unbounded variable uniform in ±free_span[k] (the last value repeats).
+  std::vector<double> free_span;
+  double tolerance;  // on R (object units) for the round trips
+};
+
+const HandCase kHands[] = {
+    // q = (x, y, r, θ): x, y in ±10, θ in ±π, r in [0, max_opening].
+    {"two_finger_opening", {10.0, 10.0, std::numbers::pi}, 1e-6},
+    // q = wrist translation (mm), wrist Z-Y-X Euler angles, then bounded joints and tips.
+    {"sah", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2},
+};
+
+constexpr int kRoundTrips = 200;
+constexpr double kRequiredSuccess = 0.99;
+
+bool plugin_built(const std::string& kind, const std::string& name) {
+  return std::filesystem::exists(std::filesystem::path(REACHGRASP_PLUGIN_DIR) /
+                                 ("libreachgrasp_" + kind + "_" + name + ".so"));
+}
+
+// Sets a plugin's options as the experiment reader does: store the given keys, then the
+// defaults of the others, notify, validate. Returns the validation problem, if any.
+std::optional<OptionProblem> configure(Plugin& plugin, const std::map<std::string, std::string>& values) {
+  po::options_description options;
+  plugin.declare_options(options);
+  po::parsed_options parsed(&options);
+  for (const auto& [key, value] : values) parsed.options.emplace_back(key, std::vector<std::string>{value});
+  po::variables_map stored;
+  po::store(parsed, stored);
+  po::store(po::parsed_options(&options), stored);
+  po::notify(stored);
+  return plugin.validate();
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+std::string show(const Eigen::VectorXd& q) {
+  std::ostringstream text;
+  text.precision(17);
+  for (Eigen::Index k = 0; k < q.size(); ++k) text << (k ? " " : "") << q[k];
+  return text.str();
+}
+
+bool within_bounds(const Hand& hand, const Eigen::VectorXd& q) {
+  Eigen::VectorXd lower, upper;
+  hand.variable_bounds(lower, upper);
+  return q.size() == lower.size() && (q.array() >= lower.array()).all() && (q.array() <= upper.array()).all();
+}
+
+using Param = std::tuple<std::string, HandCase>;
+
+class IkConformance : public ::testing::TestWithParam<Param> {
+ protected:
+  void SetUp() override {
+    const auto& [solver_name, hand_case] = GetParam();
+    if (!plugin_built("hand", hand_case.name))
+      GTEST_SKIP() << "hand plugin '" << hand_case.name << "' is not built (no library in " << REACHGRASP_PLUGIN_DIR
+                   << ")";
+    hand_ = loader_.load<Hand>(hand_case.name);
+    const auto hand_problem = configure(*hand_, {});
+    ASSERT_FALSE(hand_problem) << hand_problem->key << ": " << hand_problem->message;
+    solver_ = make_solver({});
+    const Capability capability = solver_->supports(*hand_);
+    ASSERT_TRUE(capability.supported) << capability.reason;
+    hand_->variable_bounds(lower_, upper_);
+    ASSERT_EQ(lower_.size(), static_cast<Eigen::Index>(hand_->variable_count()));
+    ASSERT_EQ(upper_.size(), static_cast<Eigen::Index>(hand_->variable_count()));
+  }
+
+  const std::string& solver_name() const { return std::get<0>(GetParam()); }
+  const HandCase& hand_case() const { return std::get<1>(GetParam()); }
+
+  PluginPtr<IkSolver> make_solver(const std::map<std::string, std::string>& values) const {
+    PluginPtr<IkSolver> solver = loader_.load<IkSolver>(solver_name());
+    const auto problem = configure(*solver, values);
+    EXPECT_FALSE(problem) << problem->key << ": " << problem->message;
+    return solver;
+  }
+
+  // A random configuration within the bounds (see HandCase::free_span).
+  Eigen::VectorXd random_configuration(std::mt19937_64& random) const {
+    Eigen::VectorXd q(lower_.size());
+    std::size_t free = 0;
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      double lo = lower_[k], hi = upper_[k];
+      if (!std::isfinite(lo) || !std::isfinite(hi)) {
+        const auto& spans = hand_case().free_span;
+        const double span = spans[std::min(free++, spans.size() - 1)];
+        lo = std::isfinite(lo) ? lo : (std::isfinite(hi) ? hi - 2.0 * span : -span);
+        hi = std::isfinite(hi) ? hi : lo + (std::isfinite(lower_[k]) ? span : 2.0 * span);
+      }
+      q[k] = std::uniform_real_distribution<double>(lo, hi)(random);
+    }
+    return q;
+  }
+
+  // The targets a configuration reaches exactly: its fingertips and (if any) their normals.
+  ContactTargets targets_of(const Eigen::VectorXd& q) const {
+    FingertipKinematics kinematics;
+    hand_->forward_kinematics(q, kinematics, false);
+    ContactTargets targets;
+    targets.points = kinematics.positions;
+    if (hand_->has_fingertip_normals()) {
+      targets.normals = kinematics.normals;
+    } else {  // unused by the hand: any unit vectors
+      targets.normals.setZero(3, kinematics.positions.cols());
+      targets.normals.row(0).setOnes();
+    }
+    return targets;
+  }
+
+  // Largest ‖ν_i − n_i‖ of configuration q (0 for a hand without normals).
+  double normal_error(const Eigen::VectorXd& q, const ContactTargets& targets) const {
+    if (!hand_->has_fingertip_normals()) return 0.0;
+    FingertipKinematics kinematics;
+    hand_->forward_kinematics(q, kinematics, false);
+    return (kinematics.normals - targets.normals).colwise().norm().maxCoeff();
+  }
+
+  const PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
+  PluginPtr<Hand> hand_;
+  PluginPtr<IkSolver> solver_;
+  Eigen::VectorXd lower_, upper_;
+};
+
+std::string param_name(const ::testing::TestParamInfo<Param>& info) {
+  return std::get<0>(info.param) + "_" + std::get<1>(info.param).name;
+}
+
+// FK -> IK round trips from random reachable configurations, no warm start: the solver
+// must put every fingertip on its target (status solved) in at least 99 % of them.
+TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
+  std::mt19937_64 random(20240611);
+  int solved = 0, normals_matched = 0;
+  std::vector<double> iterations, microseconds, failed_costs;
+  for (int trial = 0; trial < kRoundTrips; ++trial) {
+    const Eigen::VectorXd truth = random_configuration(random);
+    IkRequest request;
+    request.targets = targets_of(truth);
+    request.tolerance = hand_case().tolerance;
+    const auto begin = std::chrono::steady_clock::now();
+    const IkResult result = solver_->solve(*hand_, request);
+    microseconds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+    ASSERT_NE(result.status, IkStatus::failed) << result.message;
+    EXPECT_TRUE(within_bounds(*hand_, result.variables)) << "trial " << trial << ": " << show(result.variables);
+    iterations.push_back(result.iterations);
+    if (result.status == IkStatus::solved) {
+      EXPECT_LE(result.cost, request.tolerance);
+      ++solved;
+      // The fingertip normals are residuals too: a solved round trip matches them.
+      if (normal_error(result.variables, request.targets) <= 1e-3) ++normals_matched;
+    } else {
+      failed_costs.push_back(result.cost);
+    }
+  }
+  const double rate = static_cast<double>(solved) / kRoundTrips;
+  const double normal_rate = solved ? static_cast<double>(normals_matched) / solved : 0.0;
+  std::cout << "[ ik ] " << solver_name() << " on " << hand_case().name << ": solved " << solved << " / "
+            << kRoundTrips << " (" << 100.0 * rate << " %), median iterations " << median(iterations)
+            << ", median " << median(microseconds) << " us per solve";
+  if (!failed_costs.empty()) std::cout << ", median R of the unsolved " << median(failed_costs);
+  std::cout << std::endl;
+  RecordProperty("success_rate", std::to_string(rate));
+  RecordProperty("median_iterations", std::to_string(median(iterations)));
+  RecordProperty("median_microseconds", std::to_string(median(microseconds)));
+  EXPECT_GE(rate, kRequiredSuccess) << solved << " of " << kRoundTrips << " solved";
+  EXPECT_GE(normal_rate, kRequiredSuccess) << normals_matched << " of " << solved
+                                           << " solved round trips match the target normals within 1e-3";
+}
+
+// Started at the exact solution, the solver returns it at once.
+TEST_P(IkConformance, WarmStartAtTheSolutionReturnsAtOnce) {
+  std::mt19937_64 random(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd truth = random_configuration(random);
+    IkRequest request;
+    request.targets = targets_of(truth);
+    request.warm_start = &truth;
+    request.tolerance = hand_case().tolerance;
+    const IkResult result = solver_->solve(*hand_, request);
+    ASSERT_EQ(result.status, IkStatus::solved) << "trial " << trial << ", R = " << result.cost << ": " << result.message;
+    EXPECT_LE(result.iterations, 2) << "trial " << trial << ": " << result.message;
+    EXPECT_LE((result.variables - truth).lpNorm<Eigen::Infinity>(), 1e-6) << "trial " << trial;
+  }
+}
+
+// A warm start outside the bounds is clamped into them; one of the wrong size is
+// ignored; either way the result is within the bounds and the targets are reached.
+TEST_P(IkConformance, BadWarmStartsAreClampedOrIgnored) {
+  std::mt19937_64 random(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd truth = random_configuration(random);
+    IkRequest request;
+    request.targets = targets_of(truth);
+    request.tolerance = hand_case().tolerance;
+    Eigen::VectorXd outside = truth;
+    for (Eigen::Index k = 0; k < outside.size(); ++k)
+      if (std::isfinite(upper_[k])) outside[k] = upper_[k] + 1.0;
+    const Eigen::VectorXd wrong_size = Eigen::VectorXd::Zero(truth.size() + 1);
+    for (const Eigen::VectorXd* warm : {static_cast<const Eigen::VectorXd*>(&outside), &wrong_size}) {
+      request.warm_start = warm;
+      const IkResult result = solver_->solve(*hand_, request);
+      ASSERT_NE(result.status, IkStatus::failed) << result.message;
+      EXPECT_TRUE(within_bounds(*hand_, result.variables)) << show(result.variables);
+    }
+  }
+}
+
+// The same request gives the same configuration: twice, on another instance, and from
+// two threads at once on one instance (solve is const and thread-safe).
+TEST_P(IkConformance, DeterministicAndThreadSafe) {
+  std::mt19937_64 random(3);
+  std::vector<IkRequest> requests(hand_case().name == "sah" ? 16 : 64);
+  for (IkRequest& request : requests) {
+    request.targets = targets_of(random_configuration(random));
+    request.targets.points(0, 0) += 3.0;  // some unreachable: the closest configuration
+    request.tolerance = hand_case().tolerance;
+  }
+  std::vector<Eigen::VectorXd> first;
+  for (const IkRequest& request : requests) first.push_back(solver_->solve(*hand_, request).variables);
+  const PluginPtr<IkSolver> other = make_solver({});
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    EXPECT_EQ(solver_->solve(*hand_, requests[k]).variables, first[k]) << "request " << k << ", again";
+    EXPECT_EQ(other->solve(*hand_, requests[k]).variables, first[k]) << "request " << k << ", other instance";
+  }
+  std::vector<Eigen::VectorXd> threaded[2];
+  const auto work = [&](int t) {
+    for (const IkRequest& request : requests) threaded[t].push_back(solver_->solve(*hand_, request).variables);
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  for (int t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      EXPECT_EQ(threaded[t][k], first[k]) << "request " << k << ", thread " << t;
+}
+
+// Where the hand has a closed form, the generic solver's cost equals the closed form's:
+// on random target pairs at distances below and above max_opening (R = max(0, d − L)
+// for the two-finger hand), within 1e-6.
+TEST_P(IkConformance, AgreesWithTheClosedForm) {
+  if (!hand_->has_closed_form()) GTEST_SKIP() << "hand '" << hand_case().name << "' has no closed form";
+  const PluginPtr<IkSolver> closed_form = loader_.load<IkSolver>("closed_form");
+  ASSERT_FALSE(configure(*closed_form, {}));
+  ASSERT_TRUE(closed_form->supports(*hand_).supported);
+  ASSERT_EQ(hand_->finger_count(), 2u) << "the closed-form agreement is written for two-finger hands";
+  // The hand's largest fingertip distance L, from the closed form on a far pair: R = d − L.
+  double reach = 0.0;
+  {
+    IkRequest far;
+    far.targets.points.setZero(3, 2);
+    far.targets.normals.setZero(3, 2);
+    far.targets.points(0, 1) = 1000.0;
+    reach = 1000.0 - closed_form->solve(*hand_, far).cost;
+  }
+  ASSERT_GT(reach, 0.0);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0), angle(-std::numbers::pi, std::numbers::pi),
+      fraction(0.0, 2.0);
+  int above = 0, below = 0;
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    ContactTargets targets;
+    targets.points.setZero(3, 2);
+    targets.normals.setZero(3, 2);
+    targets.normals.row(0).setOnes();
+    targets.points.col(0) << coordinate(random), coordinate(random), 0.0;
+    // Trials 0 to 2: coincident contacts, exactly L apart, just beyond L.
+    const double d = trial == 0 ? 0.0 : trial == 1 ? reach : trial == 2 ? reach + 1e-5 : fraction(random) * reach;
+    const double a = angle(random);
+    targets.points.col(1) = targets.points.col(0) + d * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    (d > reach ? above : below) += 1;
+    IkRequest request;
+    request.targets = targets;
+    const IkResult expected = closed_form->solve(*hand_, request);
+    const IkResult result = solver_->solve(*hand_, request);
+    ASSERT_NE(result.status, IkStatus::failed) << result.message;
+    EXPECT_TRUE(within_bounds(*hand_, result.variables)) << show(result.variables);
+    EXPECT_NEAR(result.cost, expected.cost, 1e-6) << "trial " << trial << ", d = " << d << ": " << result.message;
+    EXPECT_NEAR(expected.cost, std::max(0.0, d - reach), 1e-6) << "trial " << trial;
+    EXPECT_EQ(result.status, expected.status) << "trial " << trial << ", d = " << d;
+    worst = std::max(worst, std::abs(result.cost - expected.cost));
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(below, 100);
+  std::cout << "[ ik ] " << solver_name() << " on " << hand_case().name
+            << ": largest |R - R_closed_form| = " << worst << std::endl;
+}
+
+// A solver that cannot finish a start (the hand throws, or gives NaN, part-way through)
+// still returns a status, never an exception, and a configuration within the bounds.
+class FaultyHand final : public Hand {
+ public:
+  enum class Fault { throws, nan };
+  FaultyHand(const Hand& inner, Fault fault, int healthy_calls) : inner_(inner), fault_(fault), healthy_(healthy_calls) {}
+  std::size_t finger_count() const override { return inner_.finger_count(); }
+  std::vector<std::string> finger_names() const override { return inner_.finger_names(); }
+  std::size_t variable_count() const override { return inner_.variable_count(); }
+  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+    inner_.variable_bounds(lower, upper);
+  }
+  std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const override {
+    return inner_.starting_postures(targets);
+  }
+  bool has_fingertip_normals() const override { return inner_.has_fingertip_normals(); }
+  void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const override {
+    inner_.forward_kinematics(q, out, with_jacobian);
+    if (!with_jacobian || calls_++ < healthy_) return;  // the framework's grading call stays healthy
+    if (fault_ == Fault::throws) throw std::runtime_error("faulty hand");
+    out.positions(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  }
+  HandConfiguration describe(const Eigen::VectorXd& q) const override { return inner_.describe(q); }
+
+ private:
+  const Hand& inner_;
+  Fault fault_;
+  int healthy_;
+  mutable int calls_ = 0;  // test-only: used from one thread
+};
+
+TEST_P(IkConformance, HandFaultsBecomeStatuses) {
+  std::mt19937_64 random(13);
+  for (const auto fault : {FaultyHand::Fault::throws, FaultyHand::Fault::nan})
+    for (const int healthy : {0, 1, 2, 5}) {
+      const FaultyHand faulty(*hand_, fault, healthy);
+      IkRequest request;
+      request.targets = targets_of(random_configuration(random));
+      request.targets.points.array() += 0.25;
+      request.tolerance = hand_case().tolerance;
+      IkResult result;
+      ASSERT_NO_THROW(result = solver_->solve(faulty, request));
+      ASSERT_NE(result.status, IkStatus::failed) << result.message;
+      EXPECT_TRUE(within_bounds(*hand_, result.variables)) << show(result.variables);
+      EXPECT_TRUE(std::isfinite(result.cost));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ik, IkConformance, ::testing::Combine(::testing::ValuesIn(kSolvers), ::testing::ValuesIn(kHands)),
+                         param_name);
+
+// --- Solver options ---------------------------------------------------------------
+
+class IkOptions : public ::testing::TestWithParam<std::string> {
+ protected:
+  PluginPtr<IkSolver> load() const { return loader_.load<IkSolver>(GetParam()); }
+  const PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
+};
+
+TEST_P(IkOptions, DefaultsAreValidAndBadValuesAreRefused) {
+  EXPECT_FALSE(configure(*load(), {}));
+  for (const auto& [key, value] : std::map<std::string, std::string>{
+           {"max_iterations", "0"}, {"starts", "-1"}, {"normal_weight", "-1"}, {"normal_weight", "inf"}}) {
+    const auto problem = configure(*load(), {{key, value}});
+    ASSERT_TRUE(problem) << key << " = " << value << " accepted";
+    EXPECT_EQ(problem->key, key);
+  }
+  EXPECT_FALSE(configure(*load(), {{"starts", "1"}, {"max_iterations", "5"}, {"normal_weight", "0"}}));
+}
+
+TEST_P(IkOptions, LoadsUnderItsNameAndSaysWhatItHandles) {
+  const auto solver = load();
+  EXPECT_EQ(solver->name(), GetParam());
+  EXPECT_FALSE(solver->capabilities().empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Ik, IkOptions, ::testing::ValuesIn(kSolvers));
+
+// nlopt: the algorithm is named; a bad name is refused with the valid names listed, and
+// every offered algorithm solves easy two-finger round trips.
+TEST(IkNlopt, AlgorithmNamesAreValidated) {
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  for (const std::string bad : {"LD_NOPE", "GN_DIRECT", "LN_PRAXIS", "ld_slsqp", ""}) {
+    const auto solver = loader.load<IkSolver>("nlopt");
+    const auto problem = configure(*solver, {{"algorithm", bad}});
+    ASSERT_TRUE(problem) << "'" << bad << "' accepted";
+    EXPECT_EQ(problem->key, "algorithm");
+    EXPECT_NE(problem->message.find("LD_SLSQP, "), std::string::npos) << problem->message;
+    EXPECT_NE(problem->message.find("LN_BOBYQA"), std::string::npos) << problem->message;
+  }
+}
+
+TEST(IkNlopt, EveryOfferedAlgorithmSolvesTwoFingerRoundTrips) {
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const auto hand = loader.load<Hand>("two_finger_opening");
+  ASSERT_FALSE(configure(*hand, {}));
+  for (const std::string algorithm : {"LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS", "LD_TNEWTON_PRECOND_RESTART",
+                                      "LD_TNEWTON", "LD_VAR1", "LD_VAR2", "LN_BOBYQA", "LN_COBYLA",
+                                      "LN_NEWUOA_BOUND", "LN_NELDERMEAD", "LN_SBPLX"}) {
+    const auto solver = loader.load<IkSolver>("nlopt");
+    const auto problem = configure(*solver, {{"algorithm", algorithm}, {"max_iterations", "5000"}});
+    ASSERT_FALSE(problem) << algorithm << ": " << problem->message;
+    std::mt19937_64 random(17);
+    std::uniform_real_distribution<double> coordinate(-10.0, 10.0), distance(0.0, 6.0),
+        angle(-std::numbers::pi, std::numbers::pi);
+    int solved = 0;
+    std::vector<double> iterations;
+    for (int trial = 0; trial < 50; ++trial) {
+      IkRequest request;
+      request.targets.points.setZero(3, 2);
+      request.targets.normals.setZero(3, 2);
+      request.targets.points.col(0) << coordinate(random), coordinate(random), 0.0;
+      const double d = distance(random), a = angle(random);
+      request.targets.points.col(1) = request.targets.points.col(0) + d * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+      request.tolerance = 1e-4;
+      const IkResult result = solver->solve(*hand, request);
+      ASSERT_NE(result.status, IkStatus::failed) << algorithm << ": " << result.message;
+      solved += result.status == IkStatus::solved;
+      iterations.push_back(result.iterations);
+    }
+    std::cout << "[ ik ] nlopt " << algorithm << " on two_finger_opening: solved " << solved
+              << " / 50, median evaluations " << median(iterations) << std::endl;
+    EXPECT_GE(solved, 49) << algorithm;
+  }
+}
+
+}  // namespace
+}  // namespace reachgrasp
