@@ -26,11 +26,11 @@ if(CONFORMANCE_TEST_SOURCES)
 endif()
 
 # Test-only plugin libraries (never installed): two the loader must refuse, and a hand
-# of free fingertips for runs with more than two fingers.
-foreach(test_hand bad_abi no_factory free_fingertips)
-  add_library(reachgrasp_hand_${test_hand} MODULE plugins/${test_hand}.cpp)
-  target_link_libraries(reachgrasp_hand_${test_hand} PRIVATE reachgrasp)
-  set_target_properties(reachgrasp_hand_${test_hand} PROPERTIES
+# of free fingertips for runs with more than two fingers, an IK solver that never converges.
+foreach(test_plugin hand_bad_abi hand_no_factory hand_free_fingertips ik_stalling)
+  add_library(reachgrasp_${test_plugin} MODULE plugins/${test_plugin}.cpp)
+  target_link_libraries(reachgrasp_${test_plugin} PRIVATE reachgrasp)
+  set_target_properties(reachgrasp_${test_plugin} PROPERTIES
     PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/test_plugins"
     CXX_VISIBILITY_PRESET hidden)
 endforeach()
@@ -43,7 +43,8 @@ find_package(SQLite3 REQUIRED)
 target_link_libraries(e2e_tests PRIVATE reachgrasp nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
-add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_hand_free_fingertips)
+add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_hand_free_fingertips
+                 reachgrasp_ik_stalling)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
 # An out-of-tree hand plugin builds against the INSTALLED package and runs an experiment.

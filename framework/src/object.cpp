@@ -17,6 +17,8 @@
 #include <string_view>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 #include "reachgrasp/error.hpp"
 
 namespace reachgrasp {
@@ -247,12 +249,18 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
     throw InputError(name + ": " + std::to_string(n) +
                      (n == 1 ? " vertex" : " vertices") + ": a polygon needs at least 3");
 
+  // Consecutive vertices closer than 1e-9 of the contour's size are duplicates: their
+  // edge has no usable direction (hence no normal).
+  Eigen::AlignedBox2d bounds;
+  for (const Vector2d& p : v) bounds.extend(p);
+  const double too_close = 1e-9 * bounds.diagonal().norm();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t earlier = std::min(k, (k + 1) % n);
     const std::size_t later = std::max(k, (k + 1) % n);
-    if (v[earlier] == v[later])
-      throw InputError(at(later) + "vertex " + format(v[later]) + " repeats the vertex of line " +
-                       line(earlier) + " (consecutive vertices must differ)");
+    if ((v[earlier] - v[later]).norm() <= too_close)
+      throw InputError(at(later) + "vertex " + format(v[later]) + " repeats the vertex of line " + line(earlier) +
+                       (v[earlier] == v[later] ? "" : " within 1e-9 of the contour size") +
+                       " (consecutive vertices must differ)");
   }
 
   std::size_t farthest = 0;

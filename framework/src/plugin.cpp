@@ -132,6 +132,7 @@ IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
   FingertipKinematics kinematics;
   hand.forward_kinematics(result.variables, kinematics, false);
   result.finger_distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
+  if (!result.finger_distance.allFinite()) return fail(std::string(name()) + ": the hand's kinematics is not finite there");
   result.cost = result.finger_distance.sum();
   result.status = request.reached(result.finger_distance) ? IkStatus::solved : IkStatus::approximate;
   return result;

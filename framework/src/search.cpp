@@ -167,7 +167,8 @@ class Search {
     result_.assignment = assignments_[assignment];
     result_.ik = costs_.at(grasp);
     result_.quality = evaluate_grasp_quality(wrenches_, grasp);
-    result_.hand = hand_.describe(result_.ik.variables);
+    // A failed IK has no configuration to describe.
+    result_.hand = result_.ik.status == IkStatus::failed ? HandConfiguration{} : hand_.describe(result_.ik.variables);
   }
 
   // Whether some finger ordering of `grasp` lies in a box explored so far (boxes
@@ -283,18 +284,21 @@ class Search {
       result_.icrs.push_back({std::move(regions), node.cost, start, current_assignment_});
       const std::size_t box_index = explored_.size();
       explored_.push_back(box);
-      const Eigen::VectorXd parent = costs_.at(node.grasp).variables;
+      // Candidates start from the configuration of the grasp they came from (a reference
+      // into the memo, which never moves its elements).
+      const IkResult& parent_ik = costs_.at(node.grasp);
+      const Eigen::VectorXd* parent = parent_ik.status == IkStatus::failed ? nullptr : &parent_ik.variables;
 
       {
         PhaseTimer timer(sampling_seconds_);
         sampler_.sample(box, random_, candidates);
       }
       for (const Grasp& sample : candidates)
-        if (reachable(cost(sample, &parent))) found(sample);
+        if (reachable(cost(sample, parent))) found(sample);
 
       box.vertices(candidates);
       for (const Grasp& vertex : candidates) {
-        const IkResult& ik = cost(vertex, &parent);
+        const IkResult& ik = cost(vertex, parent);
         if (reachable(ik)) found(vertex);
         if (queued.count(vertex) || covered_by_other_box(vertex, box_index)) continue;
         queued.insert(vertex);
