@@ -28,7 +28,7 @@ void BM_ForceClosure(benchmark::State& state, const std::string& plugin, reachgr
 
 int main(int argc, char** argv) {
   const reachgrasp::Grasp two{33, 125}, four{188, 88, 16, 116};
-  for (const std::string plugin : {"qhull", "lp", "two_finger_antipodal"}) {
+  for (const std::string plugin : {"qhull", "lp", "two_finger_antipodal", "facet_enumeration"}) {
     benchmark::RegisterBenchmark(("BM_ForceClosure/" + plugin + "/2_fingers").c_str(), BM_ForceClosure, plugin, two);
     if (plugin != "two_finger_antipodal")
       benchmark::RegisterBenchmark(("BM_ForceClosure/" + plugin + "/4_fingers").c_str(), BM_ForceClosure, plugin, four);

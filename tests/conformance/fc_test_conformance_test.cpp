@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,9 @@
 namespace reachgrasp {
 namespace {
 
-const std::vector<std::string> kFcPlugins = {"qhull", "lp", "two_finger_antipodal"};
+const std::vector<std::string> kFcPlugins = {"qhull", "lp", "two_finger_antipodal", "facet_enumeration"};
+// Plugins whose margin is the Ferrari–Canny ε itself (checked against the oracle).
+const std::set<std::string> kEpsilonMargin = {"qhull", "facet_enumeration"};
 
 PluginPtr<ForceClosureTest> load(const std::string& name) {
   return PluginLoader({REACHGRASP_PLUGIN_DIR}).load<ForceClosureTest>(name);
@@ -164,8 +167,9 @@ TEST(FcAgreement, AllPluginsAgreeOnRandomGraspsOfThePaperObjectsAwayFromTheBound
                               << " on the " << object_name << " with mu = " << friction << " (oracle ε = " << epsilon
                               << ")";
             }
-            // The hull test's margin is ε itself: check it against the independent oracle.
-            if (kFcPlugins[t] == "qhull" && expected) EXPECT_NEAR(result.margin, epsilon, 1e-9) << grasp.to_string();
+            // A margin that is ε itself is checked against the independent oracle.
+            if (kEpsilonMargin.count(kFcPlugins[t]) && expected)
+              EXPECT_NEAR(result.margin, epsilon, 1e-9) << kFcPlugins[t] << " " << grasp.to_string();
           }
         }
     }

@@ -33,7 +33,7 @@ TEST_P(PluginCombinations, GiveThePaperOutcome) {
 INSTANTIATE_TEST_SUITE_P(
     PaperExamples, PluginCombinations,
     ::testing::Combine(::testing::Values("ex1a_rectangle_open6.1", "ex1b_rectangle_open2", "ex2_trapezium_open6.1"),
-                       ::testing::Values("qhull", "lp", "two_finger_antipodal"),
+                       ::testing::Values("qhull", "lp", "two_finger_antipodal", "facet_enumeration"),
                        ::testing::Values("grid", "random", "halton")),
     [](const auto& info) {
       std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param) + "_" + std::get<2>(info.param);

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(fc_test facet_enumeration SOURCES facet_enumeration.cpp)
