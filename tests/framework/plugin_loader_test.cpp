@@ -1,6 +1,7 @@
 // Loading plugins, and the two-finger hand's kinematic model through its interface.
 #include "reachgrasp/plugin_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -17,7 +18,10 @@ TEST(PluginLoader, LoadsByKindAndNameAndRefusesUnknownNames) {
   const PluginPtr<Hand> hand = loader.load<Hand>("two_finger_opening");
   EXPECT_STREQ(hand->name(), "two_finger_opening");
   EXPECT_EQ(hand->descriptor().abi_version, kPluginAbiVersion);
-  EXPECT_EQ(loader.available("hand"), std::vector<std::string>{"two_finger_opening"});
+  const std::vector<std::string> hands = loader.available("hand");
+  EXPECT_TRUE(std::is_sorted(hands.begin(), hands.end()));
+  EXPECT_NE(std::find(hands.begin(), hands.end(), "two_finger_opening"), hands.end());
+  EXPECT_EQ(std::find(hands.begin(), hands.end(), "qhull"), hands.end());  // another kind's name
   try {
     loader.load<Hand>("qhull");  // a name of another kind
     FAIL() << "expected InputError";
