@@ -2,8 +2,9 @@ find_package(benchmark REQUIRED)
 # Google Benchmark programs, built with everything, run by hand:
 #   build/bin/fc_benchmark       one FC call per FC plugin, 2- and 4-finger planar grasps
 #   build/bin/icrs_benchmark     one ICRS for 200 and 1000 points
+#   build/bin/ik_benchmark       one IK solve per solver and hand
 #   build/bin/search_benchmark   one full search per paper example (the search alone)
-foreach(bench fc_benchmark icrs_benchmark search_benchmark)
+foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE

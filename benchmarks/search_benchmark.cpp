@@ -26,6 +26,9 @@ void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a, std::string("ex1a_rectangle_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex4, std::string("ex4_sah_ellipse"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex5, std::string("ex5_sah_star"))->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -239,11 +239,15 @@ class Search {
     }
     result_.starts.push_back(*g0);
 
-    // DESIGN §1.6 step 2: every distinct finger assignment, cheapest first.
+    // DESIGN §1.6 step 2: every distinct finger assignment, cheapest first. An assignment
+    // that reaches the start ends the search at once (the rest need no IK).
     std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t a = 0; a < assignments_.size(); ++a) {
       current_assignment_ = a;
-      const IkResult& ik = cost(g0->permuted(assignments_[a]), nullptr);
+      const Grasp assigned = g0->permuted(assignments_[a]);
+      const IkResult& ik = cost(assigned, nullptr);
+      if (start == 0 && a == 0) result_.first_start_ik = ik;
+      if (reachable(ik)) found(assigned);
       order.emplace_back(ik.cost, a);
     }
     std::stable_sort(order.begin(), order.end(),
