@@ -13,28 +13,25 @@
 #include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "bench_database.hpp"
 #include "reachgrasp/error.hpp"
+#include "text.hpp"
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/options.hpp"
+#include "reachgrasp/result.hpp"
 
 namespace fs = std::filesystem;
 
 namespace reachgrasp {
 namespace {
 
+using text::trim;
+
 using bench::Database;
 using bench::Row;
 using bench::Value;
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return {};
-  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
-}
 
 // "1..20" → 1 2 ... 20; anything else is itself.
 void expand_value(const std::string& word, const std::string& where, std::vector<std::string>& out) {
@@ -82,12 +79,6 @@ double timing(const SearchResult& result, const std::string& phase) {
 }
 
 Value finite_or_null(double value) { return std::isfinite(value) ? Value(value) : Value(nullptr); }
-
-std::string config_json(const Experiment& experiment) {
-  nlohmann::json config = nlohmann::json::object();
-  for (const ConfigEntry& entry : experiment.config) config[entry.section][entry.key] = entry.value;
-  return config.dump();
-}
 
 std::string insert_sql(const std::string& table, std::size_t columns) {
   std::string sql = "INSERT INTO " + table + " VALUES (";
@@ -423,7 +414,7 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
         if (result.status == SearchStatus::interrupted) return;  // not a finished run
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         row.insert(row.end(),
-                   {config_json(experiment), std::string(result.status == SearchStatus::found ? "found" : "not_found"),
+                   {effective_configuration_json(experiment), std::string(result.status == SearchStatus::found ? "found" : "not_found"),
                     std::string(to_string(result.status)), static_cast<std::int64_t>(result.icrs.size()),
                     static_cast<std::int64_t>(result.evaluations), static_cast<std::int64_t>(result.ik_solves),
                     static_cast<std::int64_t>(result.fc_calls),

@@ -13,6 +13,7 @@
 #include <boost/program_options.hpp>
 
 #include "reachgrasp/error.hpp"
+#include "text.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
 
@@ -21,6 +22,8 @@ namespace fs = std::filesystem;
 
 namespace reachgrasp {
 namespace {
+
+using text::trim;
 
 const std::array<const char*, 8> kSections = {"object", "contact", "hand", "fc_test",
                                               "sampler", "ik", "search", "output"};
@@ -33,12 +36,6 @@ std::string known_sections() {
   std::string list;
   for (const char* s : kSections) list += (list.empty() ? "" : ", ") + std::string(s);
   return list;
-}
-
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return {};
-  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
 }
 
 struct RawEntry {

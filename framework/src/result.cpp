@@ -62,6 +62,8 @@ json regions_json(const GraspBox& box) {
 
 }  // namespace
 
+std::string effective_configuration_json(const Experiment& experiment) { return config_json(experiment).dump(); }
+
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing) {
   const Object& object = *experiment.object;

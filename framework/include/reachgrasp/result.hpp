@@ -16,6 +16,10 @@ namespace reachgrasp {
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing);
 
+// The effective configuration as one-line JSON: {"section": {"key": "value", ...}, ...},
+// every key of every section, defaults included (result.json's "config").
+std::string effective_configuration_json(const Experiment& experiment);
+
 // What `reachgrasp check` reports about one grasp (finger order): a one-line JSON
 // object with force_closure, epsilon, cost and the IK status.
 struct GraspCheck {
