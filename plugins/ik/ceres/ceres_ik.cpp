@@ -21,30 +21,26 @@
 // Each start also stops once ½‖r‖² is below a goal that guarantees R <= tolerance / 2
 // and every finger distance <= finger_tolerance / 2.
 //
-// Multi-start: the warm start (clamped into the bounds), then the hand's starting
-// postures. It stops at the first start whose fingertips reach their targets as the
-// framework grades it (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached)
-// and otherwise returns the configuration of smallest R over the starts. `iterations`
+// Multi-start (reachgrasp::MultiStartIkSolver, shared with the NLopt solver, as are the
+// options max_iterations / starts / normal_weight and the residuals): the warm start
+// (clamped into the bounds), then the hand's starting postures. It stops at the first
+// start whose fingertips reach their targets as the framework grades it
+// (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached) and otherwise
+// returns the configuration of smallest R over the starts. `iterations`
 // counts LM iterations (not Ceres' iteration 0) over every round and start.
 //
 // Only this file includes Ceres (heavy headers).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
-#include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
 #include <ceres/ceres.h>
 
 #include "reachgrasp/ik_solver.hpp"
-#include "reachgrasp/options.hpp"
+#include "reachgrasp/multi_start_ik.hpp"
 #include "reachgrasp/plugin_export.hpp"
-
-namespace po = boost::program_options;
 
 namespace {
 
@@ -53,21 +49,6 @@ using reachgrasp::FingertipKinematics;
 using reachgrasp::Hand;
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The framework's grading of configuration q: R = Σ_i ‖p_i − q_i‖ from the positions
-// only (+inf if not finite) and whether the request counts it as reached.
-struct Grade {
-  double cost = std::numeric_limits<double>::infinity();
-  bool reached = false;
-};
-Grade grade_of(const Hand& hand, const reachgrasp::IkRequest& request, const Eigen::VectorXd& q) {
-  FingertipKinematics kinematics;
-  hand.forward_kinematics(q, kinematics, false);
-  if (kinematics.positions.cols() != request.targets.points.cols()) return {};
-  const Eigen::VectorXd distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
-  if (!distance.allFinite()) return {};
-  return {distance.sum(), request.reached(distance)};
-}
-
 // The residuals and their Jacobian, for one solve (scratch buffers and the held set:
 // not shared between calls). Held variables get a zero Jacobian column.
 class FingertipResiduals final : public ceres::CostFunction {
@@ -75,13 +56,11 @@ class FingertipResiduals final : public ceres::CostFunction {
   FingertipResiduals(const Hand& hand, const ContactTargets& targets, double normal_weight)
       : hand_(hand),
         targets_(targets),
-        fingers_(targets.points.cols()),
         variables_(static_cast<Eigen::Index>(hand.variable_count())),
-        with_normals_(hand.has_fingertip_normals()),
         normal_weight_(normal_weight),
         q_(variables_),
         held_(static_cast<std::size_t>(variables_), false) {
-    set_num_residuals(static_cast<int>((with_normals_ ? 6 : 3) * fingers_));
+    set_num_residuals(static_cast<int>(reachgrasp::fingertip_residual_count(hand, targets)));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(variables_));
   }
 
@@ -113,26 +92,12 @@ class FingertipResiduals final : public ceres::CostFunction {
   bool evaluate(const double* q, double* residuals, double* jacobian) const {
     try {
       q_ = Eigen::Map<const Eigen::VectorXd>(q, variables_);
-      hand_.forward_kinematics(q_, kinematics_, jacobian != nullptr);
-      const Eigen::Index p = 3 * fingers_;
-      if (kinematics_.positions.cols() != fingers_) return false;
-      Eigen::Map<Eigen::Matrix3Xd>(residuals, 3, fingers_) = kinematics_.positions - targets_.points;
-      if (with_normals_) {
-        if (kinematics_.normals.cols() != fingers_ || targets_.normals.cols() != fingers_) return false;
-        Eigen::Map<Eigen::Matrix3Xd>(residuals + p, 3, fingers_) =
-            normal_weight_ * (kinematics_.normals - targets_.normals);
-      }
-      if (!Eigen::Map<const Eigen::VectorXd>(residuals, num_residuals()).allFinite()) return false;
+      reachgrasp::fingertip_residuals(hand_, targets_, q_, normal_weight_,
+                                      Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()),
+                                      jacobian != nullptr ? &jacobian_ : nullptr, kinematics_);
       if (jacobian != nullptr) {
         Eigen::Map<RowMajorMatrix> j(jacobian, num_residuals(), variables_);
-        if (kinematics_.position_jacobian.rows() != p || kinematics_.position_jacobian.cols() != variables_)
-          return false;
-        j.topRows(p) = kinematics_.position_jacobian;
-        if (with_normals_) {
-          if (kinematics_.normal_jacobian.rows() != p || kinematics_.normal_jacobian.cols() != variables_)
-            return false;
-          j.bottomRows(p) = normal_weight_ * kinematics_.normal_jacobian;
-        }
+        j = jacobian_;
         if (!j.allFinite()) return false;
       }
       return true;
@@ -144,12 +109,11 @@ class FingertipResiduals final : public ceres::CostFunction {
  private:
   const Hand& hand_;
   const ContactTargets& targets_;
-  Eigen::Index fingers_;
   Eigen::Index variables_;
-  bool with_normals_;
   double normal_weight_;
   mutable Eigen::VectorXd q_;
   mutable FingertipKinematics kinematics_;
+  mutable Eigen::MatrixXd jacobian_;
   std::vector<bool> held_;
   mutable bool jacobian_failed_ = false;
 };
@@ -237,79 +201,26 @@ std::vector<bool> held_set(const RowMajorMatrix& jacobian, const Eigen::VectorXd
   return held;
 }
 
-class CeresIk final : public reachgrasp::IkSolver {
+class CeresIk final : public reachgrasp::MultiStartIkSolver {
   static constexpr double kInitialRadius = 1e4;  // Ceres' default
 
  public:
-  void declare_options(po::options_description& options) override {
-    options.add_options()
-        ("max_iterations", reachgrasp::option(&max_iterations_),
-         "Levenberg-Marquardt iterations per start, at most (>= 1)")
-        ("starts", reachgrasp::option(&starts_),
-         "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)")
-        ("normal_weight", reachgrasp::option(&normal_weight_),
-         "weight of the fingertip-normal residuals (object units per unit normal error, >= 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (max_iterations_ < 1) return reachgrasp::OptionProblem{"max_iterations", "expected an integer >= 1"};
-    if (starts_ < 0) return reachgrasp::OptionProblem{"starts", "expected an integer >= 0 (0: all)"};
-    if (!(std::isfinite(normal_weight_) && normal_weight_ >= 0.0))
-      return reachgrasp::OptionProblem{"normal_weight", "expected a finite number >= 0"};
-    return std::nullopt;
-  }
-  std::string capabilities() const override {
-    return "any hand exposing variables, bounds and fingertip Jacobians (positions, and normals if it has them)";
-  }
-  reachgrasp::Capability supports(const Hand& hand) const override {
-    if (hand.variable_count() == 0 || hand.finger_count() == 0)
-      return reachgrasp::Capability::no(std::string("hand '") + hand.name() + "' has no variables or no fingers");
-    return reachgrasp::Capability::yes();
-  }
+  CeresIk() : MultiStartIkSolver(100, "Levenberg-Marquardt iterations per start, at most (>= 1)") {}
 
  protected:
-  reachgrasp::IkResult do_solve(const Hand& hand, const reachgrasp::IkRequest& request) const override {
+  LocalResult solve_from(const Hand& hand, const reachgrasp::IkRequest& request, const Eigen::VectorXd& start,
+                         const Bounds& bounds) const override {
     const auto variables = static_cast<Eigen::Index>(hand.variable_count());
-    const ContactTargets& targets = request.targets;
-    Eigen::VectorXd lower, upper;
-    hand.variable_bounds(lower, upper);
-    if (lower.size() != variables || upper.size() != variables)
-      throw std::logic_error("the hand's bounds do not have variable_count() entries");
-    const auto clamp = [&](Eigen::VectorXd q) {
-      for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(q[k], lower[k], upper[k]);
-      return q;
-    };
-
-    // The starts, in order: the warm start, then the hand's postures (up to `starts`).
-    std::vector<Eigen::VectorXd> starts;
-    std::vector<std::string> start_names;
-    std::string note;
-    if (request.warm_start != nullptr) {
-      if (request.warm_start->size() == variables && request.warm_start->allFinite()) {
-        starts.push_back(clamp(*request.warm_start));
-        start_names.emplace_back("warm start");
-      } else {
-        note = "; warm start ignored (wrong size or not finite)";
-      }
-    }
-    std::vector<Eigen::VectorXd> postures = hand.starting_postures(targets);
-    const std::size_t take = starts_ == 0 ? postures.size()
-                                          : std::min(postures.size(), static_cast<std::size_t>(starts_));
-    for (std::size_t k = 0; k < take; ++k) {
-      if (postures[k].size() != variables) throw std::logic_error("a starting posture has the wrong size");
-      starts.push_back(clamp(std::move(postures[k])));
-      start_names.push_back("hand posture " + std::to_string(k));
-    }
-
-    FingertipResiduals residuals(hand, targets, normal_weight_);
+    const Eigen::VectorXd& lower = bounds.lower;
+    const Eigen::VectorXd& upper = bounds.upper;
+    const int max_iterations = this->max_iterations();
+    FingertipResiduals residuals(hand, request.targets, normal_weight());
     const auto residual_count = static_cast<Eigen::Index>(residuals.num_residuals());
-    // R <= sqrt(n) ‖r‖ and every finger distance <= ‖r‖; Ceres' cost is ½ ‖r‖². Below this
-    // goal, R <= tolerance / 2 and every distance <= finger_tolerance / 2.
-    const double fingers = static_cast<double>(targets.points.cols());
-    const double goal = std::min(request.tolerance * request.tolerance / (4.0 * fingers),
-                                 0.25 * request.finger_tolerance * request.finger_tolerance);
+    // Ceres' cost is ½ ‖r‖².
+    const double goal = reachgrasp::squared_residual_goal(request);
 
-    // One problem for every start and round: x is its parameter block.
-    Eigen::VectorXd x(variables);
+    // One problem for every round of this start: x is its parameter block.
+    Eigen::VectorXd x = start;
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
@@ -332,77 +243,47 @@ class CeresIk final : public reachgrasp::IkSolver {
 
     Eigen::VectorXd r(residual_count);
     RowMajorMatrix jacobian(residual_count, variables);
-    reachgrasp::IkResult result;
-    result.status = reachgrasp::IkStatus::approximate;  // the framework re-grades it from FK
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t best_start = 0, tried = 0;
-    std::string best_termination;
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      ++tried;
-      x = starts[s];  // same size: no reallocation of the parameter block
-      residuals.reset();
-      std::string termination;
-      int iterations = 0;
-      // Active-set rounds; each ends by convergence, the goal, a change of the free set, or
-      // the iteration budget. A failed kinematics at the start skips the start (before
-      // Ceres, which would log an error).
-      options.initial_trust_region_radius = kInitialRadius;
-      for (int round = 0;; ++round) {
-        if (!residuals.evaluate(x.data(), r.data(), jacobian.data())) {
-          termination = round == 0 ? "the hand's kinematics failed at the start" : "the hand's kinematics failed";
-          break;
-        }
-        const std::vector<bool> held = held_set(jacobian, r, stop);
-        if (round > 0 && termination == "CONVERGENCE" && held == residuals.held()) break;  // a KKT point
-        if (iterations >= max_iterations_ || round > 4 * variables + 10) {
-          if (termination.empty()) termination = "NO_CONVERGENCE";
-          break;
-        }
-        residuals.held() = held;
-        stop.arm(held);
-        options.max_num_iterations = max_iterations_ - iterations;
-        ceres::Solver::Summary summary;
-        ceres::Solve(options, &problem, &summary);
-        // Ceres counts iteration 0 (the evaluation at the start) as a successful step.
-        iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
-        termination = ceres::TerminationTypeToString(summary.termination_type);
-        if (residuals.jacobian_failed()) {
-          termination = "stopped: the hand's Jacobian failed";
-          break;
-        }
-        if (stop.reached_goal() || summary.termination_type == ceres::FAILURE) break;
-        if (stop.free_set_changed()) termination = "free set changed";
-        // The next round goes on with the trust region this one ended with.
-        if (!summary.iterations.empty())
-          options.initial_trust_region_radius =
-              std::clamp(summary.iterations.back().trust_region_radius, 1e-8, kInitialRadius);
+    LocalResult local;
+    std::string& termination = local.termination;
+    int& iterations = local.iterations;
+    // Active-set rounds; each ends by convergence, the goal, a change of the free set, or
+    // the iteration budget. A failed kinematics at the start skips the start (before
+    // Ceres, which would log an error).
+    options.initial_trust_region_radius = kInitialRadius;
+    for (int round = 0;; ++round) {
+      if (!residuals.evaluate(x.data(), r.data(), jacobian.data())) {
+        termination = round == 0 ? "the hand's kinematics failed at the start" : "the hand's kinematics failed";
+        break;
       }
-      result.iterations += iterations;
-      for (Eigen::Index k = 0; k < variables; ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);  // in place: Ceres holds x
-      const Grade grade = grade_of(hand, request, x);
-      if (grade.reached || grade.cost < best || result.variables.size() == 0) {
-        best = grade.cost;
-        best_start = s;
-        result.variables = x;
-        best_termination = std::move(termination);
+      const std::vector<bool> held = held_set(jacobian, r, stop);
+      if (round > 0 && termination == "CONVERGENCE" && held == residuals.held()) break;  // a KKT point
+      if (iterations >= max_iterations || round > 4 * variables + 10) {
+        if (termination.empty()) termination = "NO_CONVERGENCE";
+        break;
       }
-      if (grade.reached) break;
+      residuals.held() = held;
+      stop.arm(held);
+      options.max_num_iterations = max_iterations - iterations;
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &problem, &summary);
+      // Ceres counts iteration 0 (the evaluation at the start) as a successful step.
+      iterations += std::max(0, static_cast<int>(summary.iterations.size()) - 1);
+      termination = ceres::TerminationTypeToString(summary.termination_type);
+      if (residuals.jacobian_failed()) {
+        termination = "stopped: the hand's Jacobian failed";
+        break;
+      }
+      if (stop.reached_goal() || summary.termination_type == ceres::FAILURE) break;
+      if (stop.free_set_changed()) termination = "free set changed";
+      // The next round goes on with the trust region this one ended with.
+      if (!summary.iterations.empty())
+        options.initial_trust_region_radius =
+            std::clamp(summary.iterations.back().trust_region_radius, 1e-8, kInitialRadius);
     }
-    if (starts.empty() || !std::isfinite(best)) {
-      result.status = reachgrasp::IkStatus::failed;
-      result.message = starts.empty() ? "no start: no warm start and the hand gave no starting posture"
-                                      : "no start gave a finite cost";
-      return result;
-    }
-    result.message = "best of " + std::to_string(tried) + " of " + std::to_string(starts.size()) +
-                     " starts: " + start_names[best_start] + " (" + best_termination + ")" + note;
-    return result;
+    for (Eigen::Index k = 0; k < variables; ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
+    local.variables = x;
+    return local;
   }
-
- private:
-  int max_iterations_ = 100;
-  int starts_ = 0;
-  double normal_weight_ = 10.0;
 };
 
 }  // namespace

@@ -6,12 +6,14 @@
 // minus inward surface normal, weighted by `normal_weight`); its gradient is 2 Jᵀ r from
 // the hand's analytic Jacobian. The variables keep the hand's bounds. The algorithm is
 // any of NLopt's local, deterministic, bound-respecting ones, by name (`algorithm`).
-// Multi-start: the warm start (clamped into the bounds), then the hand's starting
-// postures. It stops at the first start whose fingertips reach their targets as the
-// framework grades it (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached)
-// and otherwise returns the configuration of smallest R over the starts. Each start also
-// stops (stopval) once f is below a value that guarantees R <= tolerance / 2 and every
-// finger distance <= finger_tolerance / 2. `iterations` counts objective evaluations
+// Multi-start (reachgrasp::MultiStartIkSolver, shared with the Ceres solver, as are the
+// options max_iterations / starts / normal_weight and the residuals): the warm start
+// (clamped into the bounds), then the hand's starting postures. It stops at the first
+// start whose fingertips reach their targets as the framework grades it
+// (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached) and otherwise
+// returns the configuration of smallest R over the starts. Each start also stops
+// (stopval) once f is below a value that guarantees R <= tolerance / 2 and every finger
+// distance <= finger_tolerance / 2. `iterations` counts objective evaluations
 // over every start. NLopt's exceptions (roundoff-limited, forced stop, failures) end a
 // start, never the solve: the best point evaluated in that start is kept.
 #include <algorithm>
@@ -20,6 +22,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +31,7 @@
 #include <nlopt.hpp>
 
 #include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/multi_start_ik.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
@@ -64,30 +68,13 @@ std::string algorithm_list() {
   return list;
 }
 
-// The framework's grading of configuration q: R = Σ_i ‖p_i − q_i‖ from the positions
-// only (+inf if not finite) and whether the request counts it as reached.
-struct Grade {
-  double cost = std::numeric_limits<double>::infinity();
-  bool reached = false;
-};
-Grade grade_of(const Hand& hand, const reachgrasp::IkRequest& request, const Eigen::VectorXd& q) {
-  FingertipKinematics kinematics;
-  hand.forward_kinematics(q, kinematics, false);
-  if (kinematics.positions.cols() != request.targets.points.cols()) return {};
-  const Eigen::VectorXd distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
-  if (!distance.allFinite()) return {};
-  return {distance.sum(), request.reached(distance)};
-}
-
-// The objective of one solve, and what one start has seen (not shared between calls).
+// The objective of one start, and what it has seen (not shared between calls).
 struct Objective {
   const Hand& hand;
   const ContactTargets& targets;
   const Eigen::VectorXd& lower;
   const Eigen::VectorXd& upper;
   double normal_weight;
-  bool with_normals;
-  Eigen::Index fingers;
   Eigen::Index variables;
 
   Eigen::VectorXd q;
@@ -99,40 +86,16 @@ struct Objective {
   Eigen::VectorXd best_q;                                   // this start
   std::string error;                                        // why this start was stopped, if it was
 
-  void reset() {
-    evaluations = 0;
-    best_value = std::numeric_limits<double>::infinity();
-    best_q.resize(0);
-    error.clear();
-  }
-
   // f(x) = ‖r‖² and, when gradient != nullptr, 2 Jᵀ r.
   double evaluate(const double* x, double* gradient) {
     ++evaluations;
     for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(x[k], lower[k], upper[k]);
-    hand.forward_kinematics(q, kinematics, gradient != nullptr);
-    const Eigen::Index p = 3 * fingers;
-    if (kinematics.positions.cols() != fingers) throw std::logic_error("the hand gave the wrong number of fingertips");
-    Eigen::Map<Eigen::Matrix3Xd>(residuals.data(), 3, fingers) = kinematics.positions - targets.points;
-    if (with_normals) {
-      if (kinematics.normals.cols() != fingers || targets.normals.cols() != fingers)
-        throw std::logic_error("the hand or the targets gave no normal per finger");
-      Eigen::Map<Eigen::Matrix3Xd>(residuals.data() + p, 3, fingers) =
-          normal_weight * (kinematics.normals - targets.normals);
-    }
+    reachgrasp::fingertip_residuals(hand, targets, q, normal_weight, residuals,
+                                    gradient != nullptr ? &jacobian : nullptr, kinematics);
     const double value = residuals.squaredNorm();
     if (!std::isfinite(value)) throw std::domain_error("the forward kinematics gave a non-finite fingertip");
-    if (gradient != nullptr) {
-      if (kinematics.position_jacobian.rows() != p || kinematics.position_jacobian.cols() != variables)
-        throw std::logic_error("the hand's position Jacobian has the wrong size");
-      jacobian.topRows(p) = kinematics.position_jacobian;
-      if (with_normals) {
-        if (kinematics.normal_jacobian.rows() != p || kinematics.normal_jacobian.cols() != variables)
-          throw std::logic_error("the hand's normal Jacobian has the wrong size");
-        jacobian.bottomRows(p) = normal_weight * kinematics.normal_jacobian;
-      }
+    if (gradient != nullptr)
       Eigen::Map<Eigen::VectorXd>(gradient, variables) = 2.0 * jacobian.transpose() * residuals;
-    }
     if (value < best_value) {
       best_value = value;
       best_q = q;
@@ -155,18 +118,15 @@ struct Objective {
   }
 };
 
-class NloptIk final : public reachgrasp::IkSolver {
+class NloptIk final : public reachgrasp::MultiStartIkSolver {
  public:
+  NloptIk() : MultiStartIkSolver(1000, "objective evaluations per start, at most (>= 1)") {}
+
   void declare_options(po::options_description& options) override {
+    options.add_options()("algorithm", reachgrasp::option(&algorithm_),
+                          ("NLopt algorithm name, one of: " + algorithm_list()).c_str());
+    MultiStartIkSolver::declare_options(options);
     options.add_options()
-        ("algorithm", reachgrasp::option(&algorithm_),
-         ("NLopt algorithm name, one of: " + algorithm_list()).c_str())
-        ("max_iterations", reachgrasp::option(&max_iterations_),
-         "objective evaluations per start, at most (>= 1)")
-        ("starts", reachgrasp::option(&starts_),
-         "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)")
-        ("normal_weight", reachgrasp::option(&normal_weight_),
-         "weight of the fingertip-normal residuals (object units per unit normal error, >= 0)")
         ("xtol_rel", reachgrasp::option(&xtol_rel_),
          "stop a start when a step changes every variable by less than this, relatively (>= 0)")
         ("ftol_rel", reachgrasp::option(&ftol_rel_),
@@ -182,10 +142,7 @@ class NloptIk final : public reachgrasp::IkSolver {
                                       : "unknown NLopt algorithm '" + algorithm_ + "'";
       return reachgrasp::OptionProblem{"algorithm", why + "; expected one of: " + algorithm_list()};
     }
-    if (max_iterations_ < 1) return reachgrasp::OptionProblem{"max_iterations", "expected an integer >= 1"};
-    if (starts_ < 0) return reachgrasp::OptionProblem{"starts", "expected an integer >= 0 (0: all)"};
-    if (!(std::isfinite(normal_weight_) && normal_weight_ >= 0.0))
-      return reachgrasp::OptionProblem{"normal_weight", "expected a finite number >= 0"};
+    if (auto problem = MultiStartIkSolver::validate()) return problem;
     if (!(std::isfinite(xtol_rel_) && xtol_rel_ >= 0.0))
       return reachgrasp::OptionProblem{"xtol_rel", "expected a finite number >= 0"};
     if (!(std::isfinite(ftol_rel_) && ftol_rel_ >= 0.0))
@@ -193,55 +150,22 @@ class NloptIk final : public reachgrasp::IkSolver {
     return std::nullopt;
   }
   std::string capabilities() const override {
-    return "any hand exposing variables, bounds and fingertip Jacobians (positions, and normals if it has them); "
-           "the LN_ algorithms use no Jacobian";
-  }
-  reachgrasp::Capability supports(const Hand& hand) const override {
-    if (hand.variable_count() == 0 || hand.finger_count() == 0)
-      return reachgrasp::Capability::no(std::string("hand '") + hand.name() + "' has no variables or no fingers");
-    return reachgrasp::Capability::yes();
+    return MultiStartIkSolver::capabilities() + "; the LN_ algorithms use no Jacobian";
   }
 
  protected:
-  reachgrasp::IkResult do_solve(const Hand& hand, const reachgrasp::IkRequest& request) const override {
+  std::string message_prefix() const override { return algorithm_ + ", "; }
+
+  LocalResult solve_from(const Hand& hand, const reachgrasp::IkRequest& request, const Eigen::VectorXd& start,
+                         const Bounds& bounds) const override {
     const std::optional<nlopt::algorithm> algorithm = algorithm_named(algorithm_);
     if (!algorithm) throw std::invalid_argument("unknown NLopt algorithm '" + algorithm_ + "'");
     const auto variables = static_cast<Eigen::Index>(hand.variable_count());
     const ContactTargets& targets = request.targets;
-    Eigen::VectorXd lower, upper;
-    hand.variable_bounds(lower, upper);
-    if (lower.size() != variables || upper.size() != variables)
-      throw std::logic_error("the hand's bounds do not have variable_count() entries");
-    const auto clamp = [&](Eigen::VectorXd q) {
-      for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(q[k], lower[k], upper[k]);
-      return q;
-    };
-
-    // The starts, in order: the warm start, then the hand's postures (up to `starts`).
-    std::vector<Eigen::VectorXd> starts;
-    std::vector<std::string> start_names;
-    std::string note;
-    if (request.warm_start != nullptr) {
-      if (request.warm_start->size() == variables && request.warm_start->allFinite()) {
-        starts.push_back(clamp(*request.warm_start));
-        start_names.emplace_back("warm start");
-      } else {
-        note = "; warm start ignored (wrong size or not finite)";
-      }
-    }
-    std::vector<Eigen::VectorXd> postures = hand.starting_postures(targets);
-    const std::size_t take = starts_ == 0 ? postures.size()
-                                          : std::min(postures.size(), static_cast<std::size_t>(starts_));
-    for (std::size_t k = 0; k < take; ++k) {
-      if (postures[k].size() != variables) throw std::logic_error("a starting posture has the wrong size");
-      starts.push_back(clamp(std::move(postures[k])));
-      start_names.push_back("hand posture " + std::to_string(k));
-    }
-
-    const Eigen::Index fingers = targets.points.cols();
-    const bool with_normals = hand.has_fingertip_normals();
-    const Eigen::Index residual_count = (with_normals ? 6 : 3) * fingers;
-    Objective objective{hand, targets, lower, upper, normal_weight_, with_normals, fingers, variables};
+    const Eigen::VectorXd& lower = bounds.lower;
+    const Eigen::VectorXd& upper = bounds.upper;
+    const Eigen::Index residual_count = reachgrasp::fingertip_residual_count(hand, targets);
+    Objective objective{hand, targets, lower, upper, normal_weight(), variables};
     objective.q.resize(variables);
     objective.residuals.resize(residual_count);
     objective.jacobian.resize(residual_count, variables);
@@ -250,64 +174,31 @@ class NloptIk final : public reachgrasp::IkSolver {
     optimizer.set_lower_bounds(std::vector<double>(lower.data(), lower.data() + variables));
     optimizer.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + variables));
     optimizer.set_min_objective(&Objective::callback, &objective);
-    optimizer.set_maxeval(max_iterations_);
+    optimizer.set_maxeval(max_iterations());
     optimizer.set_xtol_rel(xtol_rel_);
     optimizer.set_ftol_rel(ftol_rel_);
-    // R <= sqrt(n) ‖r‖ and every finger distance <= ‖r‖: below this f = ‖r‖², R <= tolerance / 2
-    // and every distance <= finger_tolerance / 2.
-    optimizer.set_stopval(std::min(request.tolerance * request.tolerance / (4.0 * static_cast<double>(fingers)),
-                                   0.25 * request.finger_tolerance * request.finger_tolerance));
+    optimizer.set_stopval(reachgrasp::squared_residual_goal(request));
 
-    reachgrasp::IkResult result;
-    result.status = reachgrasp::IkStatus::approximate;  // the framework re-grades it from FK
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t best_start = 0, tried = 0;
-    std::string best_termination;
-    std::vector<double> x(static_cast<std::size_t>(variables));
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      std::copy(starts[s].data(), starts[s].data() + variables, x.begin());
-      objective.reset();
-      std::string termination;
-      try {
-        double value = 0.0;
-        termination = nlopt_result_to_string(static_cast<nlopt_result>(optimizer.optimize(x, value)));
-      } catch (const nlopt::roundoff_limited&) {
-        termination = "ROUNDOFF_LIMITED";
-      } catch (const nlopt::forced_stop&) {
-        termination = "FORCED_STOP" + (objective.error.empty() ? std::string() : ": " + objective.error);
-      } catch (const std::exception& error) {
-        termination = std::string("FAILURE: ") + error.what();
-      }
-      result.iterations += objective.evaluations;
-      ++tried;
-      // The best point evaluated in this start (NLopt's x may be a later, worse one).
-      Eigen::VectorXd point = objective.best_q.size() == variables ? objective.best_q : starts[s];
-      const Grade grade = grade_of(hand, request, point);
-      if (grade.reached || grade.cost < best || result.variables.size() == 0) {
-        best = grade.cost;
-        best_start = s;
-        result.variables = std::move(point);
-        best_termination = std::move(termination);
-      }
-      if (grade.reached) break;
+    std::vector<double> x(start.data(), start.data() + variables);
+    LocalResult local;
+    try {
+      double value = 0.0;
+      local.termination = nlopt_result_to_string(static_cast<nlopt_result>(optimizer.optimize(x, value)));
+    } catch (const nlopt::roundoff_limited&) {
+      local.termination = "ROUNDOFF_LIMITED";
+    } catch (const nlopt::forced_stop&) {
+      local.termination = "FORCED_STOP" + (objective.error.empty() ? std::string() : ": " + objective.error);
+    } catch (const std::exception& error) {
+      local.termination = std::string("FAILURE: ") + error.what();
     }
-    if (starts.empty() || !std::isfinite(best)) {
-      result.status = reachgrasp::IkStatus::failed;
-      result.message = starts.empty() ? "no start: no warm start and the hand gave no starting posture"
-                                      : "no start gave a finite cost" +
-                                            (best_termination.empty() ? "" : " (" + best_termination + ")");
-      return result;
-    }
-    result.message = algorithm_ + ", best of " + std::to_string(tried) + " of " + std::to_string(starts.size()) +
-                     " starts: " + start_names[best_start] + " (" + best_termination + ")" + note;
-    return result;
+    local.iterations = objective.evaluations;
+    // The best point evaluated in this start (NLopt's x may be a later, worse one).
+    local.variables = objective.best_q.size() == variables ? objective.best_q : start;
+    return local;
   }
 
  private:
   std::string algorithm_ = "LD_SLSQP";
-  int max_iterations_ = 1000;
-  int starts_ = 0;
-  double normal_weight_ = 10.0;
   double xtol_rel_ = 1e-10;
   double ftol_rel_ = 1e-14;
 };

@@ -1,0 +1,167 @@
+#include "reachgrasp/multi_start_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <boost/program_options/options_description.hpp>
+
+#include "reachgrasp/options.hpp"
+
+namespace reachgrasp {
+
+namespace {
+
+// The framework's grading of configuration q: R = Σ_i ‖p_i − q_i‖ from the positions
+// only (+inf if not finite) and whether the request counts it as reached.
+struct Grade {
+  double cost = std::numeric_limits<double>::infinity();
+  bool reached = false;
+};
+Grade grade_of(const Hand& hand, const IkRequest& request, const Eigen::VectorXd& q) {
+  FingertipKinematics kinematics;
+  hand.forward_kinematics(q, kinematics, false);
+  if (kinematics.positions.cols() != request.targets.points.cols()) return {};
+  const Eigen::VectorXd distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
+  if (!distance.allFinite()) return {};
+  return {distance.sum(), request.reached(distance)};
+}
+
+}  // namespace
+
+Eigen::Index fingertip_residual_count(const Hand& hand, const ContactTargets& targets) {
+  return (hand.has_fingertip_normals() ? 6 : 3) * targets.points.cols();
+}
+
+void fingertip_residuals(const Hand& hand, const ContactTargets& targets, const Eigen::VectorXd& q,
+                         double normal_weight, Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian,
+                         FingertipKinematics& kinematics) {
+  const Eigen::Index fingers = targets.points.cols();
+  const auto variables = static_cast<Eigen::Index>(hand.variable_count());
+  const bool with_normals = hand.has_fingertip_normals();
+  hand.forward_kinematics(q, kinematics, jacobian != nullptr);
+  const Eigen::Index p = 3 * fingers;
+  if (kinematics.positions.cols() != fingers) throw std::logic_error("the hand gave the wrong number of fingertips");
+  Eigen::Map<Eigen::Matrix3Xd>(residuals.data(), 3, fingers) = kinematics.positions - targets.points;
+  if (with_normals) {
+    if (kinematics.normals.cols() != fingers || targets.normals.cols() != fingers)
+      throw std::logic_error("the hand or the targets gave no normal per finger");
+    Eigen::Map<Eigen::Matrix3Xd>(residuals.data() + p, 3, fingers) =
+        normal_weight * (kinematics.normals - targets.normals);
+  }
+  if (!residuals.allFinite()) throw std::domain_error("the forward kinematics gave a non-finite fingertip");
+  if (jacobian == nullptr) return;
+  if (kinematics.position_jacobian.rows() != p || kinematics.position_jacobian.cols() != variables)
+    throw std::logic_error("the hand's position Jacobian has the wrong size");
+  jacobian->resize(residuals.size(), variables);
+  jacobian->topRows(p) = kinematics.position_jacobian;
+  if (with_normals) {
+    if (kinematics.normal_jacobian.rows() != p || kinematics.normal_jacobian.cols() != variables)
+      throw std::logic_error("the hand's normal Jacobian has the wrong size");
+    jacobian->bottomRows(p) = normal_weight * kinematics.normal_jacobian;
+  }
+}
+
+double squared_residual_goal(const IkRequest& request) {
+  const double fingers = static_cast<double>(request.targets.points.cols());
+  return std::min(request.tolerance * request.tolerance / (4.0 * fingers),
+                  0.25 * request.finger_tolerance * request.finger_tolerance);
+}
+
+MultiStartIkSolver::MultiStartIkSolver(int max_iterations, std::string max_iterations_description)
+    : max_iterations_(max_iterations), max_iterations_description_(std::move(max_iterations_description)) {}
+
+void MultiStartIkSolver::declare_options(boost::program_options::options_description& options) {
+  options.add_options()
+      ("max_iterations", option(&max_iterations_), max_iterations_description_.c_str())
+      ("starts", option(&starts_),
+       "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)")
+      ("normal_weight", option(&normal_weight_),
+       "weight of the fingertip-normal residuals (object units per unit normal error, >= 0)");
+}
+
+std::optional<OptionProblem> MultiStartIkSolver::validate() const {
+  if (max_iterations_ < 1) return OptionProblem{"max_iterations", "expected an integer >= 1"};
+  if (starts_ < 0) return OptionProblem{"starts", "expected an integer >= 0 (0: all)"};
+  if (!(std::isfinite(normal_weight_) && normal_weight_ >= 0.0))
+    return OptionProblem{"normal_weight", "expected a finite number >= 0"};
+  return std::nullopt;
+}
+
+std::string MultiStartIkSolver::capabilities() const {
+  return "any hand exposing variables, bounds and fingertip Jacobians (positions, and normals if it has them)";
+}
+
+Capability MultiStartIkSolver::supports(const Hand& hand) const {
+  if (hand.variable_count() == 0 || hand.finger_count() == 0)
+    return Capability::no(std::string("hand '") + hand.name() + "' has no variables or no fingers");
+  return Capability::yes();
+}
+
+IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request) const {
+  const auto variables = static_cast<Eigen::Index>(hand.variable_count());
+  Bounds bounds;
+  hand.variable_bounds(bounds.lower, bounds.upper);
+  if (bounds.lower.size() != variables || bounds.upper.size() != variables)
+    throw std::logic_error("the hand's bounds do not have variable_count() entries");
+  const auto clamp = [&](Eigen::VectorXd q) {
+    for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(q[k], bounds.lower[k], bounds.upper[k]);
+    return q;
+  };
+
+  // The starts, in order: the warm start, then the hand's postures (up to `starts`).
+  std::vector<Eigen::VectorXd> starts;
+  std::vector<std::string> start_names;
+  std::string note;
+  if (request.warm_start != nullptr) {
+    if (request.warm_start->size() == variables && request.warm_start->allFinite()) {
+      starts.push_back(clamp(*request.warm_start));
+      start_names.emplace_back("warm start");
+    } else {
+      note = "; warm start ignored (wrong size or not finite)";
+    }
+  }
+  std::vector<Eigen::VectorXd> postures = hand.starting_postures(request.targets);
+  const std::size_t take =
+      starts_ == 0 ? postures.size() : std::min(postures.size(), static_cast<std::size_t>(starts_));
+  for (std::size_t k = 0; k < take; ++k) {
+    if (postures[k].size() != variables) throw std::logic_error("a starting posture has the wrong size");
+    starts.push_back(clamp(std::move(postures[k])));
+    start_names.push_back("hand posture " + std::to_string(k));
+  }
+
+  IkResult result;
+  result.status = IkStatus::approximate;  // the framework re-grades it from FK
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_start = 0, tried = 0;
+  std::string best_termination;
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    ++tried;
+    LocalResult local = solve_from(hand, request, starts[s], bounds);
+    result.iterations += local.iterations;
+    const Grade grade = grade_of(hand, request, local.variables);
+    if (grade.reached || grade.cost < best || result.variables.size() == 0) {
+      best = grade.cost;
+      best_start = s;
+      result.variables = std::move(local.variables);
+      best_termination = std::move(local.termination);
+    }
+    if (grade.reached) break;
+  }
+  if (starts.empty() || !std::isfinite(best)) {
+    result.status = IkStatus::failed;
+    result.message = starts.empty() ? "no start: no warm start and the hand gave no starting posture"
+                                    : "no start gave a finite cost" +
+                                          (best_termination.empty() ? "" : " (" + best_termination + ")");
+    return result;
+  }
+  result.message = message_prefix() + "best of " + std::to_string(tried) + " of " + std::to_string(starts.size()) +
+                   " starts: " + start_names[best_start] + " (" + best_termination + ")" + note;
+  return result;
+}
+
+}  // namespace reachgrasp
