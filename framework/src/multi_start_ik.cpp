@@ -152,6 +152,7 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
     }
     if (grade.reached) break;
   }
+  result.starts = static_cast<int>(tried);
   if (starts.empty() || !std::isfinite(best)) {
     result.status = IkStatus::failed;
     result.message = starts.empty() ? "no start: no warm start and the hand gave no starting posture"
