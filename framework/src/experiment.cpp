@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -248,6 +249,8 @@ Grasp parse_contacts(const std::string& text, const std::string& where) {
       throw InputError(where + ": expected contact indices 'i,j,...' (non-negative integers), got '" + text + "'");
     if (grasp.size() == kMaxFingers)
       throw InputError(where + ": more than " + std::to_string(kMaxFingers) + " contacts");
+    if (value > std::numeric_limits<std::uint32_t>::max())
+      throw InputError(where + ": contact " + item + " is out of range");
     grasp.push_back(value);
   }
   if (grasp.size() == 0) throw InputError(where + ": expected contact indices 'i,j,...', got nothing");

@@ -1,6 +1,7 @@
 #include "reachgrasp/grasp.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@ Grasp::Grasp(const std::vector<std::size_t>& contacts) {
 
 void Grasp::push_back(std::size_t contact) {
   if (size_ == kMaxFingers) throw std::length_error("Grasp: more than kMaxFingers contacts");
+  if (contact > std::numeric_limits<std::uint32_t>::max()) throw std::out_of_range("Grasp: contact index too large");
   contacts_[size_++] = static_cast<std::uint32_t>(contact);
 }
 

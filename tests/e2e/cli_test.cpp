@@ -109,6 +109,10 @@ TEST(Cli, CheckRejectsContactsOfTheWrongCountOrOutOfRange) {
   const CommandResult range = run_command({"check", paper_experiment(kEx1a), "--contacts", "5,200"});
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_NE(range.err.find("contact 200 is out of range"), std::string::npos) << range.err;
+  // 2^32 + 33 must not wrap around to contact 33.
+  const CommandResult huge = run_command({"check", paper_experiment(kEx1a), "--contacts", "4294967329,125"});
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.err.find("out of range"), std::string::npos) << huge.err;
   const CommandResult text = run_command({"check", paper_experiment(kEx1a), "--contacts", "5,x"});
   EXPECT_EQ(text.exit_code, 2);
   EXPECT_NE(text.err.find("non-negative integers"), std::string::npos) << text.err;
