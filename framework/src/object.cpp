@@ -184,8 +184,8 @@ std::vector<std::pair<int, std::vector<double>>> read_rows(const std::filesystem
   std::error_code ignored;
   if (!std::filesystem::exists(file, ignored))
     throw InputError(name + ": no such file");
-  if (std::filesystem::is_directory(file, ignored))
-    throw InputError(name + ": is a directory, expected a data file");
+  if (!std::filesystem::is_regular_file(file, ignored))
+    throw InputError(name + ": is not a regular file (a directory, device or pipe), expected a data file");
   std::ifstream in(file);
   if (!in) throw InputError(name + ": cannot open the file for reading");
 
@@ -390,6 +390,9 @@ void validate(const ObjectSpec& spec) {
   if (spec.shape != "point_file" && spec.points < 8)
     throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
                      ": too few points: expected at least 8");
+  if (spec.shape != "point_file" && spec.points > kMaxObjectPoints)
+    throw InputError(section(spec) + "points = " + std::to_string(spec.points) + ": too many points: expected at most " +
+                     std::to_string(kMaxObjectPoints));
   if (spec.shape == "rectangle") {
     require_length(spec, "width", spec.width);
     require_length(spec, "height", spec.height);

@@ -42,11 +42,14 @@ class Object {
   std::string description_;
 };
 
+// Most boundary points an object may be resampled to (memory: ~100 bytes a point).
+inline constexpr std::size_t kMaxObjectPoints = 1000000;
+
 // What the [object] section of an experiment file asks for. Lengths are in the
 // object's own unit (the paper's examples: arbitrary units; the SAH examples: mm).
 struct ObjectSpec {
   std::string shape;          // rectangle | trapezium | ellipse | star | polygon | point_file
-  std::size_t points = 200;   // number of boundary points after arc-length resampling, >= 8
+  std::size_t points = 200;   // number of boundary points after arc-length resampling, 8..kMaxObjectPoints
   double width = 12.0;        // rectangle: extent along x, > 0
   double height = 6.0;        // rectangle, trapezium: extent along y, > 0
   double bottom = 10.0;       // trapezium: length of the edge at y = -height/2, > 0
