@@ -12,6 +12,13 @@ endif()
 
 option(REACHGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REACHGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(REACHGRASP_SANITIZE "Build with ASan+UBSan" OFF)
+option(REACHGRASP_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(REACHGRASP_SANITIZE)
+  # Every target: framework, plugins, command, tests (scripts/sanitize.sh).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -47,6 +54,9 @@ if(REACHGRASP_BUILD_TESTS)
 endif()
 if(REACHGRASP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(REACHGRASP_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install: headers, library, plugins, CMake package ----------------------

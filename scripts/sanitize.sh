@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds everything (framework, plugins, command, tests, benchmarks) with AddressSanitizer
+# and UndefinedBehaviorSanitizer into build-sanitize/ and runs the whole test suite under
+# them. Any sanitizer report fails the run (-fno-sanitize-recover=all, halt_on_error).
+# Usage: scripts/sanitize.sh          (build directory: $SANITIZE_BUILD_DIR, default ./build-sanitize)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${SANITIZE_BUILD_DIR:-build-sanitize}
+
+BUILD_DIR="$build_dir" BUILD_TYPE=RelWithDebInfo \
+  CMAKE_EXTRA_ARGS="-DREACHGRASP_SANITIZE=ON ${CMAKE_EXTRA_ARGS:-}" scripts/bootstrap.sh
+
+# Leak checking is on (the default on Linux x86_64, made explicit); the options reach
+# every process the tests spawn (the e2e tests run build-sanitize/bin/reachgrasp).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+# The out_of_tree_plugin test builds examples/out_of_tree_hand against the installed
+# (sanitized) package with a fresh CMake configure, which reads CXXFLAGS and LDFLAGS:
+# the example must be built with the same sanitizers, because Eigen allocates
+# differently under __SANITIZE_ADDRESS__ (handmade_aligned_malloc instead of malloc),
+# so Eigen objects must not cross between ASan and non-ASan code.
+sanitize_flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+export CXXFLAGS="$sanitize_flags${CXXFLAGS:+ $CXXFLAGS}" LDFLAGS="$sanitize_flags${LDFLAGS:+ $LDFLAGS}"
+cd "$build_dir"
+echo "== ctest under ASan+UBSan ($build_dir)"
+ctest --output-on-failure -j"${JOBS:-2}"
