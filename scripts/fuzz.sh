@@ -12,18 +12,7 @@ build_dir=${FUZZ_BUILD_DIR:-build-fuzz}
 targets=(fuzz_experiment fuzz_object_file fuzz_contacts_and_set)
 
 # clang and its sanitizer/libFuzzer runtimes (Debian 12: clang 14).
-packages=(clang libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "== installing: ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+scripts/install-packages.sh clang libclang-rt-14-dev
 
 # The project's own packages, configure and build (framework and plugins with ASan+UBSan).
 BUILD_DIR="$build_dir" BUILD_TYPE=RelWithDebInfo \
