@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <dlfcn.h>
+
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
@@ -35,7 +37,12 @@ struct OpenedLibrary {
 OpenedLibrary open_library(const fs::path& file) {
   auto library = std::make_shared<boost::dll::shared_library>();
   std::error_code error;
-  library->load(file, error, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
+  // RTLD_NODELETE: the code of a plugin stays mapped after its last object is gone.
+  // Libraries with static state (Ceres' glog and gflags registries) are not safe to
+  // unload, and LeakSanitizer cannot attribute what an unloaded library still holds.
+  const auto mode = boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now |
+                    static_cast<boost::dll::load_mode::type>(RTLD_NODELETE);
+  library->load(file, error, mode);
   if (error) throw InputError("plugin library " + file.string() + ": cannot be loaded: " + error.message());
   if (!library->has("reachgrasp_plugin_descriptor"))
     throw InputError("plugin library " + file.string() +
