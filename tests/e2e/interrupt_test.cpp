@@ -64,7 +64,7 @@ TEST_P(InterruptRun, WritesAnInterruptedResultAndExitsWith128PlusTheSignal) {
   const nlohmann::json result = nlohmann::json::parse(read_file(dir / "out/result.json"));
   EXPECT_EQ(result["status"], "interrupted");
   EXPECT_EQ(result["search"]["termination"], "interrupted");
-  EXPECT_GT(result["search"]["starts"].size(), 1u);  // it had been working
+  EXPECT_GT(result["search"]["fc_calls"].get<int>(), 0);  // the search had begun (how far depends on speed)
   for (const auto& entry : fs::directory_iterator(dir / "out"))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left " << entry.path();
   fs::remove_all(dir);
