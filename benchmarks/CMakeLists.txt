@@ -4,7 +4,8 @@ find_package(benchmark REQUIRED)
 #   build/bin/icrs_benchmark     one ICRS for 200 and 1000 points
 #   build/bin/ik_benchmark       one IK solve per solver and hand
 #   build/bin/search_benchmark   one full search per paper example (the search alone)
-foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark)
+#   build/bin/prism_benchmark    point, segment and box distances to a planar object's solid
+foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_benchmark)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE

@@ -1,5 +1,7 @@
 // One IK solve per solver and hand, on reachable targets made by forward kinematics of
-// a mid-range configuration, without a warm start (every start may be needed).
+// a mid-range configuration, without a warm start (every start may be needed), graded
+// with R <= 1e-3, the normals within their tolerance and no object (the collision checks
+// between fingers off, as in the IK conformance suite).
 // Run: build/bin/ik_benchmark
 #include <string>
 
@@ -7,6 +9,7 @@
 
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/reachability.hpp"
 
 namespace {
 
@@ -25,7 +28,11 @@ void BM_IkSolve(benchmark::State& state, const std::string& solver_name, const s
   reachgrasp::IkRequest request;
   request.targets.points = fk.positions;
   request.targets.normals = hand->has_fingertip_normals() ? fk.normals : reachgrasp::FingerPoints::Zero(3, fk.positions.cols());
-  request.tolerance = 1e-3;
+  reachgrasp::ReachCriterion criterion;
+  criterion.reach_tolerance = 1e-3;
+  criterion.check_fingertip_collision = criterion.check_hand_self = false;
+  const reachgrasp::Reachability reachability(*hand, nullptr, criterion);
+  request.reachability = &reachability;
   reachgrasp::IkResult result;
   for (auto _ : state) benchmark::DoNotOptimize(result = solver->solve(*hand, request));
   state.counters["iterations"] = result.iterations;

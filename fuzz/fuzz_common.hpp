@@ -52,8 +52,9 @@ inline std::filesystem::path write_file(const std::string& name, std::string_vie
 // Opens every plugin library of `dir` once, for good (RTLD_NODELETE): the framework
 // still loads and releases them per input through Boost.DLL, but they are never
 // unmapped. libFuzzer keeps pointers to the coverage counters of every instrumented
-// library and crashes when one is unloaded (and ceres' glog/gflags/libgomp lose memory
-// at each unload: fuzz/README.md, F4).
+// library and crashes when one is unloaded. (The loader itself opens plugins with
+// RTLD_NODELETE too, since glog/gflags under Ceres are not safe to unload; this keeps
+// the targets independent of that choice.)
 inline void keep_plugins_loaded(const std::filesystem::path& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().extension() == ".so" && dlopen(entry.path().c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE) == nullptr)

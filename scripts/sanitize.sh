@@ -7,8 +7,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${SANITIZE_BUILD_DIR:-build-sanitize}
 
+# Optimisation -O1 (ASan's recommendation) and line tables only (-g1, inlined frames
+# included), asserts on (no NDEBUG): the cold build takes 276 s instead of 444 s with
+# RelWithDebInfo's "-O2 -g -DNDEBUG", the suite 120 s instead of 95 s. An initial-cache
+# file, because bootstrap.sh splits CMAKE_EXTRA_ARGS at blanks.
+mkdir -p "$build_dir"
+flags_file="$(cd "$build_dir" && pwd)/sanitize-flags.cmake"
+cat >"$flags_file" <<'FLAGS'
+# Written by scripts/sanitize.sh.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1" CACHE STRING "scripts/sanitize.sh: -O1, line tables, asserts on" FORCE)
+FLAGS
 BUILD_DIR="$build_dir" BUILD_TYPE=RelWithDebInfo \
-  CMAKE_EXTRA_ARGS="-DREACHGRASP_SANITIZE=ON ${CMAKE_EXTRA_ARGS:-}" scripts/bootstrap.sh
+  CMAKE_EXTRA_ARGS="-DREACHGRASP_SANITIZE=ON -C $flags_file ${CMAKE_EXTRA_ARGS:-}" scripts/bootstrap.sh
 
 # Leak checking is on (the default on Linux x86_64, made explicit); the options reach
 # every process the tests spawn (the e2e tests run build-sanitize/bin/reachgrasp).

@@ -131,6 +131,7 @@ int run(const CommandLine& line) {
   FigureOptions figure;
   figure.friction = experiment.friction;
   figure.finger_names = experiment.hand->finger_names();
+  figure.thickness = experiment.solid->thickness();
   figure.title = fs::path(line.experiment).filename().string() + ": " + to_string(result.status);
   if (experiment.output.figure) files.emplace_back("figure.svg", render_figure_svg(*experiment.object, result, figure));
   const double total_seconds = seconds_since(begin);

@@ -234,7 +234,7 @@ std::string Experiment::where(const std::string& section, const std::string& key
 
 SearchResult run_search(const Experiment& experiment) {
   const WrenchModel wrenches(*experiment.object, experiment.friction);
-  return search_reachable_grasp(wrenches, *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
+  return search_reachable_grasp(wrenches, experiment.solid.get(), *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
                                 experiment.search);
 }
 
@@ -295,7 +295,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("p", option(&spec.p), "star: r(phi) = p / (1 + eps cos(m phi))")
         ("eps", option(&spec.eps), "star: eccentricity, 0 <= eps < 1")
         ("m", option(&spec.m), "star: number of lobes")
-        ("file", po::value(&object_file)->default_value(""), "polygon, point_file: data file, relative to the experiment file");
+        ("file", po::value(&object_file)->default_value(""), "polygon, point_file: data file, relative to the experiment file")
+        ("thickness", option(&spec.thickness), "every shape: the object is a prism this thick, centred on the contact plane (> 0)");
     spec.given_keys = store_section("object", options, entries, config);
     spec.origin = name;
     if (!object_file.empty()) spec.file = fs::path(object_file).is_absolute() ? fs::path(object_file)
@@ -325,8 +326,15 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     options.add_options()
         ("seed", option(&search.seed), "seed of all randomness of the run")
         ("quality_ratio", option(&search.quality_ratio), "rho / epsilon0 of each ICRS, in (0, 1]")
-        ("reach_tolerance", option(&search.reach_tolerance), "reachable when R <= this (object units)")
-        ("finger_tolerance", option(&search.finger_tolerance), "... and every fingertip within this of its contact (object units; inf: no bound)")
+        ("reach_tolerance", option(&search.reach.reach_tolerance), "reachable when R <= this (object units)")
+        ("finger_tolerance", option(&search.reach.finger_tolerance), "... and every fingertip within this of its contact (object units; inf: no bound)")
+        ("normal_tolerance", option(&search.reach.normal_tolerance_deg), "... and every fingertip normal within this of the inward surface normal (degrees, (0, 180])")
+        ("penetration_tolerance", option(&search.reach.penetration_tolerance), "... and no fingertip deeper than this in the object (object units)")
+        ("check_normal", option(&search.reach.check_normal), "apply the normal check (2)")
+        ("check_penetration", option(&search.reach.check_penetration), "apply the fingertip penetration check (3)")
+        ("check_fingertip_collision", option(&search.reach.check_fingertip_collision), "apply the fingertip-fingertip check (4)")
+        ("check_hand_object", option(&search.reach.check_hand_object), "apply the links and palm against the object check (5)")
+        ("check_hand_self", option(&search.reach.check_hand_self), "apply the finger against finger check (6)")
         ("max_iterations", option(&search.max_iterations), "ICRS computed, at most")
         ("max_evaluations", option(&search.max_evaluations), "reachability costs evaluated, at most")
         ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")
@@ -350,6 +358,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
 
   // The object, then what depends on it and on the plugins together.
   experiment.object = std::make_shared<const Object>(make_object(spec));
+  experiment.solid = std::make_shared<const Prism>(experiment.object->points(), spec.thickness);
   if (!start.empty()) {
     const std::string where = location_of(config, name, "search", "start");
     search.start = parse_contacts(start, where);

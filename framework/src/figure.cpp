@@ -301,6 +301,8 @@ class Figure {
     }
     body_ << "</g>\n";
 
+    bodies(view);
+
     for (std::size_t i = 0; i < cones.size(); ++i) {
       const Vector2d apex = view(cones[i].apex), plus = view(cones[i].plus), minus = view(cones[i].minus);
       body_ << "<g class=\"cone\" data-finger=\"" << i << "\" stroke=\"" << finger_colour(i) << "\">\n"
@@ -335,6 +337,49 @@ class Figure {
       if (result.hand.fingertips[i].head<2>().allFinite())
         cross(view(result.hand.fingertips[i].head<2>()), 5, finger_colour(i), i);
 
+    body_ << "</g>\n";
+  }
+
+  // The collision bodies projected on the object plane; a finger failing a check, or a
+  // palm meeting the object, in red.
+  void bodies(const PlaneView& view) {
+    const HandConfiguration& hand = result_.hand;
+    if (hand.bodies.empty() || hand.body_poses.size() != hand.bodies.size()) return;
+    const ReachReport& reach = result_.ik.reach;
+    body_ << "<g class=\"bodies\" fill=\"none\" stroke-linecap=\"round\">\n";
+    for (std::size_t k = 0; k < hand.bodies.size(); ++k) {
+      const CollisionBody& body = hand.bodies[k];
+      const BodyPose& pose = hand.body_poses[k];
+      const bool violation = body.finger >= 0 ? static_cast<std::size_t>(body.finger) < reach.finger_count &&
+                                                    reach.fingers[static_cast<std::size_t>(body.finger)].failed
+                                              : reach.palm_clearance < 0.0;
+      const std::string colour = violation ? "#d62728" : "#7f7f7f";
+      const std::string attributes = "class=\"body" + std::string(violation ? " violation" : "") +
+                                     "\" data-body=\"" + escape(body.name) + "\" stroke=\"" + colour + "\"";
+      const double scale = view.scale;
+      switch (body.shape) {
+        case BodyShape::sphere:
+          circle(view(pose.a.head<2>()), body.radius * scale, attributes + " stroke-width=\"1.5\"");
+          break;
+        case BodyShape::capsule:
+          line(view(pose.a.head<2>()), view(pose.b.head<2>()),
+               attributes + " stroke-opacity=\"0.35\" stroke-width=\"" + num(2.0 * body.radius * scale) + "\"");
+          break;
+        case BodyShape::box: {
+          body_ << "<g " << attributes << " stroke-width=\"1\">\n";
+          const auto corner = [&](int bits) {
+            Eigen::Vector3d local;
+            for (int axis = 0; axis < 3; ++axis) local[axis] = (bits >> axis & 1 ? 1.0 : -1.0) * body.half_extents[axis];
+            return view(Eigen::Vector3d(pose.a + pose.rotation * local).head<2>());
+          };
+          for (int bits = 0; bits < 8; ++bits)
+            for (int axis = 0; axis < 3; ++axis)
+              if (!(bits >> axis & 1)) line(corner(bits), corner(bits | 1 << axis), "class=\"box-edge\"");
+          body_ << "</g>\n";
+          break;
+        }
+      }
+    }
     body_ << "</g>\n";
   }
 
@@ -451,6 +496,8 @@ class Figure {
       lines.push_back(contacts);
       lines.push_back("R = " + value(result.ik.cost) + ", ε = " + value(result.quality.epsilon) + " (" +
                       to_string(result.quality.status) + ")");
+      const std::string failed = result.ik.reach.failures();
+      lines.push_back(failed.empty() ? "reachability checks: none fails" : "reachability checks failed: " + failed);
     } else {
       lines.push_back("contacts: none");
     }
@@ -461,7 +508,8 @@ class Figure {
     if (!result.starts.empty()) search += ", first start #1: " + result.starts.front().to_string();
     lines.push_back(search);
     lines.push_back("object: " + object_.description() + ", N = " + std::to_string(object_.size()) +
-                    ", μ = " + value(options_.friction));
+                    ", μ = " + value(options_.friction) +
+                    (options_.thickness > 0 ? ", a prism " + value(options_.thickness) + " thick" : ""));
 
     body_ << "<g class=\"caption\">\n";
     for (const std::string& line : lines) {

@@ -14,64 +14,6 @@
 
 namespace reachgrasp {
 
-namespace {
-
-// The framework's grading of configuration q: R = Σ_i ‖p_i − q_i‖ from the positions
-// only (+inf if not finite) and whether the request counts it as reached.
-struct Grade {
-  double cost = std::numeric_limits<double>::infinity();
-  bool reached = false;
-};
-Grade grade_of(const Hand& hand, const IkRequest& request, const Eigen::VectorXd& q) {
-  FingertipKinematics kinematics;
-  hand.forward_kinematics(q, kinematics, false);
-  if (kinematics.positions.cols() != request.targets.points.cols()) return {};
-  const Eigen::VectorXd distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
-  if (!distance.allFinite()) return {};
-  return {distance.sum(), request.reached(distance)};
-}
-
-}  // namespace
-
-Eigen::Index fingertip_residual_count(const Hand& hand, const ContactTargets& targets) {
-  return (hand.has_fingertip_normals() ? 6 : 3) * targets.points.cols();
-}
-
-void fingertip_residuals(const Hand& hand, const ContactTargets& targets, const Eigen::VectorXd& q,
-                         double normal_weight, Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian,
-                         FingertipKinematics& kinematics) {
-  const Eigen::Index fingers = targets.points.cols();
-  const auto variables = static_cast<Eigen::Index>(hand.variable_count());
-  const bool with_normals = hand.has_fingertip_normals();
-  hand.forward_kinematics(q, kinematics, jacobian != nullptr);
-  const Eigen::Index p = 3 * fingers;
-  if (kinematics.positions.cols() != fingers) throw std::logic_error("the hand gave the wrong number of fingertips");
-  Eigen::Map<Eigen::Matrix3Xd>(residuals.data(), 3, fingers) = kinematics.positions - targets.points;
-  if (with_normals) {
-    if (kinematics.normals.cols() != fingers || targets.normals.cols() != fingers)
-      throw std::logic_error("the hand or the targets gave no normal per finger");
-    Eigen::Map<Eigen::Matrix3Xd>(residuals.data() + p, 3, fingers) =
-        normal_weight * (kinematics.normals - targets.normals);
-  }
-  if (!residuals.allFinite()) throw std::domain_error("the forward kinematics gave a non-finite fingertip");
-  if (jacobian == nullptr) return;
-  if (kinematics.position_jacobian.rows() != p || kinematics.position_jacobian.cols() != variables)
-    throw std::logic_error("the hand's position Jacobian has the wrong size");
-  jacobian->resize(residuals.size(), variables);
-  jacobian->topRows(p) = kinematics.position_jacobian;
-  if (with_normals) {
-    if (kinematics.normal_jacobian.rows() != p || kinematics.normal_jacobian.cols() != variables)
-      throw std::logic_error("the hand's normal Jacobian has the wrong size");
-    jacobian->bottomRows(p) = normal_weight * kinematics.normal_jacobian;
-  }
-}
-
-double squared_residual_goal(const IkRequest& request) {
-  const double fingers = static_cast<double>(request.targets.points.cols());
-  return std::min(request.tolerance * request.tolerance / (4.0 * fingers),
-                  0.25 * request.finger_tolerance * request.finger_tolerance);
-}
-
 MultiStartIkSolver::MultiStartIkSolver(int max_iterations, std::string max_iterations_description)
     : max_iterations_(max_iterations), max_iterations_description_(std::move(max_iterations_description)) {}
 
@@ -79,21 +21,18 @@ void MultiStartIkSolver::declare_options(boost::program_options::options_descrip
   options.add_options()
       ("max_iterations", option(&max_iterations_), max_iterations_description_.c_str())
       ("starts", option(&starts_),
-       "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)")
-      ("normal_weight", option(&normal_weight_),
-       "weight of the fingertip-normal residuals (object units per unit normal error, >= 0)");
+       "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)");
 }
 
 std::optional<OptionProblem> MultiStartIkSolver::validate() const {
   if (max_iterations_ < 1) return OptionProblem{"max_iterations", "expected an integer >= 1"};
   if (starts_ < 0) return OptionProblem{"starts", "expected an integer >= 0 (0: all)"};
-  if (!(std::isfinite(normal_weight_) && normal_weight_ >= 0.0))
-    return OptionProblem{"normal_weight", "expected a finite number >= 0"};
   return std::nullopt;
 }
 
 std::string MultiStartIkSolver::capabilities() const {
-  return "any hand exposing variables, bounds and fingertip Jacobians (positions, and normals if it has them)";
+  return "any hand exposing variables, bounds and Jacobians (fingertip positions; normals and collision bodies "
+         "if it has them)";
 }
 
 Capability MultiStartIkSolver::supports(const Hand& hand) const {
@@ -135,22 +74,24 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
   }
 
   IkResult result;
-  result.status = IkStatus::approximate;  // the framework re-grades it from FK
+  result.status = IkStatus::approximate;  // the framework re-grades it
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_start = 0, tried = 0;
   std::string best_termination;
+  ReachWorkspace workspace;
   for (std::size_t s = 0; s < starts.size(); ++s) {
     ++tried;
     LocalResult local = solve_from(hand, request, starts[s], bounds);
     result.iterations += local.iterations;
-    const Grade grade = grade_of(hand, request, local.variables);
-    if (grade.reached || grade.cost < best || result.variables.size() == 0) {
-      best = grade.cost;
+    const ReachReport grade = request.reachability->evaluate(request.targets, local.variables, workspace);
+    const double merit = grade.cost + grade.violation;
+    if (grade.reachable() || merit < best || result.variables.size() == 0) {
+      best = merit;
       best_start = s;
       result.variables = std::move(local.variables);
       best_termination = std::move(local.termination);
     }
-    if (grade.reached) break;
+    if (grade.reachable()) break;
   }
   result.starts = static_cast<int>(tried);
   if (starts.empty() || !std::isfinite(best)) {

@@ -352,12 +352,12 @@ struct Shape {
 
 const std::vector<Shape>& shapes() {
   static const std::vector<Shape> all = {
-      {"rectangle", {"shape", "points", "width", "height"}},
-      {"trapezium", {"shape", "points", "bottom", "top", "height"}},
-      {"ellipse", {"shape", "points", "a", "b"}},
-      {"star", {"shape", "points", "scale", "p", "eps", "m"}},
-      {"polygon", {"shape", "points", "file"}},
-      {"point_file", {"shape", "file"}},
+      {"rectangle", {"shape", "points", "width", "height", "thickness"}},
+      {"trapezium", {"shape", "points", "bottom", "top", "height", "thickness"}},
+      {"ellipse", {"shape", "points", "a", "b", "thickness"}},
+      {"star", {"shape", "points", "scale", "p", "eps", "m", "thickness"}},
+      {"polygon", {"shape", "points", "file", "thickness"}},
+      {"point_file", {"shape", "file", "thickness"}},
   };
   return all;
 }
@@ -387,6 +387,7 @@ void validate(const ObjectSpec& spec) {
     if (std::find(shape->keys.begin(), shape->keys.end(), key) == shape->keys.end())
       throw InputError(section(spec) + key + " does not apply to shape " + spec.shape);
 
+  require_length(spec, "thickness", spec.thickness);
   if (spec.shape != "point_file" && spec.points < 8)
     throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
                      ": too few points: expected at least 8");

@@ -43,6 +43,19 @@ std::vector<std::vector<std::size_t>> Hand::distinct_assignments() const {
   return all;
 }
 
+void Hand::body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
+  throw std::logic_error(std::string("hand '") + name() + "' has no collision bodies");
+}
+
+const char* to_string(BodyShape shape) {
+  switch (shape) {
+    case BodyShape::sphere: return "sphere";
+    case BodyShape::capsule: return "capsule";
+    case BodyShape::box: return "box";
+  }
+  return "unknown";
+}
+
 Eigen::VectorXd Hand::closed_form_ik(const ContactTargets&) const {
   throw std::logic_error(std::string("hand '") + name() + "' has no closed-form inverse kinematics");
 }
@@ -114,27 +127,29 @@ IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
     result.status = IkStatus::failed;
     result.message = std::move(message);
     result.cost = std::numeric_limits<double>::infinity();
-    result.finger_distance.setConstant(fingers, std::numeric_limits<double>::infinity());
+    result.reach = ReachReport{};
+    result.reach.finger_count = static_cast<std::size_t>(fingers);
+    result.reach.violation = std::numeric_limits<double>::infinity();
     return result;
   };
-  if (request.targets.points.cols() != fingers)
+  if (request.reachability == nullptr) return fail("no reachability criterion in the request");
+  if (&request.reachability->hand() != &hand) return fail("the request's reachability criterion is for another hand");
+  if (request.targets.points.cols() != fingers || request.targets.normals.cols() != fingers)
     return fail("expected " + std::to_string(fingers) + " contact targets");
   try {
     result = do_solve(hand, request);
+    if (result.status == IkStatus::failed) return fail(result.message);
+    if (result.variables.size() != static_cast<Eigen::Index>(hand.variable_count()) || !result.variables.allFinite())
+      return fail(std::string(name()) + ": returned no valid configuration");
+    result.reach = request.reachability->evaluate(request.targets, result.variables);
   } catch (const std::exception& error) {
     return fail(std::string(name()) + ": " + error.what());
   } catch (...) {
     return fail(std::string(name()) + ": unknown exception");
   }
-  if (result.status == IkStatus::failed) return fail(result.message);
-  if (result.variables.size() != static_cast<Eigen::Index>(hand.variable_count()) || !result.variables.allFinite())
-    return fail(std::string(name()) + ": returned no valid configuration");
-  FingertipKinematics kinematics;
-  hand.forward_kinematics(result.variables, kinematics, false);
-  result.finger_distance = (kinematics.positions - request.targets.points).colwise().norm().transpose();
-  if (!result.finger_distance.allFinite()) return fail(std::string(name()) + ": the hand's kinematics is not finite there");
-  result.cost = result.finger_distance.sum();
-  result.status = request.reached(result.finger_distance) ? IkStatus::solved : IkStatus::approximate;
+  if (!std::isfinite(result.reach.cost)) return fail(std::string(name()) + ": the hand's kinematics is not finite there");
+  result.cost = result.reach.cost;
+  result.status = result.reach.reachable() ? IkStatus::solved : IkStatus::approximate;
   return result;
 }
 

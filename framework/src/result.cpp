@@ -1,6 +1,8 @@
 #include "reachgrasp/result.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <stdexcept>
 
@@ -8,6 +10,7 @@
 #include <unistd.h>
 
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/reachability.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -36,16 +39,73 @@ json hand_json(const HandConfiguration& hand) {
     out["wrist"] = rows;
   }
   for (const auto& [key, values] : hand.extras) out[key] = values;
+  if (!hand.bodies.empty()) {
+    json& bodies = out["bodies"] = json::array();
+    for (std::size_t k = 0; k < hand.bodies.size() && k < hand.body_poses.size(); ++k) {
+      const CollisionBody& body = hand.bodies[k];
+      const BodyPose& pose = hand.body_poses[k];
+      json entry = {{"name", body.name}, {"shape", to_string(body.shape)}, {"finger", body.finger},
+                    {"fingertip", body.fingertip}, {"a", vector_json(pose.a)}};
+      if (body.shape == BodyShape::capsule) entry["b"] = vector_json(pose.b);
+      if (body.shape == BodyShape::box) {
+        entry["half_extents"] = vector_json(body.half_extents);
+        json rows = json::array();
+        for (int r = 0; r < 3; ++r) rows.push_back(vector_json(pose.rotation.row(r).transpose()));
+        entry["rotation"] = rows;
+      } else {
+        entry["radius"] = body.radius;
+      }
+      bodies.push_back(std::move(entry));
+    }
+  }
   return out;
 }
 
 json ik_json(const IkResult& ik) {
+  json distances = json::array();
+  for (std::size_t i = 0; i < ik.reach.finger_count; ++i) distances.push_back(number(ik.reach.fingers[i].distance));
   return {{"status", to_string(ik.status)},
           {"cost", number(ik.cost)},
-          {"finger_distance", vector_json(ik.finger_distance)},
+          {"finger_distance", distances},
           {"iterations", ik.iterations},
           {"starts", ik.starts},
           {"message", ik.message}};
+}
+
+// Every check of the reachability criterion on its own (DESIGN §1.5).
+json reach_json(const ReachReport& reach, const std::vector<std::string>& finger_names) {
+  json out;
+  out["reachable"] = reach.reachable();
+  out["failed"] = reach.failures();
+  out["violation"] = number(reach.violation);
+  out["checks"] = {{"distance", to_string(reach.distance)},
+                   {"normal", to_string(reach.normal)},
+                   {"penetration", to_string(reach.penetration)},
+                   {"fingertip_collision", to_string(reach.fingertip_collision)},
+                   {"hand_object", to_string(reach.hand_object)},
+                   {"hand_self", to_string(reach.hand_self)}};
+  json& fingers = out["fingers"] = json::array();
+  for (std::size_t i = 0; i < reach.finger_count; ++i) {
+    const FingerReach& f = reach.fingers[i];
+    fingers.push_back({{"name", i < finger_names.size() ? finger_names[i] : std::to_string(i)},
+                       {"distance", number(f.distance)},
+                       {"normal_angle_deg", number(f.normal_angle_deg)},
+                       {"centre_distance", number(f.centre_distance)},
+                       {"penetration", number(f.penetration)},
+                       {"object_clearance", number(f.object_clearance)},
+                       {"finger_clearance", number(f.finger_clearance)}});
+  }
+  const bool collision_free = reach.fingertip_collision != CheckStatus::fail &&
+                              reach.hand_object != CheckStatus::fail && reach.hand_self != CheckStatus::fail;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (double clearance : {reach.hand_object_clearance, reach.hand_self_clearance})
+    if (!std::isnan(clearance)) smallest = std::min(smallest, clearance);
+  out["hand"] = {{"collision_free", collision_free},
+                 {"smallest_clearance", number(smallest)},
+                 {"object_clearance", number(reach.hand_object_clearance)},
+                 {"palm_clearance", number(reach.palm_clearance)},
+                 {"self_clearance", number(reach.hand_self_clearance)}};
+  return out;
 }
 
 json config_json(const Experiment& experiment) {
@@ -77,6 +137,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   json& obj = doc["object"];
   obj["description"] = object.description();
   obj["torque_scale"] = object.torque_scale();
+  obj["thickness"] = experiment.solid ? experiment.solid->thickness() : experiment.object_spec.thickness;
   obj["points"] = json::array();
   obj["normals"] = json::array();
   for (std::size_t k = 0; k < object.size(); ++k) {
@@ -92,6 +153,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     grasp["assignment"] = result.assignment;
     grasp["cost"] = number(result.ik.cost);
     grasp["reachable"] = result.ik.status == IkStatus::solved;
+    grasp["reach"] = reach_json(result.ik.reach, experiment.hand->finger_names());
     grasp["epsilon"] = number(result.quality.epsilon);
     grasp["force_closure"] = result.quality.status == FcStatus::force_closure;
     grasp["ik"] = ik_json(result.ik);
@@ -106,6 +168,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   search["evaluations"] = result.evaluations;
   search["ik_solves"] = result.ik_solves;
   search["fc_calls"] = result.fc_calls;
+  search["incompatible"] = result.incompatible;
   search["starts"] = json::array();
   for (const Grasp& start : result.starts) search["starts"].push_back(start.to_vector());
   search["icrs"] = json::array();
@@ -113,6 +176,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     search["icrs"].push_back({{"seed", record.regions.seed.to_vector()},
                               {"regions", regions_json(record.regions.box)},
                               {"seed_cost", number(record.seed_cost)},
+                              {"seed_violation", number(record.seed_violation)},
                               {"seed_epsilon", number(record.regions.seed_quality)},
                               {"guaranteed_epsilon", number(record.regions.guaranteed_quality)},
                               {"start", record.start},
@@ -131,10 +195,13 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   check.grasp = grasp;
   check.fc = experiment.fc_test->evaluate(wrenches.grasp_wrenches(grasp), kPlanarWrenchesPerContact);
   check.quality = evaluate_grasp_quality(wrenches, grasp);
-  check.ik = experiment.ik->solve(*experiment.hand, {contact_targets(*experiment.object, grasp), nullptr,
-                                                     experiment.search.reach_tolerance,
-                                                     experiment.search.finger_tolerance});
-  if (check.ik.status != IkStatus::failed) check.hand = experiment.hand->describe(check.ik.variables);
+  const Reachability reachability(*experiment.hand, experiment.solid.get(), experiment.search.reach);
+  const ContactTargets targets = contact_targets(*experiment.object, grasp);
+  std::string why;
+  check.contacts_compatible = reachability.contacts_compatible(targets, &why);
+  check.contacts_message = why;
+  check.ik = experiment.ik->solve(*experiment.hand, {targets, nullptr, &reachability});
+  if (check.ik.status != IkStatus::failed) check.hand = describe_configuration(*experiment.hand, check.ik.variables);
   return check;
 }
 
@@ -151,6 +218,9 @@ std::string check_json(const Experiment& experiment, const GraspCheck& check) {
   doc["reachable"] = check.ik.status == IkStatus::solved;
   doc["ik_status"] = to_string(check.ik.status);
   doc["ik"] = ik_json(check.ik);
+  doc["reach"] = reach_json(check.ik.reach, experiment.hand->finger_names());
+  doc["contacts_compatible"] = check.contacts_compatible;
+  if (!check.contacts_compatible) doc["contacts_message"] = check.contacts_message;
   doc["hand"] = hand_json(check.hand);
   return doc.dump() + "\n";
 }

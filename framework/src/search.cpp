@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/reachability.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/wrench.hpp"
 
@@ -34,9 +35,7 @@ bool SearchOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(quality_ratio > 0.0 && quality_ratio <= 1.0)) return fail("quality_ratio: expected a number in (0, 1]");
-  if (!(std::isfinite(reach_tolerance) && reach_tolerance >= 0.0))
-    return fail("reach_tolerance: expected a finite number >= 0");
-  if (!(finger_tolerance > 0.0)) return fail("finger_tolerance: expected a number > 0 (inf: no per-finger bound)");
+  if (!reach.IsValid(why)) return false;
   if (max_iterations == 0) return fail("max_iterations: expected an integer >= 1");
   if (max_evaluations == 0) return fail("max_evaluations: expected an integer >= 1");
   if (!(max_seconds > 0.0)) return fail("max_seconds: expected a number > 0");
@@ -55,6 +54,17 @@ ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
     targets.normals.col(i) << object.normal(grasp[static_cast<std::size_t>(i)]), 0.0;
   }
   return targets;
+}
+
+HandConfiguration describe_configuration(const Hand& hand, const Eigen::VectorXd& q) {
+  HandConfiguration configuration = hand.describe(q);
+  configuration.bodies = hand.collision_bodies();
+  if (!configuration.bodies.empty()) {
+    BodyPoses poses;
+    hand.body_poses(q, poses, false);
+    configuration.body_poses = std::move(poses.poses);
+  }
+  return configuration;
 }
 
 namespace {
@@ -80,24 +90,25 @@ class PhaseTimer {
   Clock::time_point begin_;
 };
 
-// A node of the list L: a grasp to expand, ordered by cost, then by queueing order.
+// A node of the list L: a grasp to expand, ordered by merit (R plus the violation of
+// the other checks, IkResult::merit), then by queueing order.
 struct Node {
-  double cost;
+  double merit;
   std::size_t order;
   Grasp grasp;
   std::size_t parent_box;  // index of the box whose vertex it is (none for a start)
   bool operator>(const Node& other) const {
-    return cost != other.cost ? cost > other.cost : order > other.order;
+    return merit != other.merit ? merit > other.merit : order > other.order;
   }
 };
 
 class Search {
  public:
-  Search(const WrenchModel& wrenches, const Hand& hand, const ForceClosureTest& fc_test,
+  Search(const WrenchModel& wrenches, const Prism* solid, const Hand& hand, const ForceClosureTest& fc_test,
          const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options)
       : wrenches_(wrenches), object_(wrenches.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
-        ik_(ik), options_(options), random_(options.seed), assignments_(hand.distinct_assignments()),
-        began_(Clock::now()) {
+        ik_(ik), options_(options), reachability_(hand, solid, options.reach), random_(options.seed),
+        assignments_(hand.distinct_assignments()), began_(Clock::now()) {
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);
@@ -133,20 +144,32 @@ class Search {
     }
   }
 
-  // The cost R of a grasp (finger order), evaluated once per grasp.
+  // The IK of a grasp (finger order), evaluated once per grasp: its cost R, its checks
+  // and its merit. Contacts the fingertips cannot touch at once get no IK: a failed
+  // result (never reachable, never a warm start) with the reason.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
     if (options_.interrupt && options_.interrupt->load()) check_time();
+    IkRequest request{contact_targets(object_, grasp), warm_start, &reachability_};
+    std::string why;
+    if (!reachability_.contacts_compatible(request.targets, &why)) {
+      ++result_.incompatible;
+      IkResult skipped;
+      skipped.cost = std::numeric_limits<double>::infinity();
+      skipped.reach.violation = skipped.cost;
+      skipped.starts = 0;
+      skipped.message = "not evaluated: " + why;
+      return costs_.emplace(grasp, std::move(skipped)).first->second;
+    }
     if (result_.evaluations >= options_.max_evaluations) {
       result_.message = "stopped after max_evaluations = " + std::to_string(options_.max_evaluations);
       throw StopSearch{SearchStatus::evaluation_limit};
     }
     PhaseTimer timer(cost_seconds_);
-    IkRequest request{contact_targets(object_, grasp), warm_start, options_.reach_tolerance, options_.finger_tolerance};
     ++result_.evaluations;
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
     result_.ik_solves += static_cast<std::size_t>(ik.starts);
-    if (!best_ || ik.cost < costs_.at(*best_).cost) {
+    if (!best_ || ik.merit() < costs_.at(*best_).merit()) {
       best_ = grasp;
       best_assignment_ = current_assignment_;
     }
@@ -168,7 +191,8 @@ class Search {
     result_.ik = costs_.at(grasp);
     result_.quality = evaluate_grasp_quality(wrenches_, grasp);
     // A failed IK has no configuration to describe.
-    result_.hand = result_.ik.status == IkStatus::failed ? HandConfiguration{} : hand_.describe(result_.ik.variables);
+    result_.hand = result_.ik.status == IkStatus::failed ? HandConfiguration{}
+                                                         : describe_configuration(hand_, result_.ik.variables);
   }
 
   // Whether some finger ordering of `grasp` lies in a box explored so far (boxes
@@ -199,6 +223,7 @@ class Search {
       std::sort(sorted.begin(), sorted.end());
       if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
       if (covered(grasp, explored_.size())) continue;
+      if (!reachability_.contacts_compatible(contact_targets(object_, grasp))) continue;
       wrenches_.grasp_wrenches(grasp, w);
       ++result_.fc_calls;
       if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status != FcStatus::force_closure) continue;
@@ -248,7 +273,7 @@ class Search {
       const IkResult& ik = cost(assigned, nullptr);
       if (start == 0 && a == 0) result_.first_start_ik = ik;
       if (reachable(ik)) found(assigned);
-      order.emplace_back(ik.cost, a);
+      order.emplace_back(ik.merit(), a);
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -265,7 +290,7 @@ class Search {
     std::priority_queue<Node, std::vector<Node>, std::greater<>> list;
     std::unordered_set<Grasp, GraspHash> queued{g0};
     std::size_t order = 0;
-    list.push({costs_.at(g0).cost, order++, g0, kNoBox});
+    list.push({costs_.at(g0).merit(), order++, g0, kNoBox});
     std::vector<Grasp> candidates;
     while (!list.empty()) {
       if (result_.iterations >= options_.max_iterations) {
@@ -285,7 +310,8 @@ class Search {
       }();
       if (regions.status != FcStatus::force_closure) continue;  // a vertex FC only within rounding
       const GraspBox box = regions.box;
-      result_.icrs.push_back({std::move(regions), node.cost, start, current_assignment_});
+      const IkResult& node_ik = costs_.at(node.grasp);
+      result_.icrs.push_back({std::move(regions), node_ik.cost, node_ik.reach.violation, start, current_assignment_});
       const std::size_t box_index = explored_.size();
       explored_.push_back(box);
       // Candidates start from the configuration of the grasp they came from (a reference
@@ -306,7 +332,7 @@ class Search {
         if (reachable(ik)) found(vertex);
         if (queued.count(vertex) || covered_by_other_box(vertex, box_index)) continue;
         queued.insert(vertex);
-        list.push({ik.cost, order++, vertex, box_index});
+        list.push({ik.merit(), order++, vertex, box_index});
       }
     }
   }
@@ -325,6 +351,7 @@ class Search {
   const BoxSampler& sampler_;
   const IkSolver& ik_;
   const SearchOptions& options_;
+  Reachability reachability_;
   RandomEngine random_;
   std::vector<std::vector<std::size_t>> assignments_;
   std::vector<std::vector<std::size_t>> all_permutations_;
@@ -341,9 +368,10 @@ class Search {
 
 }  // namespace
 
-SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Hand& hand, const ForceClosureTest& fc_test,
-                                    const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options) {
-  return Search(wrenches, hand, fc_test, sampler, ik, options).run();
+SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Prism* solid, const Hand& hand,
+                                    const ForceClosureTest& fc_test, const BoxSampler& sampler, const IkSolver& ik,
+                                    const SearchOptions& options) {
+  return Search(wrenches, solid, hand, fc_test, sampler, ik, options).run();
 }
 
 }  // namespace reachgrasp

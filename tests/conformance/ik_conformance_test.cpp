@@ -3,7 +3,11 @@
 // a row to kHands (the ranges its unbounded variables are drawn from, the tolerance).
 //
 // Every solve goes through IkSolver::solve, so the cost and the status are the
-// framework's own grading from the hand's forward kinematics.
+// framework's own grading (Reachability::evaluate). The round trips' targets are a
+// random configuration's own fingertips and normals, with no object: the criterion's
+// distance and normal checks apply; the collision checks between fingers are switched
+// off (a random configuration may well have fingers through each other; they are the
+// subject of tests/conformance/reachability_test.cpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +34,7 @@
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/reachability.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -112,11 +117,18 @@ class IkConformance : public ::testing::TestWithParam<Param> {
     solver_ = make_solver({});
     const Capability capability = solver_->supports(*hand_);
     ASSERT_TRUE(capability.supported) << capability.reason;
+    reach_.emplace(*hand_, nullptr, criterion(hand_case.tolerance));
     hand_->variable_bounds(lower_, upper_);
     ASSERT_EQ(lower_.size(), static_cast<Eigen::Index>(hand_->variable_count()));
     ASSERT_EQ(upper_.size(), static_cast<Eigen::Index>(hand_->variable_count()));
   }
 
+  static ReachCriterion criterion(double reach_tolerance) {
+    ReachCriterion c;
+    c.reach_tolerance = reach_tolerance;
+    c.check_fingertip_collision = c.check_hand_self = false;
+    return c;
+  }
   const std::string& solver_name() const { return std::get<0>(GetParam()); }
   const HandCase& hand_case() const { return std::get<1>(GetParam()); }
 
@@ -159,17 +171,22 @@ class IkConformance : public ::testing::TestWithParam<Param> {
     return targets;
   }
 
-  // Largest ‖ν_i − n_i‖ of configuration q (0 for a hand without normals).
-  double normal_error(const Eigen::VectorXd& q, const ContactTargets& targets) const {
+  // Largest angle between a fingertip normal of q and its target, degrees (0 for a hand
+  // without normals).
+  double normal_angle_deg(const Eigen::VectorXd& q, const ContactTargets& targets) const {
     if (!hand_->has_fingertip_normals()) return 0.0;
     FingertipKinematics kinematics;
     hand_->forward_kinematics(q, kinematics, false);
-    return (kinematics.normals - targets.normals).colwise().norm().maxCoeff();
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < targets.normals.cols(); ++i)
+      worst = std::max(worst, std::acos(std::clamp(kinematics.normals.col(i).dot(targets.normals.col(i)), -1.0, 1.0)));
+    return worst * 180.0 / std::numbers::pi;
   }
 
   const PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
   PluginPtr<Hand> hand_;
   PluginPtr<IkSolver> solver_;
+  std::optional<Reachability> reach_;  // criterion(hand_case().tolerance) on hand_
   Eigen::VectorXd lower_, upper_;
 };
 
@@ -178,7 +195,8 @@ std::string param_name(const ::testing::TestParamInfo<Param>& info) {
 }
 
 // FK -> IK round trips from random reachable configurations, no warm start: the solver
-// must put every fingertip on its target (status solved) in at least 99 % of them.
+// must put every fingertip on its target with its normal within the criterion's
+// tolerance (status solved) in at least 99 % of them.
 TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
   std::mt19937_64 random(20240611);
   int solved = 0, normals_matched = 0;
@@ -187,7 +205,7 @@ TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
     const Eigen::VectorXd truth = random_configuration(random);
     IkRequest request;
     request.targets = targets_of(truth);
-    request.tolerance = hand_case().tolerance;
+    request.reachability = &*reach_;
     const auto begin = std::chrono::steady_clock::now();
     const IkResult result = solver_->solve(*hand_, request);
     microseconds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
@@ -195,10 +213,12 @@ TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
     EXPECT_TRUE(within_bounds(*hand_, result.variables)) << "trial " << trial << ": " << show(result.variables);
     iterations.push_back(result.iterations);
     if (result.status == IkStatus::solved) {
-      EXPECT_LE(result.cost, request.tolerance);
+      EXPECT_LE(result.cost, hand_case().tolerance);
       ++solved;
-      // The fingertip normals are residuals too: a solved round trip matches them.
-      if (normal_error(result.variables, request.targets) <= 1e-3) ++normals_matched;
+      // The fingertip normals are constraints: a solved round trip meets them, which this
+      // test recomputes from the hand's kinematics.
+      if (normal_angle_deg(result.variables, request.targets) <= reach_->criterion().normal_tolerance_deg)
+        ++normals_matched;
     } else {
       failed_costs.push_back(result.cost);
     }
@@ -214,8 +234,8 @@ TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
   RecordProperty("median_iterations", std::to_string(median(iterations)));
   RecordProperty("median_microseconds", std::to_string(median(microseconds)));
   EXPECT_GE(rate, kRequiredSuccess) << solved << " of " << kRoundTrips << " solved";
-  EXPECT_GE(normal_rate, kRequiredSuccess) << normals_matched << " of " << solved
-                                           << " solved round trips match the target normals within 1e-3";
+  EXPECT_GE(normal_rate, 1.0) << normals_matched << " of " << solved
+                              << " solved round trips have their normals within the tolerance";
 }
 
 // Started at the exact solution, the solver returns it at once.
@@ -226,7 +246,7 @@ TEST_P(IkConformance, WarmStartAtTheSolutionReturnsAtOnce) {
     IkRequest request;
     request.targets = targets_of(truth);
     request.warm_start = &truth;
-    request.tolerance = hand_case().tolerance;
+    request.reachability = &*reach_;
     const IkResult result = solver_->solve(*hand_, request);
     ASSERT_EQ(result.status, IkStatus::solved) << "trial " << trial << ", R = " << result.cost << ": " << result.message;
     EXPECT_LE(result.iterations, 2) << "trial " << trial << ": " << result.message;
@@ -244,21 +264,23 @@ TEST_P(IkConformance, StopsOnlyWhenEveryFingerIsWithinItsTolerance) {
   for (int trial = 0; trial < kTrials; ++trial) {
     IkRequest request;
     request.targets = targets_of(random_configuration(random));
-    request.tolerance = 1e9;
-    request.finger_tolerance = hand_case().tolerance / 4.0;
+    ReachCriterion loose = criterion(1e9);
+    loose.finger_tolerance = hand_case().tolerance / 4.0;
+    const Reachability reach(*hand_, nullptr, loose);
+    request.reachability = &reach;
     const IkResult result = solver_->solve(*hand_, request);
     ASSERT_NE(result.status, IkStatus::failed) << result.message;
     if (result.status == IkStatus::solved) {
       ++solved;
-      EXPECT_LE(result.finger_distance.maxCoeff(), request.finger_tolerance);
+      EXPECT_LE(result.reach.max_distance(), loose.finger_tolerance);
     }
   }
   EXPECT_GE(solved, kTrials - 1) << solved << " of " << kTrials << " solved";
 }
 
 // The closest configuration over the starts: on unreachable targets (no early stop),
-// trying more of the hand's starting postures never gives a larger R, and takes at
-// least as many iterations.
+// trying more of the hand's starting postures never gives a larger merit (R plus the
+// violation of the other checks), and takes at least as many iterations.
 TEST_P(IkConformance, MoreStartsNeverGiveAWorseConfiguration) {
   std::mt19937_64 random(29);
   IkRequest probe;
@@ -268,19 +290,19 @@ TEST_P(IkConformance, MoreStartsNeverGiveAWorseConfiguration) {
     IkRequest request;
     request.targets = targets_of(random_configuration(random));
     request.targets.points(0, 0) += 1000.0;  // far out of reach
-    request.tolerance = hand_case().tolerance;
+    request.reachability = &*reach_;
     double previous = std::numeric_limits<double>::infinity();
     int previous_iterations = 0;
     for (std::size_t starts = 1; starts <= postures; ++starts) {
       const auto solver = make_solver({{"starts", std::to_string(starts)}});
       const IkResult result = solver->solve(*hand_, request);
       ASSERT_EQ(result.status, IkStatus::approximate) << result.message;
-      EXPECT_LE(result.cost, previous) << "trial " << trial << ", " << starts << " starts";
+      EXPECT_LE(result.merit(), previous) << "trial " << trial << ", " << starts << " starts";
       EXPECT_GE(result.iterations, previous_iterations) << "trial " << trial << ", " << starts << " starts";
-      previous = result.cost;
+      previous = result.merit();
       previous_iterations = result.iterations;
     }
-    EXPECT_EQ(solver_->solve(*hand_, request).cost, previous) << "trial " << trial << ": starts = 0 is all of them";
+    EXPECT_EQ(solver_->solve(*hand_, request).merit(), previous) << "trial " << trial << ": starts = 0 is all of them";
   }
 }
 
@@ -292,7 +314,7 @@ TEST_P(IkConformance, BadWarmStartsAreClampedOrIgnored) {
     const Eigen::VectorXd truth = random_configuration(random);
     IkRequest request;
     request.targets = targets_of(truth);
-    request.tolerance = hand_case().tolerance;
+    request.reachability = &*reach_;
     Eigen::VectorXd outside = truth;
     for (Eigen::Index k = 0; k < outside.size(); ++k)
       if (std::isfinite(upper_[k])) outside[k] = upper_[k] + 1.0;
@@ -314,7 +336,7 @@ TEST_P(IkConformance, DeterministicAndThreadSafe) {
   for (IkRequest& request : requests) {
     request.targets = targets_of(random_configuration(random));
     request.targets.points(0, 0) += 3.0;  // some unreachable: the closest configuration
-    request.tolerance = hand_case().tolerance;
+    request.reachability = &*reach_;
   }
   std::vector<Eigen::VectorXd> first;
   for (const IkRequest& request : requests) first.push_back(solver_->solve(*hand_, request).variables);
@@ -348,6 +370,7 @@ TEST_P(IkConformance, AgreesWithTheClosedForm) {
   double reach = 0.0;
   {
     IkRequest far;
+    far.reachability = &*reach_;
     far.targets.points.setZero(3, 2);
     far.targets.normals.setZero(3, 2);
     far.targets.points(0, 1) = 1000.0;
@@ -372,6 +395,7 @@ TEST_P(IkConformance, AgreesWithTheClosedForm) {
     (d > reach ? above : below) += 1;
     IkRequest request;
     request.targets = targets;
+    request.reachability = &*reach_;
     const IkResult expected = closed_form->solve(*hand_, request);
     const IkResult result = solver_->solve(*hand_, request);
     ASSERT_NE(result.status, IkStatus::failed) << result.message;
@@ -423,10 +447,11 @@ TEST_P(IkConformance, HandFaultsBecomeStatuses) {
   for (const auto fault : {FaultyHand::Fault::throws, FaultyHand::Fault::nan})
     for (const int healthy : {0, 1, 2, 5}) {
       const FaultyHand faulty(*hand_, fault, healthy);
+      const Reachability reach(faulty, nullptr, criterion(hand_case().tolerance));
       IkRequest request;
       request.targets = targets_of(random_configuration(random));
       request.targets.points.array() += 0.25;
-      request.tolerance = hand_case().tolerance;
+      request.reachability = &reach;
       IkResult result;
       ASSERT_NO_THROW(result = solver_->solve(faulty, request));
       ASSERT_NE(result.status, IkStatus::failed) << result.message;
@@ -449,12 +474,12 @@ class IkOptions : public ::testing::TestWithParam<std::string> {
 TEST_P(IkOptions, DefaultsAreValidAndBadValuesAreRefused) {
   EXPECT_FALSE(configure(*load(), {}));
   for (const auto& [key, value] : std::map<std::string, std::string>{
-           {"max_iterations", "0"}, {"starts", "-1"}, {"normal_weight", "-1"}, {"normal_weight", "inf"}}) {
+           {"max_iterations", "0"}, {"starts", "-1"}}) {
     const auto problem = configure(*load(), {{key, value}});
     ASSERT_TRUE(problem) << key << " = " << value << " accepted";
     EXPECT_EQ(problem->key, key);
   }
-  EXPECT_FALSE(configure(*load(), {{"starts", "1"}, {"max_iterations", "5"}, {"normal_weight", "0"}}));
+  EXPECT_FALSE(configure(*load(), {{"starts", "1"}, {"max_iterations", "5"}}));
 }
 
 TEST_P(IkOptions, LoadsUnderItsNameAndSaysWhatItHandles) {
@@ -484,6 +509,9 @@ TEST(IkNlopt, EveryOfferedAlgorithmSolvesTwoFingerRoundTrips) {
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const auto hand = loader.load<Hand>("two_finger_opening");
   ASSERT_FALSE(configure(*hand, {}));
+  ReachCriterion criterion;
+  criterion.reach_tolerance = 1e-3;
+  const Reachability reach(*hand, nullptr, criterion);
   for (const std::string algorithm :
        {"LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS", "LD_TNEWTON_PRECOND_RESTART", "LD_TNEWTON_PRECOND",
         "LD_TNEWTON_RESTART", "LD_TNEWTON", "LD_VAR1", "LD_VAR2", "LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LN_SBPLX"}) {
@@ -502,7 +530,7 @@ TEST(IkNlopt, EveryOfferedAlgorithmSolvesTwoFingerRoundTrips) {
       request.targets.points.col(0) << coordinate(random), coordinate(random), 0.0;
       const double d = distance(random), a = angle(random);
       request.targets.points.col(1) = request.targets.points.col(0) + d * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-      request.tolerance = 1e-3;
+      request.reachability = &reach;
       const IkResult result = solver->solve(*hand, request);
       ASSERT_NE(result.status, IkStatus::failed) << algorithm << ": " << result.message;
       solved += result.status == IkStatus::solved;

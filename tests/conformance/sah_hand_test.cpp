@@ -90,6 +90,12 @@ class SahHandTest : public ::testing::Test {
     hand_->forward_kinematics(q, k, false);
     return k.positions;
   }
+  // The targets a configuration reaches exactly: its fingertips and their normals.
+  ContactTargets targets_of(const Eigen::VectorXd& q) const {
+    FingertipKinematics k;
+    hand_->forward_kinematics(q, k, false);
+    return {k.positions, k.normals};
+  }
 
   PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
   PluginPtr<Hand> hand_;
@@ -166,6 +172,55 @@ TEST_F(SahHandTest, AnalyticJacobiansMatchFiniteDifferences) {
         const bool own = v >= 19 ? (v - 19) / 2 == f : (v <= 9 ? f == 0 : (v - 10) / 3 + 1 == f);
         if (!own) EXPECT_EQ(k.position_jacobian.middleRows<3>(3 * f).col(v).norm(), 0.0) << f << " " << v;
       }
+  }
+}
+
+// The collision bodies: the fingertip sphere of each finger sits behind its contact
+// (centre = contact − 10 · normal, sah.md), the phalanx capsules run joint to joint, and
+// the pose Jacobians (the reference point a and the angular velocity, from which every
+// other point's velocity follows) match finite differences of both capsule ends.
+TEST_F(SahHandTest, CollisionBodiesFollowTheChainAndTheirJacobiansMatchFiniteDifferences) {
+  const std::vector<CollisionBody> bodies = hand_->collision_bodies();
+  ASSERT_EQ(bodies.size(), 18u);
+  std::mt19937 rng(7);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 30; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Eigen::VectorXd q = random_configuration(rng);
+    BodyPoses poses;
+    hand_->body_poses(q, poses, true);
+    ASSERT_EQ(poses.poses.size(), bodies.size());
+    ASSERT_EQ(poses.jacobian.rows(), 6 * 18);
+    ASSERT_EQ(poses.jacobian.cols(), kVariables);
+    FingertipKinematics k;
+    hand_->forward_kinematics(q, k, false);
+    int tips = 0;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (!bodies[b].fingertip) continue;
+      ++tips;
+      const auto f = static_cast<Eigen::Index>(bodies[b].finger);
+      EXPECT_EQ(bodies[b].shape, BodyShape::sphere);
+      EXPECT_DOUBLE_EQ(bodies[b].radius, 10.0);
+      EXPECT_LT((poses.poses[b].a - (k.positions.col(f) - 10.0 * k.normals.col(f))).norm(), 2e-5) << bodies[b].name;
+    }
+    EXPECT_EQ(tips, 4);
+    for (Eigen::Index v = 0; v < kVariables; ++v) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus[v] += h;
+      minus[v] -= h;
+      BodyPoses p, m;
+      hand_->body_poses(plus, p, false);
+      hand_->body_poses(minus, m, false);
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        const Eigen::Vector3d da = (p.poses[b].a - m.poses[b].a) / (2.0 * h);
+        const Eigen::Vector3d db = (p.poses[b].b - m.poses[b].b) / (2.0 * h);
+        const Eigen::Vector3d ja = poses.jacobian.block<3, 1>(6 * static_cast<Eigen::Index>(b), v);
+        const Eigen::Vector3d w = poses.jacobian.block<3, 1>(6 * static_cast<Eigen::Index>(b) + 3, v);
+        const Eigen::Vector3d jb = ja + w.cross(poses.poses[b].b - poses.poses[b].a);
+        EXPECT_LT((da - ja).norm(), 1e-4 * std::max(1.0, da.norm())) << bodies[b].name << " a / d q" << v;
+        EXPECT_LT((db - jb).norm(), 1e-4 * std::max(1.0, db.norm())) << bodies[b].name << " b / d q" << v;
+      }
+    }
   }
 }
 
@@ -305,13 +360,13 @@ TEST_F(SahHandTest, StartingPosturesAreWithinBoundsAndFitTheTargets) {
   std::vector<double> errors;
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd q = random_configuration(rng);
-    errors.push_back(best_start_error(*hand_, ContactTargets{tips(q), tips(q)}, lower_, upper_));
+    errors.push_back(best_start_error(*hand_, targets_of(q), lower_, upper_));
   }
   std::nth_element(errors.begin(), errors.begin() + 25, errors.end());
   EXPECT_LT(errors[25], 50.0) << "median over random configurations";
 
   // A target set made by a starting posture itself (any wrist, the Euler singularity
-  // q4 = ±90° included) is fitted exactly.
+  // q4 = ±90° included) is fitted exactly: its contacts and sphere centres.
   {
     ContactTargets seed;
     seed.points = tips(random_configuration(rng));
@@ -324,11 +379,11 @@ TEST_F(SahHandTest, StartingPosturesAreWithinBoundsAndFitTheTargets) {
       if (index % 3 == 2) q[4] = -std::numbers::pi / 2;
       ++index;
       SCOPED_TRACE("posture " + std::to_string(index - 1));
-      ContactTargets targets{tips(q), tips(q)};
+      const ContactTargets targets = targets_of(q);
       const std::vector<Eigen::VectorXd> again = hand_->starting_postures(targets);
       double best = std::numeric_limits<double>::infinity();
       for (const Eigen::VectorXd& p : again) best = std::min(best, (tips(p) - targets.points).colwise().norm().maxCoeff());
-      EXPECT_LT(best, 1e-6);
+      EXPECT_LT(best, 1e-4);  // not 0: the printed thumb constants make its normal differ from (contact − centre) / 10 by ~4e-7
     }
   }
 

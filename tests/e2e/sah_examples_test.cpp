@@ -1,36 +1,107 @@
 // The paper's SAH examples (§4.2, Examples 3-5), run as a user runs them, and their
-// results checked independently: joints within the limits of the SAH reference, the
-// hand's FK of the reported joints and wrist gives the reported fingertips, every
-// fingertip within finger_tolerance of its contact (R within reach_tolerance), and the
-// contacts FC by an oracle that
-// shares no code with the framework's hull.
+// results checked with geometry of this test's own (tests/framework/sah_reference.hpp,
+// written from sah.md): the fingertips recomputed from the reported wrist, joints and
+// tip angles equal the reported ones; every check of the reachability criterion holds
+// for that recomputed hand against the object read as a prism of the reported
+// thickness (no plugin or framework check is asked); the walk ran (more than 0 ICRS, as
+// in the paper); and the contacts are FC by an oracle that shares no code with the
+// framework's hull.
 #include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "reachgrasp/hand.hpp"
-#include "reachgrasp/plugin_loader.hpp"
+#include "sah_reference.hpp"
 #include "wrench_oracle.hpp"
 
 namespace reachgrasp::testing {
 namespace {
 
 using nlohmann::json;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+namespace ref = sah;
 
 constexpr double kDegree = M_PI / 180.0;
 
+double config_number(const json& r, const char* key) {
+  return std::stod(r["config"]["search"][key].get<std::string>());
+}
+
+// What a reported configuration does, recomputed: per check, the worst value.
+struct Independent {
+  double worst_distance = 0, worst_centre = 0, worst_angle_deg = 0, deepest_tip = -INFINITY;
+  double link_clearance = INFINITY, palm_clearance = INFINITY, tip_gap = INFINITY, finger_clearance = INFINITY;
+  double cost = 0;
+};
+
+Independent recompute(const json& r, ref::Configuration& c, std::array<ref::Finger, 4>& fingers) {
+  const json& hand = r["grasp"]["hand"];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) c.wrist(i, j) = hand["wrist"][i][j];
+  for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];
+  for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
+  fingers = ref::fingers(c);
+
+  ref::Solid solid;
+  for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
+  solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+
+  Independent out;
+  for (int i = 0; i < 4; ++i) {
+    const ref::Finger& f = fingers[static_cast<std::size_t>(i)];
+    const std::size_t k = r["grasp"]["contacts"][i];
+    const Vector3d p(r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0);
+    const Vector3d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0);
+    const double distance = (f.contact - p).norm();
+    out.cost += distance;
+    out.worst_distance = std::max(out.worst_distance, distance);
+    out.worst_centre = std::max(out.worst_centre, (f.centre - (p - ref::kTipRadius * n)).norm());
+    out.worst_angle_deg = std::max(out.worst_angle_deg, std::acos(std::clamp(f.normal.dot(n), -1.0, 1.0)) / kDegree);
+    out.deepest_tip = std::max(out.deepest_tip, ref::kTipRadius - solid.signed_distance(f.centre));
+    for (const auto& [a, b] : {std::pair{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}})
+      out.link_clearance = std::min(out.link_clearance, solid.segment_lower_bound(a, b) - ref::kPhalanxRadius);
+    for (int j = i + 1; j < 4; ++j) {
+      const ref::Finger& g = fingers[static_cast<std::size_t>(j)];
+      out.tip_gap = std::min(out.tip_gap, (f.centre - g.centre).norm() - 2 * ref::kTipRadius);
+      const std::pair<Vector3d, Vector3d> fl[] = {{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}};
+      const std::pair<Vector3d, Vector3d> gl[] = {{g.base, g.second}, {g.second, g.third}, {g.third, g.distal_end}};
+      for (const auto& [a0, a1] : fl)
+        for (const auto& [b0, b1] : gl)
+          out.finger_clearance =
+              std::min(out.finger_clearance, ref::segment_segment_lower_bound(a0, a1, b0, b1) - 2 * ref::kPhalanxRadius);
+      for (const auto& [b0, b1] : gl)
+        out.finger_clearance = std::min(out.finger_clearance, ref::segment_segment_lower_bound(f.centre, f.centre, b0, b1) -
+                                                                  ref::kTipRadius - ref::kPhalanxRadius);
+      for (const auto& [a0, a1] : fl)
+        out.finger_clearance = std::min(out.finger_clearance, ref::segment_segment_lower_bound(g.centre, g.centre, a0, a1) -
+                                                                  ref::kTipRadius - ref::kPhalanxRadius);
+    }
+  }
+  const Vector3d pivot = c.wrist.topLeftCorner<3, 3>() * ref::kThumbPivot + c.wrist.topRightCorner<3, 1>();
+  out.link_clearance =
+      std::min(out.link_clearance, solid.segment_lower_bound(pivot, fingers[0].base) - ref::kThumbBaseRadius);
+  out.palm_clearance = ref::palm_lower_bound(c, solid);
+  return out;
+}
+
 class SahExample : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(SahExample, FindsAReachableForceClosureGraspWithAConsistentHand) {
+TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
   const auto out = scratch_directory(GetParam());
   const CommandResult run = run_command({"run", paper_experiment(GetParam()), "--out", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
   const json r = json::parse(read_file(out / "result.json"));
+  const std::string figure = read_file(out / "figure.svg");
   std::filesystem::remove_all(out);
   ASSERT_EQ(r["status"], "found");
+  EXPECT_GT(r["search"]["icrs"].size(), 0u) << "found at the start: the walk was not exercised";
   const json& grasp = r["grasp"];
   const json& hand = grasp["hand"];
 
@@ -43,53 +114,91 @@ TEST_P(SahExample, FindsAReachableForceClosureGraspWithAConsistentHand) {
     EXPECT_GE(joints[j], lower[j] * kDegree - 1e-9) << hand["joint_names"][j];
     EXPECT_LE(joints[j], upper[j] * kDegree + 1e-9) << hand["joint_names"][j];
   }
+  const std::vector<double> tips = hand["tip_angles"];
+  for (std::size_t t = 0; t < 8; ++t) {
+    EXPECT_GE(tips[t], (t % 2 ? -15.0 : -35.0) * kDegree - 1e-9) << "tip angle " << t;
+    EXPECT_LE(tips[t], (t % 2 ? 80.0 : 35.0) * kDegree + 1e-9) << "tip angle " << t;
+  }
 
-  // FK of the reported wrist, joints and tip angles gives the reported fingertips.
-  Eigen::Matrix4d wrist;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) wrist(i, j) = hand["wrist"][i][j];
-  const Eigen::Matrix3d rotation = wrist.topLeftCorner<3, 3>();
+  ref::Configuration c;
+  std::array<ref::Finger, 4> fingers;
+  const Independent got = recompute(r, c, fingers);
+  const Eigen::Matrix3d rotation = c.wrist.topLeftCorner<3, 3>();
   EXPECT_LT((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm(), 1e-9);
   EXPECT_NEAR(rotation.determinant(), 1.0, 1e-9);
-  const std::vector<double> tips = hand["tip_angles"];
-  ASSERT_EQ(tips.size(), 8u);
-  Eigen::VectorXd q(27);
-  q.head<3>() = wrist.topRightCorner<3, 1>();
-  q.segment<3>(3) = rotation.eulerAngles(2, 1, 0);  // R = Rz Ry Rx
-  for (int j = 0; j < 13; ++j) q[6 + j] = joints[j];
-  for (int t = 0; t < 8; ++t) q[19 + t] = tips[t];
-  const PluginPtr<Hand> sah = PluginLoader({REACHGRASP_PLUGIN_DIR}).load<Hand>("sah");
-  FingertipKinematics fk;
-  sah->forward_kinematics(q, fk, false);
+  for (int i = 0; i < 4; ++i) {
+    const Vector3d reported(hand["fingertips"][i][0], hand["fingertips"][i][1], hand["fingertips"][i][2]);
+    EXPECT_LT((fingers[static_cast<std::size_t>(i)].contact - reported).norm(), 1e-6) << "finger " << i;
+  }
 
-  const double tolerance = std::stod(r["config"]["search"]["finger_tolerance"].get<std::string>());
+  // Every check of the criterion, with this test's own geometry.
+  const double finger_tolerance = config_number(r, "finger_tolerance");
+  EXPECT_LE(got.worst_distance, finger_tolerance) << "a fingertip is off its contact";
+  EXPECT_LE(got.worst_centre, finger_tolerance) << "a sphere centre is off the second target p - r n";
+  EXPECT_LE(got.cost, config_number(r, "reach_tolerance"));
+  EXPECT_NEAR(got.cost, grasp["cost"].get<double>(), 1e-6);
+  EXPECT_LE(got.worst_angle_deg, config_number(r, "normal_tolerance")) << "a fingertip presses sideways";
+  EXPECT_LE(got.deepest_tip, config_number(r, "penetration_tolerance") + 1e-9) << "a fingertip is inside the object";
+  EXPECT_GE(got.link_clearance, 0.0) << "a link is inside the object";
+  EXPECT_GE(got.palm_clearance, 0.0) << "the palm is inside the object";
+  EXPECT_GE(got.tip_gap, 0.0) << "two fingertip spheres intersect";
+  EXPECT_GE(got.finger_clearance, 0.0) << "two fingers intersect";
+  // ... and the report agrees.
+  EXPECT_TRUE(grasp["reachable"].get<bool>());
+  EXPECT_EQ(grasp["reach"]["failed"], "");
+  EXPECT_TRUE(grasp["reach"]["hand"]["collision_free"].get<bool>());
+  EXPECT_EQ(figure.find("class=\"body violation\""), std::string::npos) << "the figure marks a violation";
+  EXPECT_NE(figure.find("class=\"body\""), std::string::npos) << "the figure draws no collision body";
+
+  // The contacts are force closure (independent oracle).
   const double mu = r["contact"]["friction"];
   const double rho = r["object"]["torque_scale"];
   Eigen::Matrix3Xd wrenches(3, 8);
-  double cost = 0.0;
   for (int i = 0; i < 4; ++i) {
     const std::size_t k = grasp["contacts"][i];
-    const Eigen::Vector3d reported(hand["fingertips"][i][0], hand["fingertips"][i][1], hand["fingertips"][i][2]);
-    EXPECT_LT((fk.positions.col(i) - reported).norm(), 1e-6) << "finger " << i;
-    const Eigen::Vector2d p(r["object"]["points"][k][0], r["object"]["points"][k][1]);
-    const Eigen::Vector2d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1]);
-    const double distance = (reported - Eigen::Vector3d(p.x(), p.y(), 0.0)).norm();
-    EXPECT_LE(distance, tolerance) << "finger " << i << " is " << distance << " mm from contact " << k;
-    cost += distance;
-    const Eigen::Vector2d t(n.y(), -n.x());
+    const Vector2d p(r["object"]["points"][k][0], r["object"]["points"][k][1]);
+    const Vector2d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1]);
+    const Vector2d t(n.y(), -n.x());
     for (int e = 0; e < 2; ++e) {
-      const Eigen::Vector2d f = (n + (e == 0 ? mu : -mu) * t).normalized();
+      const Vector2d f = (n + (e == 0 ? mu : -mu) * t).normalized();
       wrenches.col(2 * i + e) << f, (p.x() * f.y() - p.y() * f.x()) / rho;
     }
   }
-  EXPECT_NEAR(cost, grasp["cost"].get<double>(), 1e-6);
-  EXPECT_LE(cost, std::stod(r["config"]["search"]["reach_tolerance"].get<std::string>()));
   EXPECT_TRUE(grasp["force_closure"].get<bool>());
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
+  std::cout << "[ sah ] " << GetParam() << ": " << r["search"]["icrs"].size() << " ICRS, "
+            << r["search"]["evaluations"] << " IK calls, " << r["search"]["ik_solves"] << " local solves, "
+            << r["timing"]["total"].get<double>() << " s" << std::endl;
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
+
+// The independent model itself: it reproduces sah.md's forward-kinematics vectors.
+TEST(SahReference, ReproducesTheFkVectors) {
+  std::ifstream in(std::string(REACHGRASP_SOURCE_DIR) + "/tests/data/sah_fk_vectors.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 1u + 13 + 8 + 24);
+    ref::Configuration c;
+    for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = v[static_cast<std::size_t>(1 + j)];
+    for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = v[static_cast<std::size_t>(14 + t)];
+    const auto fingers = ref::fingers(c);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Vector3d centre(v[22 + 6 * i], v[23 + 6 * i], v[24 + 6 * i]);
+      const Vector3d contact(v[25 + 6 * i], v[26 + 6 * i], v[27 + 6 * i]);
+      EXPECT_LT((fingers[i].centre - centre).norm(), 1e-5) << "case " << v[0] << ", finger " << i;
+      EXPECT_LT((fingers[i].contact - contact).norm(), 1e-5) << "case " << v[0] << ", finger " << i;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 12);
+}
 
 }  // namespace
 }  // namespace reachgrasp::testing

@@ -13,6 +13,7 @@
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/prism.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/search.hpp"
 
@@ -36,6 +37,7 @@ struct Experiment {
   std::filesystem::path file;
   ObjectSpec object_spec;
   std::shared_ptr<const Object> object;
+  std::shared_ptr<const Prism> solid;  // the object as a solid: its contour as a prism of [object] thickness
   double friction = 0.5;  // [contact] friction: Coulomb μ, finite, >= 0
   SearchOptions search;
   OutputOptions output;

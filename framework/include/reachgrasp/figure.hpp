@@ -13,6 +13,7 @@ struct FigureOptions {
   double friction = 0.5;                  // μ, to draw friction cones at the final contacts
   std::vector<std::string> finger_names;  // legend, one per finger ("finger i" when missing)
   std::string title;                      // e.g. experiment file name and status
+  double thickness = 0.0;                 // the object's prism thickness, for the caption (0: none)
 };
 
 // An SVG document (UTF-8 text, ending in "</svg>\n") showing a search result:
@@ -24,8 +25,11 @@ struct FigureOptions {
 // one-point region shows); the first start's contacts (hollow circles, "#1"); the
 // final contacts (result.grasp, when has_grasp) as filled circles with their friction
 // cones (edges n ± μt inside the object, ~12% of the object size); the hand's link
-// polylines and fingertips (crosses), projected on the plane; a legend and a caption
-// (status, contacts, R, ε, number of ICRS).
+// polylines and fingertips (crosses), projected on the plane; the hand's collision
+// bodies projected on the plane (capsules as round-capped strokes of their diameter,
+// spheres as circles, boxes by their edges), red with class "violation" where a finger
+// fails a check of the criterion, or the palm meets the object; a legend and a caption
+// (status, contacts, R, ε, failed checks, the prism's thickness, number of ICRS).
 //
 // Right panel, only for two-finger results: grasp space [0,N)×[0,N) (u1 = finger 0
 // horizontal, u2 = finger 1 vertical, origin bottom-left, one cell per grasp); each
@@ -34,7 +38,8 @@ struct FigureOptions {
 // grasp a filled dot; ticks at 0, N/4, N/2, 3N/4, N.
 //
 // Elements carry classes for tools and tests: panel-object, panel-grasp-space, icr,
-// start, contact, cone, link, fingertip, box, box-label, final-grasp, legend, caption.
+// start, contact, cone, link, fingertip, body, violation, box, box-label, final-grasp,
+// legend, caption.
 // Deterministic: the same input gives the same bytes. Throws std::invalid_argument when
 // the result does not fit the object (a contact or an interval outside 0..N-1).
 std::string render_figure_svg(const Object& object, const SearchResult& result,

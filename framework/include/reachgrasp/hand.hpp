@@ -32,6 +32,41 @@ struct FingertipKinematics {
   Eigen::MatrixXd normal_jacobian;    // (3 n) x variable_count: d normals / d q
 };
 
+// The collision geometry of a hand (DESIGN §1.5): rigid convex bodies, each attached to
+// one link. A hand without bodies has abstract fingertip points (the paper's §4.1 hand):
+// only the distance checks of the reachability criterion apply to it.
+enum class BodyShape {
+  sphere,   // centre a, radius
+  capsule,  // the points within `radius` of the segment a–b
+  box,      // centre a, axes the columns of `rotation`, half extents
+};
+const char* to_string(BodyShape shape);
+
+// One body, as the hand declares it once (its size; where it is comes from body_poses).
+struct CollisionBody {
+  std::string name;            // e.g. "index_distal", "palm"
+  BodyShape shape = BodyShape::sphere;
+  int finger = -1;             // the finger it belongs to (finger order); -1: the palm
+  bool fingertip = false;      // the finger's contact body: a sphere whose surface point
+                               // along the fingertip normal is forward_kinematics' contact
+  double radius = 0.0;         // sphere, capsule (object units, >= 0)
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box (object units, > 0)
+};
+
+// Where the bodies are at a configuration, object frame, in collision_bodies() order.
+struct BodyPose {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();  // sphere and box: centre; capsule: one end
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();  // capsule: the other end (else = a)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // box: object-from-box rotation
+};
+struct BodyPoses {
+  std::vector<BodyPose> poses;
+  // (6 bodies) x variable_count(), on request: rows 6k..6k+2 are d a_k / dq (object
+  // units per unit of q), rows 6k+3..6k+5 the angular velocity of body k per unit of q
+  // (rad). The velocity of any point x of body k is then d a_k + ω_k × (x − a_k).
+  Eigen::MatrixXd jacobian;
+};
+
 // A configuration as reported in result.json (grasp.hand) and drawn in figures.
 struct HandConfiguration {
   std::vector<std::string> joint_names;
@@ -40,6 +75,8 @@ struct HandConfiguration {
   std::vector<Eigen::Vector3d> fingertips;  // fingertip contact points, object frame
   std::vector<std::pair<std::string, std::vector<double>>> extras;  // model-specific values
   std::vector<std::vector<Eigen::Vector3d>> links;  // polylines to draw the hand, object frame
+  std::vector<CollisionBody> bodies;                // the collision bodies (if any) ...
+  std::vector<BodyPose> body_poses;                 // ... and where they are, object frame
 };
 
 // A hand: n fingers, a vector q of `variable_count()` bounded variables (joints and,
@@ -78,6 +115,13 @@ class Hand : public Plugin {
 
   // The report of a configuration q (joints, wrist, fingertips, drawing).
   virtual HandConfiguration describe(const Eigen::VectorXd& q) const = 0;
+
+  // Collision geometry. Default: none (abstract fingertip points). A hand with bodies
+  // gives each finger exactly one fingertip body (a sphere) and overrides body_poses.
+  virtual std::vector<CollisionBody> collision_bodies() const { return {}; }
+  // The poses of collision_bodies() at q (size variable_count(), within bounds); with
+  // Jacobian on request. Default: throws std::logic_error (a hand without bodies).
+  virtual void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
 };
 
 }  // namespace reachgrasp

@@ -2,50 +2,47 @@
 // The inverse-kinematics plugin interface and the reachability cost (DESIGN §1.5).
 
 #include <cstddef>
-#include <limits>
 #include <string>
 
 #include <Eigen/Core>
 
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/plugin.hpp"
+#include "reachgrasp/reachability.hpp"
 
 namespace reachgrasp {
 
 enum class IkStatus {
-  solved,       // every fingertip within tolerance of its target: cost <= tolerance
-  approximate,  // the closest configuration found, cost > tolerance
+  solved,       // the configuration passes every check of the criterion (reachable)
+  approximate,  // the closest configuration found; some check fails (reach says which)
   failed,       // the solver could not produce a configuration (message says why)
 };
 const char* to_string(IkStatus status);
 
-using FingerDistances = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxFingers, 1>;
-
 struct IkRequest {
   ContactTargets targets;
   const Eigen::VectorXd* warm_start = nullptr;  // a configuration to start from, if any
-  double tolerance = 1e-6;  // reach tolerance on the cost R, object units, >= 0
-  double finger_tolerance = std::numeric_limits<double>::infinity();  // on each ‖p_i − q_i‖, object units
-
-  // Whether fingertips this far from their contacts reach them: R <= tolerance and every
-  // distance <= finger_tolerance. The framework grades every solver with this.
-  bool reached(const Eigen::Ref<const Eigen::VectorXd>& finger_distance) const {
-    return finger_distance.sum() <= tolerance && finger_distance.maxCoeff() <= finger_tolerance;
-  }
+  // The criterion the result is graded with and the residuals a least-squares solver
+  // minimises (required; built once per hand and object).
+  const Reachability* reachability = nullptr;
 };
 
 struct IkResult {
   IkStatus status = IkStatus::failed;
   Eigen::VectorXd variables;     // the configuration found (the closest one if not solved)
-  FingerDistances finger_distance;  // ‖p_i − q_i‖ per finger, object units
-  double cost = 0.0;             // R = Σ finger_distance (paper eq. 1); +inf when failed
+  ReachReport reach;             // every check of the criterion on `variables` (framework's grade)
+  double cost = 0.0;             // R = Σ ‖p_i − q_i‖ (paper eq. 1) = reach.cost; +inf when failed
   int iterations = 0;            // solver iterations, summed over starts
   int starts = 1;                // local solves run (multi-start solvers: starts tried)
   std::string message;
+
+  // What the walk orders grasps by: R plus how far the configuration is from meeting the
+  // other checks (ReachReport::violation), object units; +inf when failed.
+  double merit() const { return cost + reach.violation; }
 };
 
-// Puts the fingertips of a hand on contact points. The cost and the status are
-// computed by the framework from the hand's forward kinematics of the returned
+// Puts the fingertips of a hand on contact points. The cost, the checks and the status
+// are computed by the framework (Reachability::evaluate) from the returned
 // configuration, so every solver is judged the same way.
 class IkSolver : public Plugin {
  public:

@@ -1,8 +1,8 @@
 #pragma once
 // What the generic multi-start IK solvers share (the Ceres and NLopt plugins): the
-// options max_iterations / starts / normal_weight, the list of starts, the fingertip
-// residuals and their Jacobian, and the best-of-starts loop. A solver only adds its
-// local solve from one start.
+// options max_iterations / starts, the list of starts and the best-of-starts loop. A
+// solver only adds its local solve from one start, minimising the residuals of the
+// request's Reachability (positions as the objective, the other checks as hinges).
 
 #include <optional>
 #include <string>
@@ -14,27 +14,11 @@
 
 namespace reachgrasp {
 
-// The residuals r of configuration q, per finger i: the 3 position errors q_i − p_i
-// (fingertip minus contact, object units) and, when the hand has fingertip normals, the
-// 3 normal errors w (ν_i − n_i) (outward fingertip normal minus inward surface normal,
-// weighted by normal_weight), positions first. `residuals` has fingertip_residual_count()
-// entries; if jacobian != nullptr it gets dr/dq, sized (residuals) x variable_count().
-// `kinematics` is scratch. Throws std::logic_error if the hand gives data of the wrong
-// size and std::domain_error if a residual is not finite.
-Eigen::Index fingertip_residual_count(const Hand& hand, const ContactTargets& targets);
-void fingertip_residuals(const Hand& hand, const ContactTargets& targets, const Eigen::VectorXd& q,
-                         double normal_weight, Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian,
-                         FingertipKinematics& kinematics);
-
-// A value of ‖r‖² below which R <= tolerance / 2 and every finger distance <=
-// finger_tolerance / 2 (R <= sqrt(n) ‖r‖ and every finger distance <= ‖r‖).
-double squared_residual_goal(const IkRequest& request);
-
 // Multi-start: the warm start (clamped into the bounds), then the hand's starting
-// postures (up to `starts`, clamped). It stops at the first start whose fingertips reach
-// their targets as the framework grades it (R from the positions only,
-// IkRequest::reached) and otherwise returns the configuration of smallest R over the
-// starts. `iterations` is summed over the starts tried.
+// postures (up to `starts`, clamped). It stops at the first start whose configuration
+// is reachable as the framework grades it (Reachability::evaluate) and otherwise
+// returns the configuration of smallest merit (R + violation) over the starts.
+// `iterations` is summed over the starts tried.
 class MultiStartIkSolver : public IkSolver {
  public:
   struct Bounds {
@@ -48,7 +32,7 @@ class MultiStartIkSolver : public IkSolver {
     std::string termination;    // shown in the message of the result
   };
 
-  // Adds max_iterations, starts and normal_weight.
+  // Adds max_iterations and starts.
   void declare_options(boost::program_options::options_description& options) override;
   std::optional<OptionProblem> validate() const override;
   std::string capabilities() const override;
@@ -69,12 +53,10 @@ class MultiStartIkSolver : public IkSolver {
   IkResult do_solve(const Hand& hand, const IkRequest& request) const final;
 
   int max_iterations() const { return max_iterations_; }
-  double normal_weight() const { return normal_weight_; }
 
  private:
   int max_iterations_;
   int starts_ = 0;
-  double normal_weight_ = 10.0;
   std::string max_iterations_description_;
 };
 

@@ -61,6 +61,10 @@ struct ObjectSpec {
   double eps = 0.5;           // star: 0 <= eps < 1
   int m = 3;                  // star: number of lobes, >= 1
   std::filesystem::path file;  // polygon, point_file: resolved path of the data file
+  // Every shape: the object is the prism of this thickness over its contour, z in
+  // [-thickness/2, thickness/2], the contacts at z = 0 (DESIGN §1.5); > 0. 20: a flat
+  // object, e.g. 20 mm for the SAH examples. It matters only to hands with bodies.
+  double thickness = 20.0;
 
   // Keys that were written explicitly (a key that does not apply to `shape` is an error).
   std::set<std::string> given_keys;

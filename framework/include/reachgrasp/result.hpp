@@ -26,7 +26,9 @@ struct GraspCheck {
   Grasp grasp;
   FcResult fc;           // the experiment's FC test
   GraspQuality quality;  // ε from the hull
-  IkResult ik;           // the experiment's IK solver
+  bool contacts_compatible = true;  // fingertips can touch these contacts at once
+  std::string contacts_message;     // ... and if not, why
+  IkResult ik;           // the experiment's IK solver, graded by the full criterion
   HandConfiguration hand;
 };
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp);

@@ -19,14 +19,14 @@ namespace reachgrasp {
 
 class ForceClosureTest;
 class BoxSampler;
+class Prism;
 class WrenchModel;
 
 // The [search] section of an experiment file.
 struct SearchOptions {
   std::uint64_t seed = 1;               // drives all randomness of a run
   double quality_ratio = 0.5;           // ρ/ε0 of every ICRS, in (0, 1]
-  double reach_tolerance = 1e-6;        // a grasp is reachable when R <= this (object units), >= 0
-  double finger_tolerance = std::numeric_limits<double>::infinity();  // ... and each fingertip within this, > 0
+  ReachCriterion reach;                 // when a configuration executes a grasp (DESIGN §1.5)
   std::size_t max_iterations = 1000;    // ICRS computed, in all, >= 1
   std::size_t max_evaluations = 100000; // reachability costs evaluated (IK solves), >= 1
   double max_seconds = 60.0;            // wall time of the search (s), > 0
@@ -56,6 +56,7 @@ const char* to_string(SearchStatus status);
 struct IcrsRecord {
   IndependentContactRegions regions;  // seed (finger order), box, ε0, ρ
   double seed_cost = 0.0;             // R of the seed
+  double seed_violation = 0.0;        // ReachReport::violation of the seed (its merit is the sum)
   std::size_t start = 0;              // which start (0-based) it belongs to
   std::size_t assignment = 0;         // index into Hand::distinct_assignments()
 };
@@ -85,17 +86,23 @@ struct SearchResult {
   std::size_t evaluations = 0;  // reachability costs evaluated (IK calls)
   std::size_t ik_solves = 0;    // local IK solves run by those calls (IkResult::starts summed)
   std::size_t fc_calls = 0;     // FC test calls (start selection)
+  std::size_t incompatible = 0; // grasps skipped: fingertips cannot touch those contacts at once
   std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
 };
 
-// Runs the search of DESIGN §1.6 on an object, with one plugin of each kind. All
-// arguments must outlive the call; none is modified. Never throws for numerical
-// trouble: that becomes a status.
-SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Hand& hand,
+// Runs the search of DESIGN §1.6 on an object, with one plugin of each kind. `solid` is
+// the object as a solid (null: none, checks against it do not apply). All arguments
+// must outlive the call; none is modified. Never throws for numerical trouble: that
+// becomes a status.
+SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Prism* solid, const Hand& hand,
                                     const ForceClosureTest& fc_test, const BoxSampler& sampler,
                                     const IkSolver& ik, const SearchOptions& options);
 
 // The contact targets of a grasp in finger order: points and inward normals (z = 0).
 ContactTargets contact_targets(const Object& object, const Grasp& grasp);
+
+// The hand's report of configuration q with its collision bodies added (for result.json
+// and figures).
+HandConfiguration describe_configuration(const Hand& hand, const Eigen::VectorXd& q);
 
 }  // namespace reachgrasp

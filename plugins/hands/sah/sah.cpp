@@ -25,12 +25,18 @@
 // contact point), both in the object frame, and on request their analytic Jacobians with
 // respect to all 27 variables. There is no closed-form IK.
 //
+// Collision bodies (collision_bodies / body_poses, sizes below): per finger the
+// proximal, middle and distal phalanx as capsules and the fingertip sphere (the thumb
+// also its base link from the opposition pivot), and the palm as a box, with analytic
+// Jacobians of their poses.
+//
 // The thumb base frame uses sah.md's numbers as printed (0.57358, 0.81915 for sin/cos
 // 35°), as the FK vectors do; that frame is orthonormal only to ~4e-7, so the normal is
 // normalised explicitly (it differs from (contact - centre)/10 by less than 1e-6).
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -63,6 +69,23 @@ constexpr double kTipRadius = 10.0;
 
 // The thumb's opposition rotation turns its base about the palm z axis through this point.
 const Vector3d kThumbPivot(-3.0, 27.1, 97.0);
+
+// Collision geometry (mm). sah.md fixes the joint positions and the 10 mm fingertip
+// sphere; the other sizes are this project's estimates, not the SAH datasheet's (which
+// is not among the project's references):
+// - each phalanx a capsule of radius 8 along its link (a finger 16 mm thick); the distal
+//   one ends 10 mm (a tip radius) short of the sphere centre, where the fingertip sphere
+//   takes over, so that the sphere alone is the finger's extreme around its contact;
+// - the thumb's base link a capsule of radius 10 from the opposition pivot to the thumb
+//   base (it turns with thumb_rot);
+// - the palm a box spanning the finger bases (y = ±40.2 ± 8, sah.md) from the wrist
+//   (z = 0) to just below them (z = 135), 30 mm thick: x from −25 (back) to +5 (palm
+//   side, where the fingers flex), the finger joint axes at x = −4.3 inside it.
+constexpr double kPhalanxRadius = 8.0;
+constexpr double kThumbBaseRadius = 10.0;
+const Vector3d kPalmCentre(-10.0, 0.0, 67.5);
+const Vector3d kPalmHalfExtents(15.0, 50.0, 67.5);
+constexpr const char* kFingerNames[kFingers] = {"thumb", "index", "middle", "ring"};
 
 // Index of the abduction joint of finger i in q (flexion 1 and 2 follow it).
 constexpr Index abduction_index(Index finger) { return 7 + 3 * finger; }
@@ -127,6 +150,7 @@ Matrix3d rot_z(double a) {
 struct FingerState {
   Vector3d contact, centre, normal;    // normal: unit, outward
   Vector3d base, second, third;        // joint positions: base (abduction, flexion 1), flexion 2, flexion 3
+  Vector3d abduction_axis, flexion_axis;  // unit joint axes (flexion 1, 2 and 3 are parallel)
   Eigen::Matrix<double, 3, 6> d_contact, d_normal;
 };
 
@@ -148,6 +172,8 @@ void finger_state(const BaseFrame& base, double abd, double f1, double f2, doubl
   const Vector3d contact = centre + kTipRadius * m;
 
   const Matrix3d& rb = base.rotation;
+  out.abduction_axis = rb.col(2);
+  out.flexion_axis = rb * a.col(2);
   out.base = base.origin;
   out.second = base.origin + rb * j2;
   out.third = base.origin + rb * j3;
@@ -235,7 +261,7 @@ class SahHand final : public reachgrasp::Hand {
   }
 
   std::size_t finger_count() const override { return kFingers; }
-  std::vector<std::string> finger_names() const override { return {"thumb", "index", "middle", "ring"}; }
+  std::vector<std::string> finger_names() const override { return {std::begin(kFingerNames), std::end(kFingerNames)}; }
 
   std::size_t variable_count() const override { return kVariables; }
   void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
@@ -257,21 +283,26 @@ class SahHand final : public reachgrasp::Hand {
   bool has_fingertip_normals() const override { return true; }
 
   // Each fixed joint posture (kPostures, tip angles 0) with the wrist that best maps its
-  // palm-frame contact points onto the targets (finger i onto target i): the rigid
-  // least-squares fit of Umeyama, without scaling. Always in kPostures' order.
+  // palm-frame contact points and sphere centres onto the targets and the authors' second
+  // targets p − r n (finger i onto target i): the rigid least-squares fit of Umeyama,
+  // without scaling, which turns the fingertip normals towards the surface normals as
+  // far as the posture allows. Always in kPostures' order.
   std::vector<Eigen::VectorXd> starting_postures(const reachgrasp::ContactTargets& targets) const override {
     if (targets.points.cols() != kFingers) throw std::invalid_argument("sah: expected 4 contact targets");
-    const Eigen::Matrix<double, 3, kFingers> goal = targets.points;
+    Eigen::Matrix<double, 3, 2 * kFingers> goal;
+    goal.leftCols<kFingers>() = targets.points;
+    goal.rightCols<kFingers>() = targets.points - kTipRadius * targets.normals;
     std::vector<Eigen::VectorXd> postures;
     postures.reserve(kPostureCount);
     for (const auto& degrees : kPostures) {
       Eigen::VectorXd q = Eigen::VectorXd::Zero(kVariables);
       for (Index j = 0; j < 13; ++j) q[kFirstJoint + j] = degrees[j] * kDeg;
-      Eigen::Matrix<double, 3, kFingers> palm;
+      Eigen::Matrix<double, 3, 2 * kFingers> palm;
       FingerState state;
       for (Index i = 0; i < kFingers; ++i) {
         finger_state_of(q, i, false, state);
         palm.col(i) = state.contact;
+        palm.col(kFingers + i) = state.centre;
       }
       const Eigen::Matrix4d fit = Eigen::umeyama(palm, goal, false);
       q.head<3>() = fit.topRightCorner<3, 1>();
@@ -321,6 +352,89 @@ class SahHand final : public reachgrasp::Hand {
       jp.middleCols<2>(kFirstTip + 2 * i) = dp.rightCols<2>();
       jn.middleCols<2>(kFirstTip + 2 * i) = dn.rightCols<2>();
     }
+  }
+
+  // Per finger: (thumb only) the base link, then proximal, middle and distal phalanx
+  // capsules and the fingertip sphere; then the palm box.
+  std::vector<reachgrasp::CollisionBody> collision_bodies() const override {
+    using reachgrasp::BodyShape;
+    std::vector<reachgrasp::CollisionBody> bodies;
+    for (int i = 0; i < static_cast<int>(kFingers); ++i) {
+      const std::string finger = kFingerNames[i];
+      if (i == 0) bodies.push_back({"thumb_base", BodyShape::capsule, i, false, kThumbBaseRadius, {}});
+      for (const char* link : {"_proximal", "_middle", "_distal"})
+        bodies.push_back({finger + link, BodyShape::capsule, i, false, kPhalanxRadius, {}});
+      bodies.push_back({finger + "_tip", BodyShape::sphere, i, true, kTipRadius, {}});
+    }
+    bodies.push_back({"palm", BodyShape::box, -1, false, 0.0, kPalmHalfExtents});
+    return bodies;
+  }
+
+  // Poses of collision_bodies(). Jacobian: a body's reference point a moves with the
+  // wrist and with the joints up to its link (revolute: u × (a − o) for axis u through o,
+  // object frame); flexion 2 turns both the middle and the distal joint (1:1 coupling).
+  void body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
+    check_size(q);
+    const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
+    const Vector3d t = q.head<3>();
+    const auto to_object = [&](const Vector3d& p) -> Vector3d { return r * p + t; };
+    constexpr std::size_t kBodies = 18;
+    out.poses.resize(kBodies);
+    if (with_jacobian) out.jacobian.setZero(6 * static_cast<Index>(kBodies), kVariables);
+    const double ca = std::cos(q[3]), sa = std::sin(q[3]), cb = std::cos(q[4]), sb = std::sin(q[4]);
+    const Vector3d w_axes[3] = {Vector3d::UnitZ(), Vector3d(-sa, ca, 0.0), Vector3d(ca * cb, sa * cb, -sb)};
+
+    std::size_t body = 0;
+    // One body: a capsule a–b (a sphere when a = b) given in the palm frame, moved by the
+    // joints (variable, palm-frame axis, palm-frame point on it).
+    struct Joint {
+      Index variable;
+      Vector3d axis, point;
+    };
+    const auto add = [&](const Vector3d& a_palm, const Vector3d& b_palm, std::initializer_list<Joint> joints) {
+      reachgrasp::BodyPose& pose = out.poses[body];
+      pose.a = to_object(a_palm);
+      pose.b = to_object(b_palm);
+      pose.rotation = r;
+      if (with_jacobian) {
+        auto linear = out.jacobian.middleRows<3>(6 * static_cast<Index>(body));
+        auto angular = out.jacobian.middleRows<3>(6 * static_cast<Index>(body) + 3);
+        linear.leftCols<3>().setIdentity();
+        for (Index k = 0; k < 3; ++k) {
+          linear.col(3 + k) = w_axes[k].cross(pose.a - t);
+          angular.col(3 + k) = w_axes[k];
+        }
+        for (const Joint& joint : joints) {
+          linear.col(joint.variable) += r * joint.axis.cross(a_palm - joint.point);
+          angular.col(joint.variable) += r * joint.axis;
+        }
+      }
+      ++body;
+    };
+    FingerState state;
+    for (Index i = 0; i < kFingers; ++i) {
+      finger_state_of(q, i, false, state);
+      const Index abd = abduction_index(i);
+      const Joint rot{kFirstJoint, -Vector3d::UnitZ(), kThumbPivot};  // thumb_rot turns the thumb base
+      const Joint abduction{abd, state.abduction_axis, state.base};
+      const Joint flexion1{abd + 1, state.flexion_axis, state.base};
+      const Joint flexion2{abd + 2, state.flexion_axis, state.second};
+      const Joint flexion3{abd + 2, state.flexion_axis, state.third};
+      const Vector3d distal_end = state.third + (kDistal - kTipRadius) / kDistal * (state.centre - state.third);
+      if (i == 0) {
+        add(kThumbPivot, state.base, {rot});
+        add(state.base, state.second, {rot, abduction, flexion1});
+        add(state.second, state.third, {rot, abduction, flexion1, flexion2});
+        add(state.third, distal_end, {rot, abduction, flexion1, flexion2, flexion3});
+        add(state.centre, state.centre, {rot, abduction, flexion1, flexion2, flexion3});
+      } else {
+        add(state.base, state.second, {abduction, flexion1});
+        add(state.second, state.third, {abduction, flexion1, flexion2});
+        add(state.third, distal_end, {abduction, flexion1, flexion2, flexion3});
+        add(state.centre, state.centre, {abduction, flexion1, flexion2, flexion3});
+      }
+    }
+    add(kPalmCentre, kPalmCentre, {});
   }
 
   reachgrasp::HandConfiguration describe(const Eigen::VectorXd& q) const override {

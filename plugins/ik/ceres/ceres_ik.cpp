@@ -1,10 +1,10 @@
 // Generic inverse kinematics by bounded nonlinear least squares (Ceres Solver).
 //
-// Residuals per finger i: the 3 position errors q_i − p_i (fingertip minus contact,
-// object units) and, when the hand has fingertip normals, the 3 normal errors
-// w (ν_i − n_i) (outward fingertip normal minus inward surface normal, weighted by
-// `normal_weight`). One parameter block holds every variable of the hand, with the
-// hand's finite bounds; the Jacobian is the hand's analytic one.
+// Residuals: those of the request's Reachability. Per finger the 3 position errors
+// q_i − p_i (fingertip minus contact, object units: the objective), then one hinge per
+// other check of the criterion (normal angle, fingertip depth, clearances), zero exactly
+// when that check holds with a margin. One parameter block holds every variable of the
+// hand, with the hand's finite bounds; the Jacobian is the hand's analytic one.
 //
 // Bounds. Ceres keeps a bounded parameter in its box by projecting each
 // Levenberg–Marquardt step, which stalls when variables sit on a bound that the step
@@ -18,16 +18,15 @@
 // ended with. A start ends at a point where the held set is stable at convergence (a
 // KKT point), at the goal, or when its iterations are spent.
 //
-// Each start also stops once ½‖r‖² is below a goal that guarantees R <= tolerance / 2
-// and every finger distance <= finger_tolerance / 2.
+// Each start also stops once ½‖r‖² is below a goal that guarantees R <= reach_tolerance
+// / 2 and every finger distance <= finger_tolerance / 2.
 //
 // Multi-start (reachgrasp::MultiStartIkSolver, shared with the NLopt solver, as are the
-// options max_iterations / starts / normal_weight and the residuals): the warm start
-// (clamped into the bounds), then the hand's starting postures. It stops at the first
-// start whose fingertips reach their targets as the framework grades it
-// (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached) and otherwise
-// returns the configuration of smallest R over the starts. `iterations`
-// counts LM iterations (not Ceres' iteration 0) over every round and start.
+// options max_iterations / starts): the warm start (clamped into the bounds), then the
+// hand's starting postures. It stops at the first start whose configuration is reachable
+// as the framework grades it (Reachability::evaluate) and otherwise returns the
+// configuration of smallest merit (R + violation) over the starts. `iterations` counts
+// LM iterations (not Ceres' iteration 0) over every round and start.
 //
 // Only this file includes Ceres (heavy headers).
 #include <algorithm>
@@ -45,22 +44,21 @@
 namespace {
 
 using reachgrasp::ContactTargets;
-using reachgrasp::FingertipKinematics;
 using reachgrasp::Hand;
+using reachgrasp::Reachability;
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // The residuals and their Jacobian, for one solve (scratch buffers and the held set:
 // not shared between calls). Held variables get a zero Jacobian column.
-class FingertipResiduals final : public ceres::CostFunction {
+class ReachResiduals final : public ceres::CostFunction {
  public:
-  FingertipResiduals(const Hand& hand, const ContactTargets& targets, double normal_weight)
-      : hand_(hand),
+  ReachResiduals(const Reachability& reachability, const ContactTargets& targets)
+      : reachability_(reachability),
         targets_(targets),
-        variables_(static_cast<Eigen::Index>(hand.variable_count())),
-        normal_weight_(normal_weight),
+        variables_(static_cast<Eigen::Index>(reachability.hand().variable_count())),
         q_(variables_),
         held_(static_cast<std::size_t>(variables_), false) {
-    set_num_residuals(static_cast<int>(reachgrasp::fingertip_residual_count(hand, targets)));
+    set_num_residuals(static_cast<int>(reachability.residual_count()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(variables_));
   }
 
@@ -92,9 +90,8 @@ class FingertipResiduals final : public ceres::CostFunction {
   bool evaluate(const double* q, double* residuals, double* jacobian) const {
     try {
       q_ = Eigen::Map<const Eigen::VectorXd>(q, variables_);
-      reachgrasp::fingertip_residuals(hand_, targets_, q_, normal_weight_,
-                                      Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()),
-                                      jacobian != nullptr ? &jacobian_ : nullptr, kinematics_);
+      reachability_.residuals(targets_, q_, Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()),
+                              jacobian != nullptr ? &jacobian_ : nullptr, workspace_);
       if (jacobian != nullptr) {
         Eigen::Map<RowMajorMatrix> j(jacobian, num_residuals(), variables_);
         j = jacobian_;
@@ -107,12 +104,11 @@ class FingertipResiduals final : public ceres::CostFunction {
   }
 
  private:
-  const Hand& hand_;
+  const Reachability& reachability_;
   const ContactTargets& targets_;
   Eigen::Index variables_;
-  double normal_weight_;
   mutable Eigen::VectorXd q_;
-  mutable FingertipKinematics kinematics_;
+  mutable reachgrasp::ReachWorkspace workspace_;
   mutable Eigen::MatrixXd jacobian_;
   std::vector<bool> held_;
   mutable bool jacobian_failed_ = false;
@@ -214,10 +210,10 @@ class CeresIk final : public reachgrasp::MultiStartIkSolver {
     const Eigen::VectorXd& lower = bounds.lower;
     const Eigen::VectorXd& upper = bounds.upper;
     const int max_iterations = this->max_iterations();
-    FingertipResiduals residuals(hand, request.targets, normal_weight());
+    ReachResiduals residuals(*request.reachability, request.targets);
     const auto residual_count = static_cast<Eigen::Index>(residuals.num_residuals());
     // Ceres' cost is ½ ‖r‖².
-    const double goal = reachgrasp::squared_residual_goal(request);
+    const double goal = request.reachability->squared_residual_goal(hand.finger_count());
 
     // One problem for every round of this start: x is its parameter block.
     Eigen::VectorXd x = start;

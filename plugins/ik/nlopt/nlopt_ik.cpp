@@ -1,21 +1,21 @@
 // Generic inverse kinematics by bounded minimisation with NLopt.
 //
-// The objective is the sum of squared residuals f = ‖r‖², with per finger i the 3
-// position errors q_i − p_i (fingertip minus contact, object units) and, when the hand
-// has fingertip normals, the 3 normal errors w (ν_i − n_i) (outward fingertip normal
-// minus inward surface normal, weighted by `normal_weight`); its gradient is 2 Jᵀ r from
-// the hand's analytic Jacobian. The variables keep the hand's bounds. The algorithm is
-// any of NLopt's local, deterministic, bound-respecting ones, by name (`algorithm`).
-// Multi-start (reachgrasp::MultiStartIkSolver, shared with the Ceres solver, as are the
-// options max_iterations / starts / normal_weight and the residuals): the warm start
-// (clamped into the bounds), then the hand's starting postures. It stops at the first
-// start whose fingertips reach their targets as the framework grades it
-// (R = Σ ‖p_i − q_i‖ from the positions only, IkRequest::reached) and otherwise
-// returns the configuration of smallest R over the starts. Each start also stops
-// (stopval) once f is below a value that guarantees R <= tolerance / 2 and every finger
-// distance <= finger_tolerance / 2. `iterations` counts objective evaluations
-// over every start. NLopt's exceptions (roundoff-limited, forced stop, failures) end a
-// start, never the solve: the best point evaluated in that start is kept.
+// The objective is the sum of squared residuals f = ‖r‖² of the request's Reachability:
+// per finger the 3 position errors q_i − p_i (fingertip minus contact, object units),
+// then one hinge per other check of the criterion (normal angle, fingertip depth,
+// clearances), zero exactly when that check holds with a margin; its gradient is 2 Jᵀ r
+// from the hand's analytic Jacobians. The variables keep the hand's bounds. The
+// algorithm is any of NLopt's local, deterministic, bound-respecting ones, by name
+// (`algorithm`). Multi-start (reachgrasp::MultiStartIkSolver, shared with the Ceres
+// solver, as are the options max_iterations / starts): the warm start (clamped into the
+// bounds), then the hand's starting postures. It stops at the first start whose
+// configuration is reachable as the framework grades it (Reachability::evaluate) and
+// otherwise returns the configuration of smallest merit (R + violation) over the starts.
+// Each start also stops (stopval) once f is below a value that guarantees R <=
+// reach_tolerance / 2 and every finger distance <= finger_tolerance / 2. `iterations`
+// counts objective evaluations over every start. NLopt's exceptions (roundoff-limited,
+// forced stop, failures) end a start, never the solve: the best point evaluated in that
+// start is kept.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,8 +40,8 @@ namespace po = boost::program_options;
 namespace {
 
 using reachgrasp::ContactTargets;
-using reachgrasp::FingertipKinematics;
 using reachgrasp::Hand;
+using reachgrasp::Reachability;
 
 // The algorithms offered: local (a multi-start does the globalising), deterministic (no
 // shared random state), respecting bounds, needing no subsidiary optimizer. Left out:
@@ -70,17 +70,16 @@ std::string algorithm_list() {
 
 // The objective of one start, and what it has seen (not shared between calls).
 struct Objective {
-  const Hand& hand;
+  const Reachability& reachability;
   const ContactTargets& targets;
   const Eigen::VectorXd& lower;
   const Eigen::VectorXd& upper;
-  double normal_weight;
   Eigen::Index variables;
 
   Eigen::VectorXd q;
   Eigen::VectorXd residuals;
   Eigen::MatrixXd jacobian;
-  FingertipKinematics kinematics;
+  reachgrasp::ReachWorkspace workspace;
   int evaluations = 0;                                      // this start
   double best_value = std::numeric_limits<double>::infinity();  // this start
   Eigen::VectorXd best_q;                                   // this start
@@ -90,8 +89,7 @@ struct Objective {
   double evaluate(const double* x, double* gradient) {
     ++evaluations;
     for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(x[k], lower[k], upper[k]);
-    reachgrasp::fingertip_residuals(hand, targets, q, normal_weight, residuals,
-                                    gradient != nullptr ? &jacobian : nullptr, kinematics);
+    reachability.residuals(targets, q, residuals, gradient != nullptr ? &jacobian : nullptr, workspace);
     const double value = residuals.squaredNorm();
     if (!std::isfinite(value)) throw std::domain_error("the forward kinematics gave a non-finite fingertip");
     if (gradient != nullptr)
@@ -164,8 +162,9 @@ class NloptIk final : public reachgrasp::MultiStartIkSolver {
     const ContactTargets& targets = request.targets;
     const Eigen::VectorXd& lower = bounds.lower;
     const Eigen::VectorXd& upper = bounds.upper;
-    const Eigen::Index residual_count = reachgrasp::fingertip_residual_count(hand, targets);
-    Objective objective{hand, targets, lower, upper, normal_weight(), variables};
+    const Reachability& reachability = *request.reachability;
+    const Eigen::Index residual_count = reachability.residual_count();
+    Objective objective{reachability, targets, lower, upper, variables};
     objective.q.resize(variables);
     objective.residuals.resize(residual_count);
     objective.jacobian.resize(residual_count, variables);
@@ -177,7 +176,7 @@ class NloptIk final : public reachgrasp::MultiStartIkSolver {
     optimizer.set_maxeval(max_iterations());
     optimizer.set_xtol_rel(xtol_rel_);
     optimizer.set_ftol_rel(ftol_rel_);
-    optimizer.set_stopval(reachgrasp::squared_residual_goal(request));
+    optimizer.set_stopval(reachability.squared_residual_goal(hand.finger_count()));
 
     std::vector<double> x(start.data(), start.data() + variables);
     LocalResult local;
@@ -205,5 +204,5 @@ class NloptIk final : public reachgrasp::MultiStartIkSolver {
 
 }  // namespace
 
-REACHGRASP_PLUGIN(ik, nlopt, "bounded minimisation of the squared fingertip errors (NLopt, any local algorithm), multi-start",
+REACHGRASP_PLUGIN(ik, nlopt, "bounded minimisation of the squared fingertip errors and constraint hinges (NLopt, any local algorithm), multi-start",
                   NloptIk)

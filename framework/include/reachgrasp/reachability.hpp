@@ -1,0 +1,170 @@
+#pragma once
+// Whether a hand configuration executes a grasp: the reachability criterion of DESIGN
+// §1.5, its per-finger report, and the residuals a least-squares IK minimises to meet it.
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reachgrasp/grasp.hpp"
+#include "reachgrasp/hand.hpp"
+
+namespace reachgrasp {
+
+class Prism;
+
+// The criterion's keys ([search] section). Lengths are in object units.
+struct ReachCriterion {
+  double reach_tolerance = 1e-6;  // R = Σ_i ‖p_i − q_i‖ <= this (paper eq. 1), finite, >= 0
+  double finger_tolerance = std::numeric_limits<double>::infinity();  // each ‖p_i − q_i‖ <= this, > 0
+  // Angle between a fingertip's outward normal and the object's inward normal at its
+  // contact, degrees in (0, 180]. The default 8.6° = 2 asin(1.5 / 20) is the angle at
+  // which the SAH's 10 mm sphere, touching its contact, has its centre 1.5 mm off the
+  // authors' second target p − r n.
+  double normal_tolerance_deg = 8.6;
+  double penetration_tolerance = 1.0;  // depth of a fingertip body in the object, finite, >= 0
+  // Each check can be switched off for studies (the paper's experiments keep them on).
+  bool check_normal = true;
+  bool check_penetration = true;
+  bool check_fingertip_collision = true;
+  bool check_hand_object = true;
+  bool check_hand_self = true;
+
+  // False, with "key: expected ..." in *why, when a field is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+// The outcome of one check.
+enum class CheckStatus {
+  pass,
+  fail,
+  not_applicable,  // the hand has no normals / no bodies, or the object no solid
+  off,             // switched off in the criterion
+};
+const char* to_string(CheckStatus status);
+
+// What one finger's fingertip does at its contact (NaN where it does not apply).
+struct FingerReach {
+  double distance = std::numeric_limits<double>::quiet_NaN();          // ‖p_i − q_i‖
+  double normal_angle_deg = std::numeric_limits<double>::quiet_NaN();  // fingertip normal vs inward normal
+  double centre_distance = std::numeric_limits<double>::quiet_NaN();   // sphere tip: ‖c_i − (p_i − r n_i)‖
+  double penetration = std::numeric_limits<double>::quiet_NaN();       // fingertip depth in the object (<= 0: outside)
+  double object_clearance = std::numeric_limits<double>::quiet_NaN();  // the finger's other bodies to the object
+  double finger_clearance = std::numeric_limits<double>::quiet_NaN();  // the finger's bodies to other fingers' bodies
+  bool failed = false;  // one of the checks that are on fails at this finger
+};
+
+// The checks of DESIGN §1.5 on one configuration, each reported on its own.
+struct ReachReport {
+  std::size_t finger_count = 0;
+  std::array<FingerReach, kMaxFingers> fingers{};
+  double cost = std::numeric_limits<double>::infinity();  // R = Σ distances (paper eq. 1)
+
+  // 1. R <= reach_tolerance and each distance <= finger_tolerance; for a sphere tip also
+  // its centre within finger_tolerance of p − r n (the authors' two targets per finger).
+  CheckStatus distance = CheckStatus::fail;
+  CheckStatus normal = CheckStatus::not_applicable;               // 2. fingertip normal angles
+  CheckStatus penetration = CheckStatus::not_applicable;          // 3. fingertips in the object
+  CheckStatus fingertip_collision = CheckStatus::not_applicable;  // 4. fingertips intersecting each other
+  CheckStatus hand_object = CheckStatus::not_applicable;          // 5. links or palm intersecting the object
+  CheckStatus hand_self = CheckStatus::not_applicable;            // 6. a finger's bodies intersecting another's
+  double palm_clearance = std::numeric_limits<double>::quiet_NaN();         // palm bodies to the object
+  double hand_object_clearance = std::numeric_limits<double>::quiet_NaN();  // links and palm to the object
+  double hand_self_clearance = std::numeric_limits<double>::quiet_NaN();    // between bodies of different fingers
+
+  // How far the configuration is from meeting checks 2–6, object units, >= 0; 0 exactly
+  // when none fails. The excess of each failed quantity over its tolerance, summed: a
+  // depth or a negative clearance as it is; an angle as the arc it moves a point at the
+  // fingertip's radius (1 object unit for a tip without a body).
+  double violation = 0.0;
+
+  bool reachable() const { return distance == CheckStatus::pass && feasible(); }
+  bool feasible() const;  // checks 2–6 pass or do not apply
+  double max_distance() const;
+  // The names of the failed checks, ", "-separated ("" if none).
+  std::string failures() const;
+};
+
+// Scratch space of Reachability's calls (one per thread; reused without allocating).
+struct ReachWorkspace {
+  FingertipKinematics kinematics;
+  BodyPoses bodies;
+};
+
+// The criterion applied to one hand on one object. Immutable after construction and
+// thread-safe; hand and solid must outlive it. `solid` may be null (no object solid:
+// checks 3 and 5 do not apply).
+class Reachability {
+ public:
+  // Throws std::logic_error if the hand's bodies are malformed (a finger with no or two
+  // fingertip bodies, a fingertip that is not a sphere, a finger body that is a box).
+  Reachability(const Hand& hand, const Prism* solid, ReachCriterion criterion);
+
+  const Hand& hand() const { return hand_; }
+  const Prism* solid() const { return solid_; }
+  const ReachCriterion& criterion() const { return criterion_; }
+  const std::vector<CollisionBody>& bodies() const { return bodies_; }
+  // The radius of finger i's fingertip body (0 without bodies).
+  double fingertip_radius(std::size_t finger) const;
+
+  // Every check on configuration q (size variable_count()) for `targets`. Throws
+  // std::logic_error when the hand gives data of the wrong size.
+  ReachReport evaluate(const ContactTargets& targets, const Eigen::VectorXd& q, ReachWorkspace& workspace) const;
+  ReachReport evaluate(const ContactTargets& targets, const Eigen::VectorXd& q) const;
+
+  // Whether fingertips can touch these contacts at once: distinct contact points and, for
+  // sphere tips, spheres tangent at their contacts (centres p_i − r_i n_i) that do not
+  // intersect. If not, *why names the fingers.
+  bool contacts_compatible(const ContactTargets& targets, std::string* why = nullptr) const;
+
+  // Least-squares residuals for an IK. The objective: per finger the 3 position errors
+  // q_i − p_i (object units) and, for a hand with normals, the 3 errors of the authors'
+  // second target, (q_i − r_i ν_i) − (p_i − r_i n_i) (for a sphere tip, its centre
+  // against p − r n; r_i the tip radius, or 1 without a body). Then the constraints as hinges, zero exactly when the
+  // constraint holds tightened by a margin, so that they never pull against the positions
+  // there and the small give of a penalty stays within the tolerance the check applies:
+  // per finger 3 normal residuals, kConstraintWeight · r_i · (e − chord ê) when
+  // ‖e‖ > chord (e = ν_i − n_i, chord that of half normal_tolerance, r_i the tip radius
+  // or 1); then kConstraintWeight · max(0, g) for each fingertip depth beyond
+  // ½ penetration_tolerance, each link or palm clearance to the object below
+  // ½ penetration_tolerance, and each clearance between fingers' bodies below it. Only
+  // checks that are on and apply get residuals. `residuals` has residual_count() entries; with jacobian != nullptr it
+  // gets d residuals / dq (residual_count() x variable_count()). Throws std::logic_error
+  // on data of the wrong size, std::domain_error on non-finite kinematics.
+  Eigen::Index residual_count() const { return residual_count_; }
+  void residuals(const ContactTargets& targets, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> residuals,
+                 Eigen::MatrixXd* jacobian, ReachWorkspace& workspace) const;
+  // A value of ‖r‖² below which R <= reach_tolerance / 2 and every finger distance <=
+  // finger_tolerance / 2 (R <= sqrt(n) ‖r‖, each distance <= ‖r‖), and every hinge is
+  // below constraint_weight times a negligible excess.
+  double squared_residual_goal(std::size_t fingers) const;
+
+  static constexpr double kConstraintWeight = 10.0;  // per object unit (angles: per unit of arc)
+
+ private:
+  struct BodyPair {
+    std::size_t first, second;
+  };
+  void validate_bodies();
+  // Finger i's tip radius, or 1 object unit for a tip without a body: the length that
+  // turns a normal error into a distance.
+  double tip_lever(std::size_t finger) const;
+
+  const Hand& hand_;
+  const Prism* solid_;
+  Eigen::Vector3d solid_lower_, solid_upper_;  // the solid's bounding box
+  ReachCriterion criterion_;
+  std::vector<CollisionBody> bodies_;
+  std::vector<std::ptrdiff_t> fingertip_body_;  // per finger, index into bodies_ (-1: none)
+  std::vector<BodyPair> fingertip_pairs_;       // check 4
+  std::vector<BodyPair> finger_pairs_;          // check 6 (bodies of different fingers, not both tips)
+  bool normals_ = false;
+  Eigen::Index residual_count_ = 0;
+};
+
+}  // namespace reachgrasp

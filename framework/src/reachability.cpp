@@ -1,0 +1,466 @@
+#include "reachgrasp/reachability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "reachgrasp/prism.hpp"
+#include "reachgrasp/shape_distance.hpp"
+
+namespace reachgrasp {
+
+namespace {
+
+using Eigen::Index;
+using Eigen::Vector3d;
+constexpr double kDegree = std::numbers::pi / 180.0;
+// A row of a column-major Jacobian.
+using JacobianRow = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+
+double fmin_nan(double current, double value) { return std::isnan(current) ? value : std::min(current, value); }
+
+CheckStatus status_of(bool on, bool applies, bool passed) {
+  if (!on) return CheckStatus::off;
+  if (!applies) return CheckStatus::not_applicable;
+  return passed ? CheckStatus::pass : CheckStatus::fail;
+}
+
+// The closest point of a body's core (its centre, axis or box) to the solid.
+Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, const BodyPose& pose) {
+  switch (body.shape) {
+    case BodyShape::sphere: return solid.point(pose.a);
+    case BodyShape::capsule: return solid.segment(pose.a, pose.b);
+    case BodyShape::box: return solid.box(pose.a, pose.rotation, body.half_extents);
+  }
+  throw std::logic_error("unknown body shape");
+}
+
+// Closest points of two round bodies' cores (spheres and capsules).
+SegmentPair core_distance(const BodyPose& first, const BodyPose& second) {
+  return segment_segment(first.a, first.b, second.a, second.b);
+}
+
+// A sphere that contains a body: its centre and radius (object units).
+struct BoundingSphere {
+  Vector3d centre;
+  double radius;
+};
+BoundingSphere bounding_sphere(const CollisionBody& body, const BodyPose& pose) {
+  switch (body.shape) {
+    case BodyShape::sphere: return {pose.a, body.radius};
+    case BodyShape::capsule: return {0.5 * (pose.a + pose.b), 0.5 * (pose.b - pose.a).norm() + body.radius};
+    case BodyShape::box: return {pose.a, body.half_extents.norm()};
+  }
+  return {pose.a, std::numeric_limits<double>::infinity()};
+}
+
+// d/dq of dir · x for a point x of body k moving rigidly with it (one row).
+void add_point_gradient(const BodyPoses& poses, std::size_t body, const Vector3d& point, const Vector3d& direction,
+                        double scale, JacobianRow row) {
+  const auto k = static_cast<Index>(6 * body);
+  const Vector3d lever = (point - poses.poses[body].a).cross(direction);
+  row.noalias() += scale * (direction.transpose() * poses.jacobian.middleRows<3>(k) +
+                            lever.transpose() * poses.jacobian.middleRows<3>(k + 3));
+}
+
+}  // namespace
+
+const char* to_string(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::pass: return "pass";
+    case CheckStatus::fail: return "fail";
+    case CheckStatus::not_applicable: return "not_applicable";
+    case CheckStatus::off: return "off";
+  }
+  return "unknown";
+}
+
+bool ReachCriterion::IsValid(std::string* why) const {
+  const auto fail = [&](const char* message) {
+    if (why) *why = message;
+    return false;
+  };
+  if (!(std::isfinite(reach_tolerance) && reach_tolerance >= 0.0))
+    return fail("reach_tolerance: expected a finite number >= 0");
+  if (!(finger_tolerance > 0.0)) return fail("finger_tolerance: expected a number > 0 (inf: no per-finger bound)");
+  if (!(normal_tolerance_deg > 0.0 && normal_tolerance_deg <= 180.0))
+    return fail("normal_tolerance: expected an angle in degrees in (0, 180]");
+  if (!(std::isfinite(penetration_tolerance) && penetration_tolerance >= 0.0))
+    return fail("penetration_tolerance: expected a finite number >= 0");
+  return true;
+}
+
+bool ReachReport::feasible() const {
+  for (CheckStatus check : {normal, penetration, fingertip_collision, hand_object, hand_self})
+    if (check == CheckStatus::fail) return false;
+  return true;
+}
+
+double ReachReport::max_distance() const {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < finger_count; ++i) worst = std::max(worst, fingers[i].distance);
+  return worst;
+}
+
+std::string ReachReport::failures() const {
+  const std::pair<const char*, CheckStatus> checks[] = {
+      {"distance", distance},       {"normal", normal},           {"penetration", penetration},
+      {"fingertip_collision", fingertip_collision}, {"hand_object", hand_object}, {"hand_self", hand_self}};
+  std::string names;
+  for (const auto& [name, status] : checks)
+    if (status == CheckStatus::fail) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
+Reachability::Reachability(const Hand& hand, const Prism* solid, ReachCriterion criterion)
+    : hand_(hand), solid_(solid), criterion_(criterion), bodies_(hand.collision_bodies()),
+      normals_(hand.has_fingertip_normals()) {
+  validate_bodies();
+  solid_lower_.setConstant(std::numeric_limits<double>::infinity());
+  solid_upper_ = -solid_lower_;
+  if (solid_) {
+    for (const Eigen::Vector2d& p : solid_->contour()) {
+      solid_lower_.head<2>() = solid_lower_.head<2>().cwiseMin(p);
+      solid_upper_.head<2>() = solid_upper_.head<2>().cwiseMax(p);
+    }
+    solid_upper_.z() = 0.5 * solid_->thickness();
+    solid_lower_.z() = -solid_upper_.z();
+  }
+  const auto fingers = static_cast<Index>(hand.finger_count());
+  const bool has_bodies = !bodies_.empty();
+  residual_count_ = (normals_ ? 6 : 3) * fingers;
+  if (normals_ && criterion_.check_normal) residual_count_ += 3 * fingers;
+  if (has_bodies && solid_ && criterion_.check_penetration) residual_count_ += fingers;
+  if (solid_ && criterion_.check_hand_object)
+    residual_count_ += static_cast<Index>(bodies_.size()) - (has_bodies ? fingers : 0);
+  if (criterion_.check_fingertip_collision) residual_count_ += static_cast<Index>(fingertip_pairs_.size());
+  if (criterion_.check_hand_self) residual_count_ += static_cast<Index>(finger_pairs_.size());
+}
+
+void Reachability::validate_bodies() {
+  const std::size_t fingers = hand_.finger_count();
+  fingertip_body_.assign(fingers, -1);
+  if (bodies_.empty()) return;
+  const std::string who = std::string("hand '") + hand_.name() + "': ";
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const CollisionBody& body = bodies_[k];
+    if (body.finger >= static_cast<int>(fingers) || body.finger < -1)
+      throw std::logic_error(who + "body '" + body.name + "' belongs to no finger of the hand");
+    if (!(body.radius >= 0.0) || (body.shape == BodyShape::box && !(body.half_extents.minCoeff() > 0.0)))
+      throw std::logic_error(who + "body '" + body.name + "' has a negative radius or an empty box");
+    if (body.finger >= 0 && body.shape == BodyShape::box)
+      throw std::logic_error(who + "body '" + body.name + "': boxes are supported for the palm only");
+    if (!body.fingertip) continue;
+    if (body.finger < 0 || body.shape != BodyShape::sphere)
+      throw std::logic_error(who + "fingertip body '" + body.name + "' must be a sphere of a finger");
+    auto& tip = fingertip_body_[static_cast<std::size_t>(body.finger)];
+    if (tip >= 0) throw std::logic_error(who + "finger " + std::to_string(body.finger) + " has two fingertip bodies");
+    tip = static_cast<std::ptrdiff_t>(k);
+  }
+  for (std::size_t i = 0; i < fingers; ++i)
+    if (fingertip_body_[i] < 0) throw std::logic_error(who + "finger " + std::to_string(i) + " has no fingertip body");
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    for (std::size_t l = k + 1; l < bodies_.size(); ++l) {
+      const CollisionBody &a = bodies_[k], &b = bodies_[l];
+      if (a.finger < 0 || b.finger < 0 || a.finger == b.finger) continue;
+      (a.fingertip && b.fingertip ? fingertip_pairs_ : finger_pairs_).push_back({k, l});
+    }
+}
+
+double Reachability::tip_lever(std::size_t finger) const {
+  const double radius = fingertip_radius(finger);
+  return radius > 0.0 ? radius : 1.0;
+}
+
+double Reachability::fingertip_radius(std::size_t finger) const {
+  const std::ptrdiff_t body = finger < fingertip_body_.size() ? fingertip_body_[finger] : -1;
+  return body < 0 ? 0.0 : bodies_[static_cast<std::size_t>(body)].radius;
+}
+
+ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::VectorXd& q) const {
+  ReachWorkspace workspace;
+  return evaluate(targets, q, workspace);
+}
+
+ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::VectorXd& q,
+                                   ReachWorkspace& workspace) const {
+  const Index n = targets.points.cols();
+  const ReachCriterion& c = criterion_;
+  ReachReport report;
+  report.finger_count = static_cast<std::size_t>(n);
+  FingertipKinematics& kinematics = workspace.kinematics;
+  hand_.forward_kinematics(q, kinematics, false);
+  if (kinematics.positions.cols() != n) throw std::logic_error("the hand gave the wrong number of fingertips");
+  bool finite = true;
+  report.cost = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    const double d = (kinematics.positions.col(i) - targets.points.col(i)).norm();
+    report.fingers[static_cast<std::size_t>(i)].distance = d;
+    report.cost += d;
+    finite = finite && std::isfinite(d);
+  }
+  if (!finite) {
+    report.cost = std::numeric_limits<double>::infinity();
+    report.violation = std::numeric_limits<double>::infinity();
+    return report;
+  }
+  report.distance = report.cost <= c.reach_tolerance && report.max_distance() <= c.finger_tolerance
+                        ? CheckStatus::pass
+                        : CheckStatus::fail;
+  for (Index i = 0; i < n; ++i)
+    if (report.fingers[static_cast<std::size_t>(i)].distance > c.finger_tolerance)
+      report.fingers[static_cast<std::size_t>(i)].failed = true;
+
+  const bool has_bodies = !bodies_.empty();
+  if (has_bodies) {
+    hand_.body_poses(q, workspace.bodies, false);
+    if (workspace.bodies.poses.size() != bodies_.size())
+      throw std::logic_error("the hand gave the wrong number of body poses");
+  }
+  const std::vector<BodyPose>& poses = workspace.bodies.poses;
+
+  // 1 (cont.). A sphere tip's centre against the authors' second target p − r n.
+  if (has_bodies)
+    for (Index i = 0; i < n; ++i) {
+      FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
+      const double radius = fingertip_radius(static_cast<std::size_t>(i));
+      const Vector3d target = targets.points.col(i) - radius * targets.normals.col(i);
+      const auto body = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
+      finger.centre_distance = (poses[body].a - target).norm();
+      if (finger.centre_distance > c.finger_tolerance) {
+        report.distance = CheckStatus::fail;
+        finger.failed = true;
+      }
+    }
+
+  // 2. Normals.
+  bool normal_ok = true;
+  if (normals_) {
+    if (kinematics.normals.cols() != n || targets.normals.cols() != n)
+      throw std::logic_error("the hand or the targets gave no normal per finger");
+    for (Index i = 0; i < n; ++i) {
+      FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
+      const double cosine = std::clamp(kinematics.normals.col(i).dot(targets.normals.col(i)), -1.0, 1.0);
+      finger.normal_angle_deg = std::acos(cosine) / kDegree;
+      const double excess = std::max(0.0, finger.normal_angle_deg - c.normal_tolerance_deg);
+      normal_ok = normal_ok && excess == 0.0;
+      if (!c.check_normal) continue;
+      report.violation += excess * kDegree * tip_lever(static_cast<std::size_t>(i));
+      finger.failed = finger.failed || excess > 0.0;
+    }
+  }
+  report.normal = status_of(c.check_normal, normals_, normal_ok);
+
+  // 3, 5. The solid: fingertip depths, clearances of the other bodies.
+  bool depth_ok = true, object_ok = true;
+  if (has_bodies && solid_) {
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const CollisionBody& body = bodies_[k];
+      const double core = solid_distance(*solid_, body, poses[k]).distance;
+      if (body.fingertip) {
+        FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
+        finger.penetration = body.radius - core;
+        const double excess = std::max(0.0, finger.penetration - c.penetration_tolerance);
+        depth_ok = depth_ok && excess == 0.0;
+        if (c.check_penetration) {
+          report.violation += excess;
+          finger.failed = finger.failed || excess > 0.0;
+        }
+        continue;
+      }
+      const double clearance = core - body.radius;
+      report.hand_object_clearance = fmin_nan(report.hand_object_clearance, clearance);
+      if (body.finger < 0) {
+        report.palm_clearance = fmin_nan(report.palm_clearance, clearance);
+      } else {
+        FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
+        finger.object_clearance = fmin_nan(finger.object_clearance, clearance);
+        if (c.check_hand_object) finger.failed = finger.failed || clearance < 0.0;
+      }
+      object_ok = object_ok && clearance >= 0.0;
+      if (c.check_hand_object) report.violation += std::max(0.0, -clearance);
+    }
+  }
+  report.penetration = status_of(c.check_penetration, has_bodies && solid_, depth_ok);
+  report.hand_object =
+      status_of(c.check_hand_object, solid_ && std::isfinite(report.hand_object_clearance), object_ok);
+
+  // 4, 6. Between fingers.
+  const auto pair_clearances = [&](const std::vector<BodyPair>& pairs, bool on) {
+    bool ok = true;
+    for (const BodyPair& pair : pairs) {
+      const CollisionBody &a = bodies_[pair.first], &b = bodies_[pair.second];
+      const double clearance = core_distance(poses[pair.first], poses[pair.second]).distance - a.radius - b.radius;
+      for (const CollisionBody* body : {&a, &b}) {
+        FingerReach& finger = report.fingers[static_cast<std::size_t>(body->finger)];
+        finger.finger_clearance = fmin_nan(finger.finger_clearance, clearance);
+        if (on) finger.failed = finger.failed || clearance < 0.0;
+      }
+      report.hand_self_clearance = fmin_nan(report.hand_self_clearance, clearance);
+      ok = ok && clearance >= 0.0;
+      if (on) report.violation += std::max(0.0, -clearance);
+    }
+    return ok;
+  };
+  const bool tips_ok = pair_clearances(fingertip_pairs_, c.check_fingertip_collision);
+  const bool fingers_ok = pair_clearances(finger_pairs_, c.check_hand_self);
+  report.fingertip_collision = status_of(c.check_fingertip_collision, has_bodies, tips_ok);
+  report.hand_self = status_of(c.check_hand_self, !finger_pairs_.empty(), fingers_ok);
+  return report;
+}
+
+bool Reachability::contacts_compatible(const ContactTargets& targets, std::string* why) const {
+  const Index n = targets.points.cols();
+  for (Index i = 0; i < n; ++i)
+    for (Index j = i + 1; j < n; ++j) {
+      const double ri = fingertip_radius(static_cast<std::size_t>(i)), rj = fingertip_radius(static_cast<std::size_t>(j));
+      const Vector3d ci = targets.points.col(i) - ri * targets.normals.col(i);
+      const Vector3d cj = targets.points.col(j) - rj * targets.normals.col(j);
+      const double gap = (ci - cj).norm() - ri - rj;
+      if (ri + rj > 0.0 ? gap >= 0.0 : gap > 0.0) continue;  // tangent spheres touch, points must differ
+      if (why)
+        *why = "fingers " + std::to_string(i) + " and " + std::to_string(j) +
+               (ri + rj == 0.0 ? " share a contact point" : " cannot touch their contacts without intersecting");
+      return false;
+    }
+  return true;
+}
+
+double Reachability::squared_residual_goal(std::size_t fingers) const {
+  const double n = static_cast<double>(std::max<std::size_t>(fingers, 1));
+  return std::min(criterion_.reach_tolerance * criterion_.reach_tolerance / (4.0 * n),
+                  0.25 * criterion_.finger_tolerance * criterion_.finger_tolerance);
+}
+
+void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorXd& q,
+                             Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian,
+                             ReachWorkspace& workspace) const {
+  const Index n = targets.points.cols();
+  const auto variables = static_cast<Index>(hand_.variable_count());
+  const ReachCriterion& c = criterion_;
+  const bool with_jacobian = jacobian != nullptr;
+  if (residuals.size() != residual_count_) throw std::logic_error("residuals of the wrong size");
+  FingertipKinematics& kinematics = workspace.kinematics;
+  hand_.forward_kinematics(q, kinematics, with_jacobian);
+  if (kinematics.positions.cols() != n) throw std::logic_error("the hand gave the wrong number of fingertips");
+  if (with_jacobian) {
+    if (kinematics.position_jacobian.rows() != 3 * n || kinematics.position_jacobian.cols() != variables)
+      throw std::logic_error("the hand's position Jacobian has the wrong size");
+    jacobian->setZero(residual_count_, variables);
+    jacobian->topRows(3 * n) = kinematics.position_jacobian;
+  }
+  Eigen::Map<Eigen::Matrix3Xd>(residuals.data(), 3, n) = kinematics.positions - targets.points;
+  Index row = 3 * n;
+  if (normals_) {
+    if (kinematics.normals.cols() != n || targets.normals.cols() != n)
+      throw std::logic_error("the hand or the targets gave no normal per finger");
+    if (with_jacobian && (kinematics.normal_jacobian.rows() != 3 * n || kinematics.normal_jacobian.cols() != variables))
+      throw std::logic_error("the hand's normal Jacobian has the wrong size");
+    // The second targets: (q_i − r ν_i) − (p_i − r n_i), the sphere centre's error.
+    for (Index i = 0; i < n; ++i, row += 3) {
+      const double lever = tip_lever(static_cast<std::size_t>(i));
+      residuals.segment<3>(row) =
+          residuals.segment<3>(3 * i) - lever * (kinematics.normals.col(i) - targets.normals.col(i));
+      if (with_jacobian)
+        jacobian->middleRows<3>(row) =
+            kinematics.position_jacobian.middleRows<3>(3 * i) - lever * kinematics.normal_jacobian.middleRows<3>(3 * i);
+    }
+  }
+  const double weight = kConstraintWeight;
+
+  // A hinge weight · max(0, excess); `gradient` adds d excess / dq to a row when active.
+  const auto hinge = [&](double excess, auto&& gradient) {
+    residuals[row] = excess > 0.0 ? weight * excess : 0.0;
+    if (with_jacobian && excess > 0.0) gradient(jacobian->row(row));
+    ++row;
+  };
+
+  if (normals_ && c.check_normal) {
+    // e = ν − n, ‖e‖ = 2 sin(angle / 2). Outside the ball ‖e‖ <= chord (half the angle
+    // tolerance) the residual is the part of e beyond it, e (1 − chord / ‖e‖), times the
+    // tip radius (a length) and the weight: a vector, so that Gauss–Newton models the
+    // rotation it asks for, and ‖r‖² is continuously differentiable at the ball.
+    const double chord = 2.0 * std::sin(0.25 * c.normal_tolerance_deg * kDegree);
+    for (Index i = 0; i < n; ++i) {
+      const double scale = weight * tip_lever(static_cast<std::size_t>(i));
+      const Vector3d e = kinematics.normals.col(i) - targets.normals.col(i);
+      const double norm = e.norm();
+      auto r = residuals.segment<3>(row);
+      if (norm <= chord) {
+        r.setZero();
+      } else {
+        r = scale * (1.0 - chord / norm) * e;
+        if (with_jacobian) {
+          const Eigen::Matrix3d de = scale * ((1.0 - chord / norm) * Eigen::Matrix3d::Identity() +
+                                              (chord / (norm * norm * norm)) * e * e.transpose());
+          jacobian->middleRows<3>(row).noalias() = de * kinematics.normal_jacobian.middleRows<3>(3 * i);
+        }
+      }
+      row += 3;
+    }
+  }
+  if (bodies_.empty()) {
+    if (!residuals.allFinite()) throw std::domain_error("the forward kinematics gave a non-finite fingertip");
+    return;
+  }
+  BodyPoses& bodies = workspace.bodies;
+  hand_.body_poses(q, bodies, with_jacobian);
+  if (bodies.poses.size() != bodies_.size()) throw std::logic_error("the hand gave the wrong number of body poses");
+  if (with_jacobian && (bodies.jacobian.rows() != 6 * static_cast<Index>(bodies_.size()) || bodies.jacobian.cols() != variables))
+    throw std::logic_error("the hand's body Jacobian has the wrong size");
+  const double margin = 0.5 * c.penetration_tolerance;
+
+  if (solid_ && c.check_penetration)
+    for (Index i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
+      const Prism::Distance core = solid_->point(bodies.poses[k].a);
+      hinge(bodies_[k].radius - core.distance - margin, [&](JacobianRow out) {
+        add_point_gradient(bodies, k, core.witness, core.direction, -weight, out);
+      });
+    }
+  // A body or a pair whose bounding spheres are farther apart than the margin has a zero
+  // hinge: no exact distance is needed.
+  const auto clear_of_solid = [&](std::size_t k) {
+    const BoundingSphere sphere = bounding_sphere(bodies_[k], bodies.poses[k]);
+    const Vector3d outside = (sphere.centre - solid_upper_).cwiseMax(solid_lower_ - sphere.centre).cwiseMax(0.0);
+    return outside.norm() - sphere.radius > margin;
+  };
+  if (solid_ && c.check_hand_object)
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      if (bodies_[k].fingertip) continue;
+      if (clear_of_solid(k)) {
+        residuals[row++] = 0.0;
+        continue;
+      }
+      const Prism::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k]);
+      hinge(margin - (core.distance - bodies_[k].radius), [&](JacobianRow out) {
+        add_point_gradient(bodies, k, core.witness, core.direction, -weight, out);
+      });
+    }
+  const auto pair_hinges = [&](const std::vector<BodyPair>& pairs) {
+    for (const BodyPair& pair : pairs) {
+      const BoundingSphere a = bounding_sphere(bodies_[pair.first], bodies.poses[pair.first]);
+      const BoundingSphere b = bounding_sphere(bodies_[pair.second], bodies.poses[pair.second]);
+      if ((a.centre - b.centre).norm() - a.radius - b.radius > margin) {
+        residuals[row++] = 0.0;
+        continue;
+      }
+      const SegmentPair closest = core_distance(bodies.poses[pair.first], bodies.poses[pair.second]);
+      const double clearance = closest.distance - bodies_[pair.first].radius - bodies_[pair.second].radius;
+      hinge(margin - clearance, [&](JacobianRow out) {
+        if (!(closest.distance > 0.0)) return;  // coincident cores: no direction to separate them along
+        const Vector3d direction = (closest.on_first - closest.on_second) / closest.distance;
+        add_point_gradient(bodies, pair.first, closest.on_first, direction, -weight, out);
+        add_point_gradient(bodies, pair.second, closest.on_second, direction, weight, out);
+      });
+    }
+  };
+  if (c.check_fingertip_collision) pair_hinges(fingertip_pairs_);
+  if (c.check_hand_self) pair_hinges(finger_pairs_);
+  if (!residuals.allFinite()) throw std::domain_error("the kinematics gave a non-finite residual");
+}
+
+}  // namespace reachgrasp

@@ -1,0 +1,280 @@
+// The reachability criterion (DESIGN §1.5) on the Schunk hand: a configuration that
+// executes a grasp passes every check, and configurations built to violate exactly one
+// check (a normal 30° off, a fingertip 3 mm inside, a link through the object, two
+// intersecting fingertips) are rejected with that check, and only that one, named.
+// Whether a configuration violates a check is decided here with the independent model
+// of tests/framework/sah_reference.hpp, never by asking the plugin or the framework.
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reachgrasp/ik_solver.hpp"
+#include "reachgrasp/object.hpp"
+#include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/prism.hpp"
+#include "reachgrasp/reachability.hpp"
+#include "reachgrasp/search.hpp"
+#include "sah_reference.hpp"
+
+namespace reachgrasp {
+namespace {
+
+namespace ref = testing::sah;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// What the independent model says of a configuration against targets and a solid.
+struct Verdict {
+  bool distance = true, normal = true, penetration = true, fingertip_collision = true, hand_object = true,
+       hand_self = true;
+};
+
+ref::Configuration reference_of(const Eigen::VectorXd& q) {
+  ref::Configuration c;
+  c.wrist.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(q[3], Vector3d::UnitZ()) * Eigen::AngleAxisd(q[4], Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(q[5], Vector3d::UnitX()))
+                                      .toRotationMatrix();
+  c.wrist.topRightCorner<3, 1>() = q.head<3>();
+  for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = q[6 + j];
+  for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = q[19 + t];
+  return c;
+}
+
+// Margins (mm) by which the independent verdict must be clear of each tolerance, so
+// that rounding cannot decide it.
+constexpr double kMargin = 0.05;
+
+Verdict verdict(const ref::Configuration& c, const ContactTargets& targets, const ref::Solid* solid,
+                const ReachCriterion& criterion) {
+  Verdict v;
+  const auto fingers = ref::fingers(c);
+  for (int i = 0; i < 4; ++i) {
+    const ref::Finger& f = fingers[static_cast<std::size_t>(i)];
+    const double distance = (f.contact - targets.points.col(i)).norm();
+    v.distance = v.distance && distance <= criterion.finger_tolerance - kMargin;
+    const double angle = std::acos(std::clamp(f.normal.dot(targets.normals.col(i)), -1.0, 1.0)) / kDegree;
+    const Vector3d centre_target = targets.points.col(i) - ref::kTipRadius * targets.normals.col(i);
+    v.normal = v.normal && angle <= criterion.normal_tolerance_deg - kMargin &&
+               (f.centre - centre_target).norm() <= criterion.finger_tolerance - kMargin;
+    if (solid) {
+      v.penetration = v.penetration && ref::kTipRadius - solid->signed_distance(f.centre) <=
+                                           criterion.penetration_tolerance - kMargin;
+      for (const auto& [a, b] : {std::pair{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}})
+        v.hand_object = v.hand_object && solid->segment_lower_bound(a, b) >= ref::kPhalanxRadius + kMargin;
+    }
+    for (int j = i + 1; j < 4; ++j) {
+      const ref::Finger& g = fingers[static_cast<std::size_t>(j)];
+      v.fingertip_collision = v.fingertip_collision && (f.centre - g.centre).norm() >= 2 * ref::kTipRadius + kMargin;
+      const std::pair<Vector3d, Vector3d> fl[] = {{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}};
+      const std::pair<Vector3d, Vector3d> gl[] = {{g.base, g.second}, {g.second, g.third}, {g.third, g.distal_end}};
+      for (const auto& [a0, a1] : fl)
+        for (const auto& [b0, b1] : gl)
+          v.hand_self = v.hand_self && ref::segment_segment_lower_bound(a0, a1, b0, b1) >= 2 * ref::kPhalanxRadius + kMargin;
+      // A fingertip against the other finger's phalanges.
+      for (const auto& [b0, b1] : gl)
+        v.hand_self = v.hand_self && ref::segment_segment_lower_bound(f.centre, f.centre, b0, b1) >=
+                                         ref::kTipRadius + ref::kPhalanxRadius + kMargin;
+      for (const auto& [a0, a1] : fl)
+        v.hand_self = v.hand_self && ref::segment_segment_lower_bound(g.centre, g.centre, a0, a1) >=
+                                         ref::kTipRadius + ref::kPhalanxRadius + kMargin;
+    }
+  }
+  if (solid) {
+    v.hand_object = v.hand_object && ref::palm_lower_bound(c, *solid) >= kMargin;
+    const Vector3d pivot = c.wrist.topLeftCorner<3, 3>() * ref::kThumbPivot + c.wrist.topRightCorner<3, 1>();
+    v.hand_object = v.hand_object && solid->segment_lower_bound(pivot, fingers[0].base) >= ref::kThumbBaseRadius + kMargin;
+  }
+  return v;
+}
+
+// The failed checks the independent verdict finds, in ReachReport::failures() form.
+std::string failures(const Verdict& v) {
+  std::string names;
+  const std::pair<const char*, bool> checks[] = {{"distance", v.distance},       {"normal", v.normal},
+                                                 {"penetration", v.penetration}, {"fingertip_collision", v.fingertip_collision},
+                                                 {"hand_object", v.hand_object}, {"hand_self", v.hand_self}};
+  for (const auto& [name, ok] : checks)
+    if (!ok) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
+class SahReachability : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    hand_ = loader_.load<Hand>("sah");
+    ik_ = loader_.load<IkSolver>("ceres");
+    criterion_.reach_tolerance = 6.0;
+    criterion_.finger_tolerance = 1.5;
+    // A 100 x 50 mm rectangle, 20 mm thick; thumb on the bottom face, index, middle and
+    // ring on the top face (indices of a 400-point rectangle counted from the
+    // bottom-left corner: the bottom face is 0..133, the top face 200..333).
+    ObjectSpec spec;
+    spec.shape = "rectangle";
+    spec.width = 100;
+    spec.height = 50;
+    spec.points = 400;
+    object_.emplace(make_object(spec));
+    solid_.emplace(object_->points(), 20.0);
+    reference_solid_.contour = object_->points();
+    reference_solid_.half_thickness = 10.0;
+    targets_ = contact_targets(*object_, Grasp{67, 300, 267, 233});
+    if (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).starts_with("Residual")) {
+      q_ = hand_->starting_postures(targets_)[3];
+      return;
+    }
+    const Reachability reachability(*hand_, &*solid_, criterion_);
+    const IkResult ik = ik_->solve(*hand_, {targets_, nullptr, &reachability});
+    ASSERT_EQ(ik.status, IkStatus::solved) << ik.message << "; failed: " << ik.reach.failures();
+    q_ = ik.variables;
+  }
+
+  ReachReport evaluate(const Eigen::VectorXd& q, const ContactTargets& targets, const Prism* solid) const {
+    return Reachability(*hand_, solid, criterion_).evaluate(targets, q);
+  }
+
+  const PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
+  PluginPtr<Hand> hand_;
+  PluginPtr<IkSolver> ik_;
+  ReachCriterion criterion_;
+  std::optional<Object> object_;
+  std::optional<Prism> solid_;
+  ref::Solid reference_solid_;
+  ContactTargets targets_;
+  Eigen::VectorXd q_;
+};
+
+TEST_F(SahReachability, TheIkSolutionPassesEveryCheckOfTheIndependentModel) {
+  const Verdict v = verdict(reference_of(q_), targets_, &reference_solid_, criterion_);
+  EXPECT_EQ(failures(v), "");
+  const ReachReport report = evaluate(q_, targets_, &*solid_);
+  EXPECT_TRUE(report.reachable()) << report.failures();
+  for (CheckStatus check : {report.distance, report.normal, report.penetration, report.fingertip_collision,
+                            report.hand_object, report.hand_self})
+    EXPECT_EQ(check, CheckStatus::pass);
+  EXPECT_EQ(report.violation, 0.0);
+}
+
+TEST_F(SahReachability, ANormal30DegreesOffIsRejectedAsNormal) {
+  ContactTargets turned = targets_;
+  turned.normals.col(1) = Eigen::AngleAxisd(30 * kDegree, Vector3d::UnitZ()) * turned.normals.col(1);
+  ASSERT_EQ(failures(verdict(reference_of(q_), turned, &reference_solid_, criterion_)), "normal");
+  const ReachReport report = evaluate(q_, turned, &*solid_);
+  EXPECT_EQ(report.failures(), "normal");
+  EXPECT_NEAR(report.fingers[1].normal_angle_deg, 30.0, 1.0);
+  EXPECT_GT(report.violation, 0.0);
+}
+
+TEST_F(SahReachability, AFingertip3mmInsideIsRejectedAsPenetration) {
+  // The bottom face, where only the thumb touches, moved 3 mm out: the thumb's sphere is
+  // 3 mm inside the object; the targets stay where they were.
+  std::vector<Vector2d> contour = object_->points();
+  for (Vector2d& p : contour)
+    if (p.y() < -24.999) p.y() -= 3.0;
+  const Prism solid(contour, 20.0);
+  ref::Solid reference{contour, 10.0};
+  ASSERT_EQ(failures(verdict(reference_of(q_), targets_, &reference, criterion_)), "penetration");
+  const ReachReport report = evaluate(q_, targets_, &solid);
+  EXPECT_EQ(report.failures(), "penetration");
+  EXPECT_NEAR(report.fingers[0].penetration, 3.0, 0.1);
+}
+
+TEST_F(SahReachability, ALinkThroughTheObjectIsRejectedAsHandObject) {
+  // The same rectangle as a prism tall enough to reach the links above it: the fingertips
+  // still touch their contacts at z = 0, the links pass through the object.
+  for (const double thickness : {60.0, 100.0, 160.0, 240.0}) {
+    const Prism solid(object_->points(), thickness);
+    ref::Solid reference{object_->points(), thickness / 2};
+    const std::string expected = failures(verdict(reference_of(q_), targets_, &reference, criterion_));
+    if (expected.empty()) continue;  // not tall enough yet
+    ASSERT_EQ(expected, "hand_object") << "thickness " << thickness;
+    const ReachReport report = evaluate(q_, targets_, &solid);
+    EXPECT_EQ(report.failures(), "hand_object") << "thickness " << thickness;
+    EXPECT_LT(report.hand_object_clearance, 0.0);
+    return;
+  }
+  FAIL() << "no prism up to 240 mm thick meets the hand";
+}
+
+TEST_F(SahReachability, TwoIntersectingFingertipsAreRejectedAsFingertipCollision) {
+  // The index abducted towards the middle finger until their spheres intersect, the
+  // targets being the fingertips where they are (no object): only the fingertips collide.
+  for (double abduction = 0.0; abduction <= 30.0; abduction += 0.5) {
+    Eigen::VectorXd q = q_;
+    q[10] = std::min(abduction, 15.0) * kDegree;               // index_abd, towards the middle finger
+    q[13] = -std::max(0.0, abduction - 15.0) * kDegree;        // then middle_abd, towards the index
+    FingertipKinematics tips;
+    hand_->forward_kinematics(q, tips, false);
+    ContactTargets own{tips.positions, tips.normals};
+    const std::string expected = failures(verdict(reference_of(q), own, nullptr, criterion_));
+    if (expected != "fingertip_collision") continue;
+    const ReachReport report = evaluate(q, own, nullptr);
+    EXPECT_EQ(report.failures(), "fingertip_collision") << "abduction " << abduction;
+    EXPECT_LT(report.hand_self_clearance, 0.0);
+    return;
+  }
+  FAIL() << "no index abduction makes only the fingertips intersect";
+}
+
+}  // namespace
+}  // namespace reachgrasp
+
+namespace reachgrasp {
+namespace {
+
+// The residuals' Jacobian (positions, normal hinges, depths, clearances) against central
+// differences, on configurations near a grasp of the rectangle where hinges are active.
+TEST_F(SahReachability, ResidualJacobianMatchesFiniteDifferences) {
+  ReachCriterion strict = criterion_;
+  strict.normal_tolerance_deg = 0.5;  // make the normal hinges active
+  strict.penetration_tolerance = 0.2;
+  const Reachability reachability(*hand_, &*solid_, strict);
+  std::mt19937_64 random(41);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  ReachWorkspace workspace;
+  const Eigen::Index rows = reachability.residual_count();
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::VectorXd q = q_;
+    for (Eigen::Index k = 0; k < q.size(); ++k) q[k] += (k < 3 ? 4.0 : 0.08) * noise(random);
+    Eigen::VectorXd r(rows), plus(rows), minus(rows);
+    Eigen::MatrixXd jacobian;
+    reachability.residuals(targets_, q, r, &jacobian, workspace);
+    Eigen::MatrixXd numeric(rows, q.size());
+    const double h = 1e-6;
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      Eigen::VectorXd step = q;
+      step[k] += h;
+      reachability.residuals(targets_, step, plus, nullptr, workspace);
+      step[k] -= 2 * h;
+      reachability.residuals(targets_, step, minus, nullptr, workspace);
+      numeric.col(k) = (plus - minus) / (2 * h);
+    }
+    for (Eigen::Index row = 0; row < rows; ++row) {
+      // Skip rows at a hinge's kink (one side zero, the other not).
+      bool kink = false;
+      for (Eigen::Index k = 0; k < q.size() && !kink; ++k) {
+        Eigen::VectorXd step = q;
+        step[k] += h;
+        reachability.residuals(targets_, step, plus, nullptr, workspace);
+        kink = (plus[row] == 0.0) != (r[row] == 0.0);
+      }
+      if (kink) continue;
+      ++compared;
+      const double scale = std::max(1.0, numeric.row(row).norm());
+      EXPECT_LT((jacobian.row(row) - numeric.row(row)).norm(), 1e-4 * scale)
+          << "trial " << trial << ", residual " << row << "\nanalytic " << jacobian.row(row) << "\nnumeric  "
+          << numeric.row(row);
+    }
+  }
+  EXPECT_GT(compared, 40 * 20);
+}
+
+}  // namespace
+}  // namespace reachgrasp
