@@ -59,8 +59,8 @@ std::vector<Query> queries(const reachgrasp::Prism& prism, Kind kind, Outcome ou
       q.b = q.a + (5.0 + 12.5 * (unit(random) + 1.0)) * along;
     } else if (kind == Kind::kBox) {
       q.b = Eigen::Vector3d(4.5 + 3.5 * unit(random), 4.5 + 3.5 * unit(random), 4.5 + 3.5 * unit(random));
-      q.rotation = Eigen::Quaterniond(Eigen::Vector4d(unit(random), unit(random), unit(random), unit(random)).normalized())
-                       .toRotationMatrix();
+      const Eigen::Vector4d quaternion(unit(random), unit(random), unit(random), unit(random));
+      q.rotation = Eigen::Quaterniond(quaternion.normalized()).toRotationMatrix();
     }
     const double distance = run(prism, kind, q);
     if (outcome == Outcome::kAny || (outcome == Outcome::kSeparated) == (distance > 0.0)) out.push_back(q);
@@ -87,7 +87,8 @@ void BM_PrismBuild(benchmark::State& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::pair<const char*, Kind> kinds[] = {{"point", Kind::kPoint}, {"segment", Kind::kSegment}, {"box", Kind::kBox}};
+  const std::pair<const char*, Kind> kinds[] = {
+      {"point", Kind::kPoint}, {"segment", Kind::kSegment}, {"box", Kind::kBox}};
   const std::pair<const char*, Outcome> outcomes[] = {
       {"separated", Outcome::kSeparated}, {"meeting", Outcome::kMeeting}, {"any", Outcome::kAny}};
   for (const auto& [kind_name, kind] : kinds)

@@ -174,7 +174,8 @@ Prism::Distance Prism::point(const Eigen::Vector3d& x) const {
   normal = normal.norm() > 0.0 ? Eigen::Vector2d(normal.normalized()) : edge.outward_normal;
   const bool inside = away.dot(normal) <= 0.0;
   // The unit gradient of the 2-D signed distance (outward).
-  const Eigen::Vector2d outward = near.distance > 0.0 ? Eigen::Vector2d((inside ? -away : away) / near.distance) : normal;
+  const Eigen::Vector2d outward =
+      near.distance > 0.0 ? Eigen::Vector2d((inside ? -away : away) / near.distance) : normal;
   const double over = std::abs(x.z()) - half_thickness_, up = x.z() < 0.0 ? -1.0 : 1.0;
   if (inside && over >= -near.distance) return {over, x, Eigen::Vector3d(0.0, 0.0, up)};
   if (inside) return {-near.distance, x, Eigen::Vector3d(outward.x(), outward.y(), 0.0)};
@@ -383,7 +384,7 @@ struct Prism::BoxSearch {
   Eigen::Vector3d centre, half_extents;
   Eigen::Matrix3d rotation;
   std::array<Eigen::Vector3d, 8> corners;
-  bool meets = false, deepest_in_box = false;  // if so, on the segment [start, end] of the box:
+  bool meets = false, deepest_on_box_segment = false;  // if so, on the segment [start, end] of the box:
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
   double depth = -kInfinity, separation = kInfinity, parameter = 0.0;
   Distance deepest{0.0, centre, Eigen::Vector3d::UnitZ()}, nearest{kInfinity, centre, Eigen::Vector3d::UnitZ()};
@@ -461,11 +462,11 @@ Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d&
     double t = 0.0;
     if (!deepest_point(start, end, s.depth, t)) continue;
     s.meets = true;
-    if (s.depth > previous) s.deepest_in_box = true, s.start = start, s.end = end, s.parameter = t;
+    if (s.depth > previous) s.deepest_on_box_segment = true, s.start = start, s.end = end, s.parameter = t;
   }
   if (s.meets) {
     s.deepest.distance = -std::max(s.depth, 0.0);
-    if (s.deepest_in_box) {
+    if (s.deepest_on_box_segment) {
       s.deepest.witness = s.start + s.parameter * (s.end - s.start);
       s.deepest.direction = point(s.deepest.witness).direction, s.deepest.slope = 1.0;
       const auto gradient = [&](double t) { return point(s.start + t * (s.end - s.start)).direction; };
@@ -475,10 +476,10 @@ Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d&
   }
   // Separated: the corners against the prism's faces complete the closest pairs.
   for (const Eigen::Vector3d& corner : s.corners) {
-    const Eigen::Vector3d gap(squared_distance_to_rectangle(corner.head<2>(), nodes_[0].lower, nodes_[0].upper),
-                              std::max(std::abs(corner.z()) - h, 0.0), 0.0);
-    if (gap.x() + gap.y() * gap.y() < s.separation * s.separation)
-      if (const Distance at = point(corner); at.distance < s.separation) s.separation = at.distance, s.nearest = at;
+    const double over = std::max(std::abs(corner.z()) - h, 0.0);  // with the gap to the contour's rectangle,
+    const double squared_gap = squared_distance_to_rectangle(corner.head<2>(), nodes_[0].lower, nodes_[0].upper);
+    if (squared_gap + over * over >= s.separation * s.separation) continue;  // a bound on its distance
+    if (const Distance at = point(corner); at.distance < s.separation) s.separation = at.distance, s.nearest = at;
   }
   return s.nearest;
 }

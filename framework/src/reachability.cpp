@@ -222,21 +222,8 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   }
   const std::vector<BodyPose>& poses = workspace.bodies.poses;
 
-  // 1 (cont.). A sphere tip's centre against the authors' second target p − r n.
-  if (has_bodies)
-    for (Index i = 0; i < n; ++i) {
-      FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
-      const double radius = fingertip_radius(static_cast<std::size_t>(i));
-      const Vector3d target = targets.points.col(i) - radius * targets.normals.col(i);
-      const auto body = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
-      finger.centre_distance = (poses[body].a - target).norm();
-      if (finger.centre_distance > c.finger_tolerance) {
-        report.distance = CheckStatus::fail;
-        finger.failed = true;
-      }
-    }
-
-  // 2. Normals.
+  // 2. Normals: the angle, and a sphere tip's centre against the authors' second target
+  // p − r n.
   bool normal_ok = true;
   if (normals_) {
     if (kinematics.normals.cols() != n || targets.normals.cols() != n)
@@ -245,10 +232,17 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
       FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
       const double cosine = std::clamp(kinematics.normals.col(i).dot(targets.normals.col(i)), -1.0, 1.0);
       finger.normal_angle_deg = std::acos(cosine) / kDegree;
-      const double excess = std::max(0.0, finger.normal_angle_deg - c.normal_tolerance_deg);
+      const double radius = fingertip_radius(static_cast<std::size_t>(i));
+      double excess = std::max(0.0, finger.normal_angle_deg - c.normal_tolerance_deg) * kDegree * tip_lever(static_cast<std::size_t>(i));
+      if (has_bodies) {
+        const Vector3d target = targets.points.col(i) - radius * targets.normals.col(i);
+        const auto body = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
+        finger.centre_distance = (poses[body].a - target).norm();
+        excess += std::max(0.0, finger.centre_distance - c.finger_tolerance);
+      }
       normal_ok = normal_ok && excess == 0.0;
       if (!c.check_normal) continue;
-      report.violation += excess * kDegree * tip_lever(static_cast<std::size_t>(i));
+      report.violation += excess;
       finger.failed = finger.failed || excess > 0.0;
     }
   }
@@ -418,7 +412,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
       const auto k = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
       const Prism::Distance core = solid_->point(bodies.poses[k].a);
       hinge(bodies_[k].radius - core.distance - margin, [&](JacobianRow out) {
-        add_point_gradient(bodies, k, core.witness, core.direction, -weight, out);
+        add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });
     }
   // A body or a pair whose bounding spheres are farther apart than the margin has a zero
@@ -437,7 +431,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
       }
       const Prism::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k]);
       hinge(margin - (core.distance - bodies_[k].radius), [&](JacobianRow out) {
-        add_point_gradient(bodies, k, core.witness, core.direction, -weight, out);
+        add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });
     }
   const auto pair_hinges = [&](const std::vector<BodyPair>& pairs) {

@@ -250,6 +250,11 @@ class Search {
                           (fc.message.empty() ? "" : ": " + fc.message) + ")";
         throw StopSearch{SearchStatus::no_start};
       }
+      std::string why;
+      if (!reachability_.contacts_compatible(contact_targets(object_, *g0), &why)) {
+        result_.message = "the given start " + g0->to_string() + " cannot be touched by the fingertips at once: " + why;
+        throw StopSearch{SearchStatus::no_start};
+      }
     } else {
       g0 = pick_start();
     }

@@ -67,9 +67,9 @@ double closest_parameter(const Eigen::Vector3d& p, const Eigen::Vector3d& d, con
     for (const double plane : {e(k), -e(k)}) {
       const double t = (plane - p(k)) / d(k);
       if (!(t > 0.0 && t < 1.0)) continue;
-      int k = count++;  // insertion: at most six
-      for (; k > 0 && breaks[k - 1] > t; --k) breaks[k] = breaks[k - 1];
-      breaks[k] = t;
+      int slot = count++;  // insertion: at most six
+      for (; slot > 0 && breaks[slot - 1] > t; --slot) breaks[slot] = breaks[slot - 1];
+      breaks[slot] = t;
     }
   }
   breaks[count++] = 1.0;

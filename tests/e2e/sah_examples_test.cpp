@@ -91,21 +91,13 @@ Independent recompute(const json& r, ref::Configuration& c, std::array<ref::Fing
   return out;
 }
 
-class SahExample : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
-  const auto out = scratch_directory(GetParam());
-  const CommandResult run = run_command({"run", paper_experiment(GetParam()), "--out", out.string()});
-  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
-  const json r = json::parse(read_file(out / "result.json"));
-  const std::string figure = read_file(out / "figure.svg");
-  std::filesystem::remove_all(out);
-  ASSERT_EQ(r["status"], "found");
-  EXPECT_GT(r["search"]["icrs"].size(), 0u) << "found at the start: the walk was not exercised";
+// Every check of the criterion on a reported SAH grasp, with this test's own geometry,
+// and the contacts force closure by the independent oracle.
+void expect_executable(const json& r) {
   const json& grasp = r["grasp"];
   const json& hand = grasp["hand"];
 
-  // Joints within the limits of the reference (sah.md), in its order.
+  // Joints and tip angles within the limits of the reference (sah.md), in its order.
   const std::vector<double> joints = hand["joints"];
   ASSERT_EQ(joints.size(), 13u);
   const double lower[13] = {0, -15, -4, 4, -15, -4, 4, -15, -4, 4, -15, -4, 4};
@@ -115,6 +107,7 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
     EXPECT_LE(joints[j], upper[j] * kDegree + 1e-9) << hand["joint_names"][j];
   }
   const std::vector<double> tips = hand["tip_angles"];
+  ASSERT_EQ(tips.size(), 8u);
   for (std::size_t t = 0; t < 8; ++t) {
     EXPECT_GE(tips[t], (t % 2 ? -15.0 : -35.0) * kDegree - 1e-9) << "tip angle " << t;
     EXPECT_LE(tips[t], (t % 2 ? 80.0 : 35.0) * kDegree + 1e-9) << "tip angle " << t;
@@ -131,7 +124,6 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
     EXPECT_LT((fingers[static_cast<std::size_t>(i)].contact - reported).norm(), 1e-6) << "finger " << i;
   }
 
-  // Every check of the criterion, with this test's own geometry.
   const double finger_tolerance = config_number(r, "finger_tolerance");
   EXPECT_LE(got.worst_distance, finger_tolerance) << "a fingertip is off its contact";
   EXPECT_LE(got.worst_centre, finger_tolerance) << "a sphere centre is off the second target p - r n";
@@ -147,10 +139,7 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
   EXPECT_TRUE(grasp["reachable"].get<bool>());
   EXPECT_EQ(grasp["reach"]["failed"], "");
   EXPECT_TRUE(grasp["reach"]["hand"]["collision_free"].get<bool>());
-  EXPECT_EQ(figure.find("class=\"body violation\""), std::string::npos) << "the figure marks a violation";
-  EXPECT_NE(figure.find("class=\"body\""), std::string::npos) << "the figure draws no collision body";
 
-  // The contacts are force closure (independent oracle).
   const double mu = r["contact"]["friction"];
   const double rho = r["object"]["torque_scale"];
   Eigen::Matrix3Xd wrenches(3, 8);
@@ -166,6 +155,37 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
   }
   EXPECT_TRUE(grasp["force_closure"].get<bool>());
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
+}
+
+struct Outcome {
+  CommandResult command;
+  json result;
+  std::string figure;
+};
+
+Outcome run_experiment(const std::string& name, const std::string& file, const std::vector<std::string>& sets = {}) {
+  const auto out = scratch_directory(name);
+  std::vector<std::string> args = {"run", file, "--out", out.string()};
+  for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
+  Outcome run;
+  run.command = run_command(args);
+  if (std::filesystem::exists(out / "result.json")) run.result = json::parse(read_file(out / "result.json"));
+  run.figure = read_file(out / "figure.svg");
+  std::filesystem::remove_all(out);
+  return run;
+}
+
+class SahExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
+  const Outcome run = run_experiment(GetParam(), paper_experiment(GetParam()));
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  EXPECT_GT(r["search"]["icrs"].size(), 0u) << "found at the start: the walk was not exercised";
+  expect_executable(r);
+  EXPECT_EQ(run.figure.find("class=\"body violation\""), std::string::npos) << "the figure marks a violation";
+  EXPECT_NE(run.figure.find("class=\"body\""), std::string::npos) << "the figure draws no collision body";
   std::cout << "[ sah ] " << GetParam() << ": " << r["search"]["icrs"].size() << " ICRS, "
             << r["search"]["evaluations"] << " IK calls, " << r["search"]["ik_solves"] << " local solves, "
             << r["timing"]["total"].get<double>() << " s" << std::endl;
@@ -173,6 +193,29 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
+
+// An object the hand cannot hold: not found, exit 1, within the limits of its file.
+TEST(SahObjects, TheHandCannotHoldA400By200Rectangle) {
+  const Outcome run = run_experiment("r400", std::string(REACHGRASP_SOURCE_DIR) + "/experiments/sah/rectangle_400x200.ini");
+  ASSERT_EQ(run.command.exit_code, 1) << run.command.err << run.command.out;
+  EXPECT_EQ(run.result["status"], "not_found");
+  EXPECT_FALSE(run.result["grasp"]["reachable"].get<bool>());
+  EXPECT_NE(run.result["search"]["termination"], "found");
+}
+
+// At the edge of the hand's span (faces 120 mm apart, the hand spans about 140): either
+// not found, or found with a grasp that passes every independent check.
+TEST(SahObjects, A250By120RectangleIsNotFoundOrExecutable) {
+  const Outcome run = run_experiment("r250", paper_experiment("ex3_sah_rectangle"),
+                                 {"object.width=250", "object.height=120", "search.start=", "search.max_evaluations=150"});
+  ASSERT_TRUE(run.command.exit_code == 0 || run.command.exit_code == 1) << run.command.err << run.command.out;
+  if (run.command.exit_code == 1) {
+    EXPECT_EQ(run.result["status"], "not_found");
+    return;
+  }
+  EXPECT_EQ(run.result["status"], "found");
+  expect_executable(run.result);
+}
 
 // The independent model itself: it reproduces sah.md's forward-kinematics vectors.
 TEST(SahReference, ReproducesTheFkVectors) {

@@ -404,5 +404,50 @@ TEST(FigureSvg, RejectsAResultThatDoesNotFitTheObject) {
   EXPECT_THROW(render_figure_svg(rectangle(), result, two_finger_options()), std::invalid_argument);
 }
 
+// Collision bodies drawn projected on the plane: a capsule as a round-capped stroke of its
+// diameter, a sphere as a circle of its radius, a box by its 12 edges; the bodies of a
+// finger that fails a check, and a palm meeting the object, in red with class
+// "violation"; the caption names the failed checks and the prism's thickness.
+TEST(FigureSvg, DrawsCollisionBodiesAndMarksViolations) {
+  SearchResult result = two_finger_result();
+  result.hand.bodies = {{"left_tip", BodyShape::sphere, 0, true, 0.5, {}},
+                        {"right_link", BodyShape::capsule, 1, false, 0.25, {}},
+                        {"right_tip", BodyShape::sphere, 1, true, 0.5, {}},
+                        {"palm", BodyShape::box, -1, false, 0.0, Vector3d(1, 2, 3)}};
+  result.hand.body_poses.resize(4);
+  result.hand.body_poses[0].a = result.hand.body_poses[0].b = Vector3d(-0.5, -3.5, 0);
+  result.hand.body_poses[1].a = Vector3d(-0.5, 4, 0);
+  result.hand.body_poses[1].b = Vector3d(-0.5, 8, 0);
+  result.hand.body_poses[2].a = result.hand.body_poses[2].b = Vector3d(-0.5, 3.5, 0);
+  result.hand.body_poses[3].a = Vector3d(0, -9, 1);
+  result.ik.reach.finger_count = 2;
+  result.ik.reach.fingers[1].failed = true;
+  result.ik.reach.hand_self = CheckStatus::fail;
+  result.ik.reach.palm_clearance = 2.0;
+  FigureOptions options = two_finger_options();
+  options.thickness = 20;
+  std::string svg = render_figure_svg(rectangle(), result, options);
+  const auto fine = elements(svg, "body");
+  const auto marked = elements(svg, "body violation");
+  ASSERT_EQ(fine.size(), 2u);    // the left tip and the palm
+  ASSERT_EQ(marked.size(), 2u);  // the right finger's link and tip
+  EXPECT_EQ(attribute(fine[0], "data-body"), "left_tip");
+  EXPECT_EQ(attribute(fine[1], "data-body"), "palm");
+  EXPECT_EQ(attribute(marked[0], "data-body"), "right_link");
+  EXPECT_EQ(attribute(marked[0], "stroke"), "#d62728");
+  EXPECT_EQ(count(group(svg, "bodies"), "class=\"box-edge\""), 12u);
+  // Sizes in pixels, at the panel's scale: a capsule's stroke is its diameter, a
+  // sphere's circle its radius.
+  const double scale = number(marked[1], "r") / 0.5;
+  EXPECT_NEAR(number(marked[0], "stroke-width"), 2 * 0.25 * scale, 1e-6);
+  EXPECT_NEAR(number(fine[0], "r"), 0.5 * scale, 1e-6);
+  EXPECT_NE(svg.find("reachability checks failed: hand_self"), std::string::npos);
+  EXPECT_NE(svg.find("a prism 20 thick"), std::string::npos);
+  // The palm meeting the object is marked too.
+  result.ik.reach.palm_clearance = -1.0;
+  svg = render_figure_svg(rectangle(), result, options);
+  EXPECT_EQ(elements(svg, "body violation").size(), 3u);
+}
+
 }  // namespace
 }  // namespace reachgrasp

@@ -196,7 +196,8 @@ fcl::Transform3d segment_pose(const Eigen::Vector3d& a, const Eigen::Vector3d& b
 
 Eigen::Matrix3d random_rotation(std::mt19937_64& random) {
   std::normal_distribution<double> n;
-  return Eigen::Quaterniond(Eigen::Vector4d(n(random), n(random), n(random), n(random)).normalized()).toRotationMatrix();
+  const Eigen::Vector4d q(n(random), n(random), n(random), n(random));
+  return Eigen::Quaterniond(q.normalized()).toRotationMatrix();
 }
 
 // Query positions around a contour: its bounding box grown by `margin`, |z| <= h + margin.
@@ -511,12 +512,14 @@ TEST(PrismBox, MeetingMeasureIsTheDeepestPointOfTheEdgesAndAxesOfEitherSolid) {
     };
     const int n = static_cast<int>(contour.size());
     for (int i = 0; i < n; ++i) {
-      const Eigen::Vector3d p(contour[i].x(), contour[i].y(), 0), q(contour[(i + 1) % n].x(), contour[(i + 1) % n].y(), 0);
+      const Eigen::Vector3d p(contour[i].x(), contour[i].y(), 0);
+      const Eigen::Vector3d q(contour[(i + 1) % n].x(), contour[(i + 1) % n].y(), 0);
       const Eigen::Vector3d up(0, 0, h);
       using Ends = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
-      for (const auto& [s, e] : {Ends{p - up, p + up}, Ends{p + up, q + up}, Ends{p - up, q - up}})
-        expected = std::min(expected, std::min(0.0, sampled_minimum([&](double t) { return box_depth(s + t * (e - s)); },
-                                                                    (e - s).norm(), 200)));
+      for (const auto& [s, e] : {Ends{p - up, p + up}, Ends{p + up, q + up}, Ends{p - up, q - up}}) {
+        const auto along = [&](double t) { return box_depth(s + t * (e - s)); };
+        expected = std::min(expected, std::min(0.0, sampled_minimum(along, (e - s).norm(), 200)));
+      }
     }
     ASSERT_NEAR(d.distance, expected, 1e-6) << centre.transpose() << " / " << half.transpose();
   }

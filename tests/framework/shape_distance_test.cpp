@@ -47,7 +47,8 @@ Eigen::Vector3d random_vector(std::mt19937_64& random, double scale) {
 
 Eigen::Matrix3d random_rotation(std::mt19937_64& random) {
   std::normal_distribution<double> n;
-  return Eigen::Quaterniond(Eigen::Vector4d(n(random), n(random), n(random), n(random)).normalized()).toRotationMatrix();
+  const Eigen::Vector4d q(n(random), n(random), n(random), n(random));
+  return Eigen::Quaterniond(q.normalized()).toRotationMatrix();
 }
 
 TEST(ShapeDistance, PointSegmentKnownAnswers) {
@@ -159,7 +160,9 @@ TEST(ShapeDistance, SegmentBoxAgreesWithBruteForceAndItsDerivativeOnRandomCases)
     const Eigen::Vector3d centre = random_vector(random, 1), half(extent(random), extent(random), extent(random));
     const Eigen::Matrix3d rotation = random_rotation(random);
     const Eigen::Vector3d a = random_vector(random, 4), b = trial % 7 == 0 ? a : random_vector(random, 4);
-    const auto sd = [&](double t) { return box_signed_distance(rotation.transpose() * (a + t * (b - a) - centre), half); };
+    const auto sd = [&](double t) {
+      return box_signed_distance(rotation.transpose() * (a + t * (b - a) - centre), half);
+    };
     double at = 0.0;
     const double expected = convex_minimum(sd, at);  // the box's signed distance is convex
     const SegmentBox r = segment_box(a, b, centre, rotation, half);

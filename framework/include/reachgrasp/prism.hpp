@@ -17,10 +17,12 @@ namespace reachgrasp {
 // boundary, max(−d_∂P(x_xy), |z| − h). Every query returns a signed distance whose sign
 // is exact up to rounding (<= 0 exactly when the query meets the closed solid).
 //
-// Built once in the constructor (a bounding-volume hierarchy over index ranges of the
-// contour edges, O(N log N)); immutable afterwards: queries are const, thread-safe and
-// never allocate. On a 1000-vertex contour (Release, one core): a point ~0.3 µs, a
-// segment ~1–3 µs, a box ~3–10 µs (benchmarks/prism_benchmark.cpp).
+// Built once in the constructor (a bounding-volume hierarchy of axis-aligned rectangles
+// over index ranges of the contour edges, O(N log N)); immutable afterwards: queries are
+// const, thread-safe and never allocate. Around a 1000-vertex contour (Release, one core
+// of a 2.1 GHz machine, benchmarks/prism_benchmark.cpp): a point ~0.45 µs; a segment
+// ~2.7 µs separated, ~3.8 µs meeting; a box ~7 µs separated, ~15 µs meeting. The cost
+// grows with the number of edges near the query: ~2.5x to 4x for 10000 vertices.
 class Prism {
  public:
   // contour: N >= 3 vertices of a simple polygon, in order, either orientation (an edge

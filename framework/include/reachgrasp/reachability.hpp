@@ -65,10 +65,10 @@ struct ReachReport {
   std::array<FingerReach, kMaxFingers> fingers{};
   double cost = std::numeric_limits<double>::infinity();  // R = Σ distances (paper eq. 1)
 
-  // 1. R <= reach_tolerance and each distance <= finger_tolerance; for a sphere tip also
-  // its centre within finger_tolerance of p − r n (the authors' two targets per finger).
-  CheckStatus distance = CheckStatus::fail;
-  CheckStatus normal = CheckStatus::not_applicable;               // 2. fingertip normal angles
+  CheckStatus distance = CheckStatus::fail;  // 1. R <= reach_tolerance, each distance <= finger_tolerance
+  // 2. Each fingertip normal within normal_tolerance of the inward normal and, for a
+  // sphere tip, its centre within finger_tolerance of p − r n (the authors' second target).
+  CheckStatus normal = CheckStatus::not_applicable;
   CheckStatus penetration = CheckStatus::not_applicable;          // 3. fingertips in the object
   CheckStatus fingertip_collision = CheckStatus::not_applicable;  // 4. fingertips intersecting each other
   CheckStatus hand_object = CheckStatus::not_applicable;          // 5. links or palm intersecting the object
@@ -79,8 +79,8 @@ struct ReachReport {
 
   // How far the configuration is from meeting checks 2–6, object units, >= 0; 0 exactly
   // when none fails. The excess of each failed quantity over its tolerance, summed: a
-  // depth or a negative clearance as it is; an angle as the arc it moves a point at the
-  // fingertip's radius (1 object unit for a tip without a body).
+  // centre distance, a depth or a negative clearance as it is; an angle as the arc it
+  // moves a point at the fingertip's radius (1 object unit for a tip without a body).
   double violation = 0.0;
 
   bool reachable() const { return distance == CheckStatus::pass && feasible(); }
