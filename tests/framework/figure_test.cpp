@@ -422,6 +422,7 @@ TEST(FigureSvg, DrawsCollisionBodiesAndMarksViolations) {
   result.hand.body_poses[3].a = Vector3d(0, -9, 1);
   result.ik.reach.finger_count = 2;
   result.ik.reach.fingers[1].failed = true;
+  result.ik.reach.distance = CheckStatus::pass;
   result.ik.reach.hand_self = CheckStatus::fail;
   result.ik.reach.palm_clearance = 2.0;
   FigureOptions options = two_finger_options();
