@@ -278,6 +278,29 @@ TEST_F(SahReachability, FingertipsOffTheirContactsInSumAreRejectedAsDistance) {
 namespace reachgrasp {
 namespace {
 
+// Contacts the fingertips cannot touch at once: the SAH's 10 mm spheres tangent at two
+// contacts of one face 15 mm apart intersect (25 mm apart they do not); the two-finger
+// hand's point tips only need distinct points.
+TEST_F(SahReachability, ContactsCloserThanTheFingertipsAllowAreIncompatible) {
+  const Reachability sah(*hand_, &*solid_, criterion_);
+  std::string why;
+  EXPECT_TRUE(sah.contacts_compatible(targets_, &why)) << why;
+  ContactTargets close = targets_;
+  close.points.col(2) = close.points.col(1) + Vector3d(15.0, 0.0, 0.0);  // middle 15 mm from index, same face
+  EXPECT_FALSE(sah.contacts_compatible(close, &why));
+  EXPECT_NE(why.find("fingers 1 and 2"), std::string::npos) << why;
+  close.points.col(2) = close.points.col(1) + Vector3d(25.0, 0.0, 0.0);
+  EXPECT_TRUE(sah.contacts_compatible(close, &why)) << why;
+
+  const PluginPtr<Hand> pinch = loader_.load<Hand>("two_finger_opening");
+  const Reachability points(*pinch, &*solid_, criterion_);
+  ContactTargets two = contact_targets(*object_, Grasp{67, 300});
+  EXPECT_TRUE(points.contacts_compatible(two, &why)) << why;
+  two = contact_targets(*object_, Grasp{67, 67});
+  EXPECT_FALSE(points.contacts_compatible(two, &why));
+  EXPECT_NE(why.find("share a contact point"), std::string::npos) << why;
+}
+
 // The residuals' Jacobian (positions, normal hinges, depths, clearances) against central
 // differences, on configurations near a grasp of the rectangle where hinges are active.
 TEST_F(SahReachability, ResidualJacobianMatchesFiniteDifferences) {
