@@ -54,44 +54,20 @@ constexpr double kMargin = 0.05;
 
 Verdict verdict(const ref::Configuration& c, const ContactTargets& targets, const ref::Solid* solid,
                 const ReachCriterion& criterion) {
+  std::array<Vector3d, 4> points, normals;
+  for (std::size_t i = 0; i < 4; ++i) {
+    points[i] = targets.points.col(static_cast<Eigen::Index>(i));
+    normals[i] = targets.normals.col(static_cast<Eigen::Index>(i));
+  }
+  const ref::Measures m = ref::measure(c, points, normals, solid);
   Verdict v;
-  const auto fingers = ref::fingers(c);
-  for (int i = 0; i < 4; ++i) {
-    const ref::Finger& f = fingers[static_cast<std::size_t>(i)];
-    const double distance = (f.contact - targets.points.col(i)).norm();
-    v.distance = v.distance && distance <= criterion.finger_tolerance - kMargin;
-    const double angle = std::acos(std::clamp(f.normal.dot(targets.normals.col(i)), -1.0, 1.0)) / kDegree;
-    const Vector3d centre_target = targets.points.col(i) - ref::kTipRadius * targets.normals.col(i);
-    v.normal = v.normal && angle <= criterion.normal_tolerance_deg - kMargin &&
-               (f.centre - centre_target).norm() <= criterion.finger_tolerance - kMargin;
-    if (solid) {
-      v.penetration = v.penetration && ref::kTipRadius - solid->signed_distance(f.centre) <=
-                                           criterion.penetration_tolerance - kMargin;
-      for (const auto& [a, b] : {std::pair{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}})
-        v.hand_object = v.hand_object && solid->segment_lower_bound(a, b) >= ref::kPhalanxRadius + kMargin;
-    }
-    for (int j = i + 1; j < 4; ++j) {
-      const ref::Finger& g = fingers[static_cast<std::size_t>(j)];
-      v.fingertip_collision = v.fingertip_collision && (f.centre - g.centre).norm() >= 2 * ref::kTipRadius + kMargin;
-      const std::pair<Vector3d, Vector3d> fl[] = {{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}};
-      const std::pair<Vector3d, Vector3d> gl[] = {{g.base, g.second}, {g.second, g.third}, {g.third, g.distal_end}};
-      for (const auto& [a0, a1] : fl)
-        for (const auto& [b0, b1] : gl)
-          v.hand_self = v.hand_self && ref::segment_segment_lower_bound(a0, a1, b0, b1) >= 2 * ref::kPhalanxRadius + kMargin;
-      // A fingertip against the other finger's phalanges.
-      for (const auto& [b0, b1] : gl)
-        v.hand_self = v.hand_self && ref::segment_segment_lower_bound(f.centre, f.centre, b0, b1) >=
-                                         ref::kTipRadius + ref::kPhalanxRadius + kMargin;
-      for (const auto& [a0, a1] : fl)
-        v.hand_self = v.hand_self && ref::segment_segment_lower_bound(g.centre, g.centre, a0, a1) >=
-                                         ref::kTipRadius + ref::kPhalanxRadius + kMargin;
-    }
-  }
-  if (solid) {
-    v.hand_object = v.hand_object && ref::palm_lower_bound(c, *solid) >= kMargin;
-    const Vector3d pivot = c.wrist.topLeftCorner<3, 3>() * ref::kThumbPivot + c.wrist.topRightCorner<3, 1>();
-    v.hand_object = v.hand_object && solid->segment_lower_bound(pivot, fingers[0].base) >= ref::kThumbBaseRadius + kMargin;
-  }
+  v.distance = m.worst_distance <= criterion.finger_tolerance - kMargin && m.cost <= criterion.reach_tolerance - kMargin;
+  v.normal = m.worst_angle_deg <= criterion.normal_tolerance_deg - kMargin &&
+             m.worst_centre <= criterion.finger_tolerance - kMargin;
+  v.penetration = m.deepest_tip <= criterion.penetration_tolerance - kMargin;
+  v.fingertip_collision = m.tip_gap >= kMargin;
+  v.hand_object = m.link_clearance >= kMargin && m.palm_clearance >= kMargin;
+  v.hand_self = m.finger_clearance >= kMargin;
   return v;
 }
 
@@ -265,7 +241,7 @@ TEST_F(SahReachability, FingertipsOffTheirContactsInSumAreRejectedAsDistance) {
   hand_->forward_kinematics(q_, tips, false);
   ContactTargets moved{tips.positions, tips.normals};
   for (Eigen::Index i = 0; i < 4; ++i) moved.points.col(i) += 1.4 * Vector3d::UnitX();
-  ASSERT_EQ(failures(verdict(reference_of(q_), moved, &reference_solid_, tight)), "");  // per finger
+  ASSERT_EQ(failures(verdict(reference_of(q_), moved, &reference_solid_, tight)), "distance");
   const ReachReport report = Reachability(*hand_, &*solid_, tight).evaluate(moved, q_);
   EXPECT_EQ(report.failures(), "distance");
   EXPECT_GT(report.cost, 4.0);

@@ -34,61 +34,24 @@ double config_number(const json& r, const char* key) {
   return std::stod(r["config"]["search"][key].get<std::string>());
 }
 
-// What a reported configuration does, recomputed: per check, the worst value.
-struct Independent {
-  double worst_distance = 0, worst_centre = 0, worst_angle_deg = 0, deepest_tip = -INFINITY;
-  double link_clearance = INFINITY, palm_clearance = INFINITY, tip_gap = INFINITY, finger_clearance = INFINITY;
-  double cost = 0;
-};
-
-Independent recompute(const json& r, ref::Configuration& c, std::array<ref::Finger, 4>& fingers) {
+// The configuration a result reports, and what it does against the object read as a
+// prism of the reported thickness (sah_reference.hpp).
+ref::Measures recompute(const json& r, ref::Configuration& c) {
   const json& hand = r["grasp"]["hand"];
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) c.wrist(i, j) = hand["wrist"][i][j];
   for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];
   for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
-  fingers = ref::fingers(c);
-
   ref::Solid solid;
   for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
   solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
-
-  Independent out;
-  for (int i = 0; i < 4; ++i) {
-    const ref::Finger& f = fingers[static_cast<std::size_t>(i)];
+  std::array<Vector3d, 4> points, normals;
+  for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t k = r["grasp"]["contacts"][i];
-    const Vector3d p(r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0);
-    const Vector3d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0);
-    const double distance = (f.contact - p).norm();
-    out.cost += distance;
-    out.worst_distance = std::max(out.worst_distance, distance);
-    out.worst_centre = std::max(out.worst_centre, (f.centre - (p - ref::kTipRadius * n)).norm());
-    out.worst_angle_deg = std::max(out.worst_angle_deg, std::acos(std::clamp(f.normal.dot(n), -1.0, 1.0)) / kDegree);
-    out.deepest_tip = std::max(out.deepest_tip, ref::kTipRadius - solid.signed_distance(f.centre));
-    for (const auto& [a, b] : {std::pair{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}})
-      out.link_clearance = std::min(out.link_clearance, solid.segment_lower_bound(a, b) - ref::kPhalanxRadius);
-    for (int j = i + 1; j < 4; ++j) {
-      const ref::Finger& g = fingers[static_cast<std::size_t>(j)];
-      out.tip_gap = std::min(out.tip_gap, (f.centre - g.centre).norm() - 2 * ref::kTipRadius);
-      const std::pair<Vector3d, Vector3d> fl[] = {{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}};
-      const std::pair<Vector3d, Vector3d> gl[] = {{g.base, g.second}, {g.second, g.third}, {g.third, g.distal_end}};
-      for (const auto& [a0, a1] : fl)
-        for (const auto& [b0, b1] : gl)
-          out.finger_clearance =
-              std::min(out.finger_clearance, ref::segment_segment_lower_bound(a0, a1, b0, b1) - 2 * ref::kPhalanxRadius);
-      for (const auto& [b0, b1] : gl)
-        out.finger_clearance = std::min(out.finger_clearance, ref::segment_segment_lower_bound(f.centre, f.centre, b0, b1) -
-                                                                  ref::kTipRadius - ref::kPhalanxRadius);
-      for (const auto& [a0, a1] : fl)
-        out.finger_clearance = std::min(out.finger_clearance, ref::segment_segment_lower_bound(g.centre, g.centre, a0, a1) -
-                                                                  ref::kTipRadius - ref::kPhalanxRadius);
-    }
+    points[i] << r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0;
+    normals[i] << r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0;
   }
-  const Vector3d pivot = c.wrist.topLeftCorner<3, 3>() * ref::kThumbPivot + c.wrist.topRightCorner<3, 1>();
-  out.link_clearance =
-      std::min(out.link_clearance, solid.segment_lower_bound(pivot, fingers[0].base) - ref::kThumbBaseRadius);
-  out.palm_clearance = ref::palm_lower_bound(c, solid);
-  return out;
+  return ref::measure(c, points, normals, &solid);
 }
 
 // Every check of the criterion on a reported SAH grasp, with this test's own geometry,
@@ -114,8 +77,8 @@ void expect_executable(const json& r) {
   }
 
   ref::Configuration c;
-  std::array<ref::Finger, 4> fingers;
-  const Independent got = recompute(r, c, fingers);
+  const ref::Measures got = recompute(r, c);
+  const auto fingers = ref::fingers(c);
   const Eigen::Matrix3d rotation = c.wrist.topLeftCorner<3, 3>();
   EXPECT_LT((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm(), 1e-9);
   EXPECT_NEAR(rotation.determinant(), 1.0, 1e-9);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -193,6 +194,65 @@ inline double palm_lower_bound(const Configuration& c, const Solid& solid, doubl
         }
   }
   return best - step / std::sqrt(2.0);
+}
+
+// The worst value of each quantity the reachability criterion checks, for a
+// configuration against per-finger targets (contact points, inward normals) and, where
+// given, a solid (depths and clearances to it are then measured; otherwise they stay
+// at their neutral values). Clearances are lower bounds (brute force above).
+struct Measures {
+  double cost = 0;                       // Σ fingertip-to-contact distances
+  double worst_distance = 0;             // fingertip to contact
+  double worst_centre = 0;               // sphere centre to p − r n
+  double worst_angle_deg = 0;            // fingertip normal to inward normal
+  double deepest_tip = -INFINITY;        // tip sphere depth in the solid
+  double link_clearance = INFINITY;      // phalanges and thumb base to the solid
+  double palm_clearance = INFINITY;      // palm box to the solid
+  double tip_gap = INFINITY;             // between fingertip spheres
+  double finger_clearance = INFINITY;    // between bodies of different fingers (not tip-tip)
+};
+
+inline Measures measure(const Configuration& c, const std::array<Vector3d, 4>& points,
+                        const std::array<Vector3d, 4>& normals, const Solid* solid) {
+  const auto fingers = sah::fingers(c);
+  const auto links = [&](const Finger& f) {
+    return std::array<std::pair<Vector3d, Vector3d>, 3>{{{f.base, f.second}, {f.second, f.third}, {f.third, f.distal_end}}};
+  };
+  Measures m;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Finger& f = fingers[i];
+    const double distance = (f.contact - points[i]).norm();
+    m.cost += distance;
+    m.worst_distance = std::max(m.worst_distance, distance);
+    m.worst_centre = std::max(m.worst_centre, (f.centre - (points[i] - kTipRadius * normals[i])).norm());
+    m.worst_angle_deg =
+        std::max(m.worst_angle_deg, std::acos(std::clamp(f.normal.dot(normals[i]), -1.0, 1.0)) * 180.0 / M_PI);
+    if (solid) {
+      m.deepest_tip = std::max(m.deepest_tip, kTipRadius - solid->signed_distance(f.centre));
+      for (const auto& [a, b] : links(f))
+        m.link_clearance = std::min(m.link_clearance, solid->segment_lower_bound(a, b) - kPhalanxRadius);
+    }
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      const Finger& g = fingers[j];
+      m.tip_gap = std::min(m.tip_gap, (f.centre - g.centre).norm() - 2 * kTipRadius);
+      for (const auto& [a0, a1] : links(f)) {
+        for (const auto& [b0, b1] : links(g))
+          m.finger_clearance =
+              std::min(m.finger_clearance, segment_segment_lower_bound(a0, a1, b0, b1) - 2 * kPhalanxRadius);
+        m.finger_clearance = std::min(m.finger_clearance, segment_segment_lower_bound(g.centre, g.centre, a0, a1) -
+                                                              kTipRadius - kPhalanxRadius);
+      }
+      for (const auto& [b0, b1] : links(g))
+        m.finger_clearance = std::min(m.finger_clearance, segment_segment_lower_bound(f.centre, f.centre, b0, b1) -
+                                                              kTipRadius - kPhalanxRadius);
+    }
+  }
+  if (solid) {
+    const Vector3d pivot = c.wrist.topLeftCorner<3, 3>() * kThumbPivot + c.wrist.topRightCorner<3, 1>();
+    m.link_clearance = std::min(m.link_clearance, solid->segment_lower_bound(pivot, fingers[0].base) - kThumbBaseRadius);
+    m.palm_clearance = palm_lower_bound(c, *solid);
+  }
+  return m;
 }
 
 }  // namespace reachgrasp::testing::sah
