@@ -33,8 +33,9 @@ sanitize_flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-saniti
 export CXXFLAGS="$sanitize_flags${CXXFLAGS:+ $CXXFLAGS}" LDFLAGS="$sanitize_flags${LDFLAGS:+ $LDFLAGS}"
 cd "$build_dir"
 echo "== ctest under ASan+UBSan ($build_dir)"
-# The whole suite but the SAH searches of tests/e2e/sah_examples_test.cpp (whole walks
-# of 10-90 s each in Release, several times that under ASan): the code they run, the
-# reachability criterion, the SAH's bodies and the IK with its hinges, is exercised
-# under the sanitizers by the conformance suites (SahReachability, SahHandTest, Ik/*).
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects'
+# The whole suite but the SAH searches of the e2e tests (sah_examples_test.cpp and the
+# SAH runs of the determinism test: walks of 10-90 s each in Release, several times that
+# under ASan): the code they run, the reachability criterion, the SAH's bodies and the
+# IK with its hinges, is exercised under the sanitizers by the conformance suites
+# (SahReachability, SahHandTest, Ik/*).
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah'

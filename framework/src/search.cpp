@@ -205,7 +205,8 @@ class Search {
   }
 
   // DESIGN §1.6 step 1 (and step 4, restarts): the best-ε FC grasp among
-  // start_candidates random FC grasps of distinct contacts outside every explored box.
+  // start_candidates random FC grasps outside every explored box whose contacts the
+  // fingertips can touch at once (distinct points; sphere tips that do not intersect).
   std::optional<Grasp> pick_start() {
     PhaseTimer timer(start_seconds_);
     const std::size_t fingers = hand_.finger_count();
@@ -219,11 +220,9 @@ class Search {
       if (draw % 256 == 0) check_time();
       Grasp grasp;
       for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
-      std::vector<std::size_t> sorted = grasp.to_vector();
-      std::sort(sorted.begin(), sorted.end());
-      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
-      if (covered(grasp, explored_.size())) continue;
+      // Distinct contacts the fingertips can touch at once, outside the explored boxes.
       if (!reachability_.contacts_compatible(contact_targets(object_, grasp))) continue;
+      if (covered(grasp, explored_.size())) continue;
       wrenches_.grasp_wrenches(grasp, w);
       ++result_.fc_calls;
       if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status != FcStatus::force_closure) continue;

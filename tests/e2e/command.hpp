@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -54,6 +56,29 @@ inline CommandResult run_command(const std::vector<std::string>& args) {
   result.err = read_file(capture / "err");
   std::filesystem::remove_all(capture);
   return result;
+}
+
+// What a `reachgrasp run` gave: its exit status and output, and the files it wrote (a
+// null result and an empty figure when it wrote none).
+struct RunOutcome {
+  CommandResult command;
+  nlohmann::json result;
+  std::string figure;
+};
+
+// Runs `reachgrasp run EXPERIMENT --out DIR EXTRA...` in a scratch directory named after
+// `tag`, reads what it wrote, and removes the directory.
+inline RunOutcome run_experiment(const std::string& experiment, const std::vector<std::string>& extra,
+                                 const std::string& tag) {
+  const std::filesystem::path out = scratch_directory(tag);
+  std::vector<std::string> args = {"run", experiment, "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  RunOutcome outcome;
+  outcome.command = run_command(args);
+  if (std::filesystem::exists(out / "result.json")) outcome.result = nlohmann::json::parse(read_file(out / "result.json"));
+  if (std::filesystem::exists(out / "figure.svg")) outcome.figure = read_file(out / "figure.svg");
+  std::filesystem::remove_all(out);
+  return outcome;
 }
 
 inline std::string paper_experiment(const std::string& name) {

@@ -13,29 +13,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  CommandResult command;
-  json result;
-  std::string figure;
-};
-
-Outcome run_experiment(const std::string& experiment, const std::vector<std::string>& extra, const std::string& tag) {
-  const fs::path out = scratch_directory(tag);
-  std::vector<std::string> args = {"run", experiment, "--out", out.string()};
-  args.insert(args.end(), extra.begin(), extra.end());
-  Outcome outcome;
-  outcome.command = run_command(args);
-  if (fs::exists(out / "result.json")) outcome.result = json::parse(read_file(out / "result.json"));
-  if (fs::exists(out / "figure.svg")) outcome.figure = read_file(out / "figure.svg");
-  fs::remove_all(out);
-  return outcome;
-}
-
 class Determinism : public ::testing::TestWithParam<std::string> {};
 
+// The SAH examples walk for 10-90 s; their runs here stop after 60 IK calls (start
+// selection, every finger assignment, the first ICRS), a prefix of the same walk.
 TEST_P(Determinism, SameExperimentAndSeedGiveTheSameResultApartFromTiming) {
-  Outcome a = run_experiment(paper_experiment(GetParam()), {}, GetParam() + "_a");
-  Outcome b = run_experiment(paper_experiment(GetParam()), {}, GetParam() + "_b");
+  const std::vector<std::string> limit =
+      GetParam().find("sah") != std::string::npos ? std::vector<std::string>{"--set", "search.max_evaluations=60"}
+                                                  : std::vector<std::string>{};
+  RunOutcome a = run_experiment(paper_experiment(GetParam()), limit, GetParam() + "_a");
+  RunOutcome b = run_experiment(paper_experiment(GetParam()), limit, GetParam() + "_b");
   ASSERT_FALSE(a.result.is_null()) << a.command.err;
   EXPECT_FALSE(a.result["timing"].empty());
   a.result.erase("timing");
@@ -55,7 +42,7 @@ INSTANTIATE_TEST_SUITE_P(PaperExamples, Determinism,
                          });
 
 TEST(Pathological, AHugeGraspableRegionWithAnUnreachableHandEndsAtTheTimeLimit) {
-  const Outcome o = run_experiment(paper_experiment("ex1b_rectangle_open2"),
+  const RunOutcome o = run_experiment(paper_experiment("ex1b_rectangle_open2"),
                                    {"--set", "search.start=", "--set", "search.max_starts=100000000", "--set",
                                     "search.quality_ratio=1", "--set", "search.max_seconds=0.5"},
                                    "huge_region");
@@ -70,7 +57,7 @@ TEST(Pathological, FrictionSoSmallThatNoGraspIsFcSaysSo) {
   const fs::path dir = scratch_directory("tiny_friction_experiment");
   std::ofstream(dir / "experiment.ini") << "[object]\nshape = ellipse\npoints = 201\n[contact]\nfriction = 1e-9\n"
                                            "[hand]\nplugin = two_finger_opening\n";
-  const Outcome o = run_experiment((dir / "experiment.ini").string(), {}, "tiny_friction");
+  const RunOutcome o = run_experiment((dir / "experiment.ini").string(), {}, "tiny_friction");
   fs::remove_all(dir);
   EXPECT_EQ(o.command.exit_code, 1) << o.command.err;
   EXPECT_EQ(o.result["search"]["termination"], "no_start");
@@ -78,7 +65,7 @@ TEST(Pathological, FrictionSoSmallThatNoGraspIsFcSaysSo) {
 }
 
 TEST(Pathological, AHundredThousandBoundaryPoints) {
-  const Outcome o = run_experiment(paper_experiment("ex1a_rectangle_open6.1"),
+  const RunOutcome o = run_experiment(paper_experiment("ex1a_rectangle_open6.1"),
                                    {"--set", "object.points=100000", "--set", "search.start=16500,62500"},
                                    "many_points");
   EXPECT_EQ(o.command.exit_code, 0) << o.command.err;
@@ -106,7 +93,7 @@ TEST(Pathological, NearDuplicateVerticesAreBadInputAndCollinearOnesAreFine) {
 class NeverConvergingIk : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(NeverConvergingIk, EndsWithAStatus) {
-  const Outcome o = run_experiment(paper_experiment("ex1a_rectangle_open6.1"),
+  const RunOutcome o = run_experiment(paper_experiment("ex1a_rectangle_open6.1"),
                                    {"--plugin-path", REACHGRASP_TEST_PLUGIN_DIR, "--set", "ik.plugin=stalling", "--set",
                                     "ik.mode=" + GetParam(), "--set", "search.max_starts=2"},
                                    "stalling_" + GetParam());

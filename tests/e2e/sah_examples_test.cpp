@@ -120,28 +120,10 @@ void expect_executable(const json& r) {
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
 }
 
-struct Outcome {
-  CommandResult command;
-  json result;
-  std::string figure;
-};
-
-Outcome run_experiment(const std::string& name, const std::string& file, const std::vector<std::string>& sets = {}) {
-  const auto out = scratch_directory(name);
-  std::vector<std::string> args = {"run", file, "--out", out.string()};
-  for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
-  Outcome run;
-  run.command = run_command(args);
-  if (std::filesystem::exists(out / "result.json")) run.result = json::parse(read_file(out / "result.json"));
-  run.figure = read_file(out / "figure.svg");
-  std::filesystem::remove_all(out);
-  return run;
-}
-
 class SahExample : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
-  const Outcome run = run_experiment(GetParam(), paper_experiment(GetParam()));
+  const RunOutcome run = run_experiment(paper_experiment(GetParam()), {}, GetParam());
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
@@ -159,7 +141,8 @@ INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
 
 // An object the hand cannot hold: not found, exit 1, within the limits of its file.
 TEST(SahObjects, TheHandCannotHoldA400By200Rectangle) {
-  const Outcome run = run_experiment("r400", std::string(REACHGRASP_SOURCE_DIR) + "/experiments/sah/rectangle_400x200.ini");
+  const RunOutcome run =
+      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/sah/rectangle_400x200.ini", {}, "r400");
   ASSERT_EQ(run.command.exit_code, 1) << run.command.err << run.command.out;
   EXPECT_EQ(run.result["status"], "not_found");
   EXPECT_FALSE(run.result["grasp"]["reachable"].get<bool>());
@@ -169,8 +152,10 @@ TEST(SahObjects, TheHandCannotHoldA400By200Rectangle) {
 // At the edge of the hand's span (faces 120 mm apart, the hand spans about 140): either
 // not found, or found with a grasp that passes every independent check.
 TEST(SahObjects, A250By120RectangleIsNotFoundOrExecutable) {
-  const Outcome run = run_experiment("r250", paper_experiment("ex3_sah_rectangle"),
-                                 {"object.width=250", "object.height=120", "search.start=", "search.max_evaluations=150"});
+  const RunOutcome run = run_experiment(paper_experiment("ex3_sah_rectangle"),
+                                        {"--set", "object.width=250", "--set", "object.height=120", "--set",
+                                         "search.start=", "--set", "search.max_evaluations=150"},
+                                        "r250");
   ASSERT_TRUE(run.command.exit_code == 0 || run.command.exit_code == 1) << run.command.err << run.command.out;
   if (run.command.exit_code == 1) {
     EXPECT_EQ(run.result["status"], "not_found");
