@@ -13,7 +13,8 @@ namespace reachgrasp {
 
 // Bumped whenever an interface of a plugin kind changes its layout or meaning. A
 // library built against another version is refused by the loader.
-inline constexpr std::uint32_t kPluginAbiVersion = 1;
+// 2: Hand collision bodies; IkRequest carries a Reachability; IkResult a ReachReport.
+inline constexpr std::uint32_t kPluginAbiVersion = 2;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {
