@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 #   build/bin/icrs_benchmark     one ICRS for 200 and 1000 points
 #   build/bin/ik_benchmark       one IK solve per solver and hand
 #   build/bin/search_benchmark   one full search per paper example (the search alone)
-#   build/bin/prism_benchmark    point, segment and box distances to a planar object's solid
+#   build/bin/prism_benchmark    point, segment and box distances to a planar object's solid, ours vs FCL
 foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_benchmark)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
@@ -12,3 +12,7 @@ foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_be
     REACHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REACHGRASP_PLUGIN_DIR="${REACHGRASP_PLUGIN_OUTPUT_DIR}")
 endforeach()
+# FCL (Debian libfcl-dev) is prism_benchmark's reference, as in the tests; the library never links it.
+find_package(fcl 0.7 REQUIRED)
+target_link_libraries(prism_benchmark PRIVATE fcl)
+target_compile_options(prism_benchmark PRIVATE -Wall -Wextra -Wpedantic)

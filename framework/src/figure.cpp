@@ -254,6 +254,13 @@ class Figure {
     for (const Eigen::Vector3d& tip : result.hand.fingertips) bounds.add(tip.head<2>());
     for (const auto& link : result.hand.links)
       for (const Eigen::Vector3d& p : link) bounds.add(p.head<2>());
+    for (std::size_t k = 0; k < result.hand.bodies.size() && k < result.hand.body_poses.size(); ++k) {
+      const CollisionBody& body = result.hand.bodies[k];
+      const BodyPose& pose = result.hand.body_poses[k];
+      const double reach = body.shape == BodyShape::box ? body.half_extents.norm() : body.radius;
+      for (const Eigen::Vector3d* p : {&pose.a, &pose.b})
+        for (const Vector2d& corner : {Vector2d(-1, -1), Vector2d(1, 1)}) bounds.add(p->head<2>() + reach * corner);
+    }
 
     PlaneView view;
     view.left = kMargin;
@@ -508,8 +515,9 @@ class Figure {
     if (!result.starts.empty()) search += ", first start #1: " + result.starts.front().to_string();
     lines.push_back(search);
     lines.push_back("object: " + object_.description() + ", N = " + std::to_string(object_.size()) +
-                    ", μ = " + value(options_.friction) +
-                    (options_.thickness > 0 ? ", a prism " + value(options_.thickness) + " thick" : ""));
+                    ", μ = " + value(options_.friction));
+    if (options_.thickness > 0)
+      lines.push_back("solid: a prism " + value(options_.thickness) + " thick, the contour its cross-section at the contacts");
 
     body_ << "<g class=\"caption\">\n";
     for (const std::string& line : lines) {

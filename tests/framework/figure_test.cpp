@@ -443,7 +443,7 @@ TEST(FigureSvg, DrawsCollisionBodiesAndMarksViolations) {
   EXPECT_NEAR(number(marked[0], "stroke-width"), 2 * 0.25 * scale, 1e-6);
   EXPECT_NEAR(number(fine[0], "r"), 0.5 * scale, 1e-6);
   EXPECT_NE(svg.find("reachability checks failed: hand_self"), std::string::npos);
-  EXPECT_NE(svg.find("a prism 20 thick"), std::string::npos);
+  EXPECT_NE(svg.find("solid: a prism 20 thick"), std::string::npos);
   // The palm meeting the object is marked too.
   result.ik.reach.palm_clearance = -1.0;
   svg = render_figure_svg(rectangle(), result, options);
