@@ -197,10 +197,11 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   bool finite = true;
   report.cost = 0.0;
   for (Index i = 0; i < n; ++i) {
-    const double d = (kinematics.positions.col(i) - targets.points.col(i)).norm();
-    report.fingers[static_cast<std::size_t>(i)].distance = d;
-    report.cost += d;
-    finite = finite && std::isfinite(d);
+    FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
+    finger.distance = (kinematics.positions.col(i) - targets.points.col(i)).norm();
+    finger.failed = finger.distance > c.finger_tolerance;
+    report.cost += finger.distance;
+    finite = finite && std::isfinite(finger.distance);
   }
   if (!finite) {
     report.cost = std::numeric_limits<double>::infinity();
@@ -210,9 +211,6 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   report.distance = report.cost <= c.reach_tolerance && report.max_distance() <= c.finger_tolerance
                         ? CheckStatus::pass
                         : CheckStatus::fail;
-  for (Index i = 0; i < n; ++i)
-    if (report.fingers[static_cast<std::size_t>(i)].distance > c.finger_tolerance)
-      report.fingers[static_cast<std::size_t>(i)].failed = true;
 
   const bool has_bodies = !bodies_.empty();
   if (has_bodies) {

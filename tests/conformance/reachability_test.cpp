@@ -211,24 +211,26 @@ std::optional<Eigen::VectorXd> draw_configuration(const Hand& hand, const Eigen:
   return std::nullopt;
 }
 
-TEST_F(SahReachability, TwoIntersectingFingertipsAreRejectedAsFingertipCollision) {
-  const auto q = draw_configuration(*hand_, q_, criterion_, "fingertip_collision");
-  ASSERT_TRUE(q) << "no joint draw makes only the fingertips intersect";
+// A drawn configuration that the independent model finds violating exactly `check`
+// (targets: its own fingertips, no object) is rejected by the framework with that check
+// alone named, and a negative clearance between fingers.
+void expect_draw_rejected_as(const Hand& hand, const Eigen::VectorXd& from, const ReachCriterion& criterion,
+                             const std::string& check) {
+  const auto q = draw_configuration(hand, from, criterion, check);
+  ASSERT_TRUE(q) << "no joint draw violates only " << check;
   FingertipKinematics tips;
-  hand_->forward_kinematics(*q, tips, false);
-  const ReachReport report = evaluate(*q, {tips.positions, tips.normals}, nullptr);
-  EXPECT_EQ(report.failures(), "fingertip_collision");
+  hand.forward_kinematics(*q, tips, false);
+  const ReachReport report = Reachability(hand, nullptr, criterion).evaluate({tips.positions, tips.normals}, *q);
+  EXPECT_EQ(report.failures(), check);
   EXPECT_LT(report.hand_self_clearance, 0.0);
 }
 
+TEST_F(SahReachability, TwoIntersectingFingertipsAreRejectedAsFingertipCollision) {
+  expect_draw_rejected_as(*hand_, q_, criterion_, "fingertip_collision");
+}
+
 TEST_F(SahReachability, CrossedFingersAreRejectedAsHandSelf) {
-  const auto q = draw_configuration(*hand_, q_, criterion_, "hand_self");
-  ASSERT_TRUE(q) << "no joint draw makes only two fingers' phalanges intersect";
-  FingertipKinematics tips;
-  hand_->forward_kinematics(*q, tips, false);
-  const ReachReport report = evaluate(*q, {tips.positions, tips.normals}, nullptr);
-  EXPECT_EQ(report.failures(), "hand_self");
-  EXPECT_LT(report.hand_self_clearance, 0.0);
+  expect_draw_rejected_as(*hand_, q_, criterion_, "hand_self");
 }
 
 TEST_F(SahReachability, FingertipsOffTheirContactsInSumAreRejectedAsDistance) {
