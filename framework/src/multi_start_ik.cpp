@@ -52,7 +52,8 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
     return q;
   };
 
-  // The starts, in order: the warm start, then the hand's postures (up to `starts`).
+  // The starts, in order: the warm start, then the hand's postures (up to `starts`),
+  // asked of the hand only once the warm start has not reached the targets.
   std::vector<Eigen::VectorXd> starts;
   std::vector<std::string> start_names;
   std::string note;
@@ -64,14 +65,16 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
       note = "; warm start ignored (wrong size or not finite)";
     }
   }
-  std::vector<Eigen::VectorXd> postures = hand.starting_postures(request.targets);
-  const std::size_t take =
-      starts_ == 0 ? postures.size() : std::min(postures.size(), static_cast<std::size_t>(starts_));
-  for (std::size_t k = 0; k < take; ++k) {
-    if (postures[k].size() != variables) throw std::logic_error("a starting posture has the wrong size");
-    starts.push_back(clamp(std::move(postures[k])));
-    start_names.push_back("hand posture " + std::to_string(k));
-  }
+  const auto add_postures = [&] {
+    std::vector<Eigen::VectorXd> postures = hand.starting_postures(request.targets);
+    const std::size_t take =
+        starts_ == 0 ? postures.size() : std::min(postures.size(), static_cast<std::size_t>(starts_));
+    for (std::size_t k = 0; k < take; ++k) {
+      if (postures[k].size() != variables) throw std::logic_error("a starting posture has the wrong size");
+      starts.push_back(clamp(std::move(postures[k])));
+      start_names.push_back("hand posture " + std::to_string(k));
+    }
+  };
 
   IkResult result;
   result.status = IkStatus::approximate;  // the framework re-grades it
@@ -79,7 +82,13 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
   std::size_t best_start = 0, tried = 0;
   std::string best_termination;
   ReachWorkspace workspace;
-  for (std::size_t s = 0; s < starts.size(); ++s) {
+  bool postures_added = false;
+  for (std::size_t s = 0;; ++s) {
+    if (s == starts.size() && !postures_added) {
+      add_postures();
+      postures_added = true;
+    }
+    if (s == starts.size()) break;
     ++tried;
     LocalResult local = solve_from(hand, request, starts[s], bounds);
     result.iterations += local.iterations;

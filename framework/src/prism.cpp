@@ -70,6 +70,45 @@ void kink_gradient(const Gradient& gradient, const Eigen::Vector3d& along, doubl
   if (out.slope > 0.0) out.direction = combined / out.slope;
 }
 
+// The ring without the vertices that lie on the segment between their kept neighbours
+// (to within 1e-12 of the contour's extent: the rounding of points spaced along a
+// straight side): the same solid with fewer edges (a 1000-point rectangle has 4). Linear
+// time: each run of vertices that are straight between their neighbours is checked
+// once against the chord of the corners around it, and kept whole if it bends.
+std::vector<Eigen::Vector2d> drop_collinear_vertices(std::vector<Eigen::Vector2d> ring) {
+  const std::size_t n = ring.size();
+  double extent = 0.0;
+  for (const Eigen::Vector2d& v : ring) extent = std::max(extent, v.cwiseAbs().maxCoeff());
+  const double tolerance = 1e-12 * extent;
+  const auto on_segment = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& x) {
+    const Eigen::Vector2d d = b - a, w = x - a;
+    const double length = d.norm();
+    if (length == 0.0) return false;
+    const double along = w.dot(d) / length;
+    return std::abs(cross(d, w)) / length <= tolerance && along >= 0.0 && along <= length;
+  };
+  std::vector<bool> straight(n);
+  std::size_t corner = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    straight[i] = on_segment(ring[(i + n - 1) % n], ring[(i + 1) % n], ring[i]);
+    if (!straight[i] && corner == n) corner = i;
+  }
+  if (corner == n) return ring;  // no corner at all: leave it to the area check
+  std::vector<Eigen::Vector2d> kept;
+  for (std::size_t step = 0, from = corner; step < n;) {
+    kept.push_back(ring[from]);
+    std::size_t to = (from + 1) % n, run = 0;
+    for (; straight[to]; to = (to + 1) % n) ++run;
+    bool merge = true;
+    for (std::size_t k = 1; k <= run && merge; ++k) merge = on_segment(ring[from], ring[to], ring[(from + k) % n]);
+    if (!merge)
+      for (std::size_t k = 1; k <= run; ++k) kept.push_back(ring[(from + k) % n]);
+    step += run + 1;
+    from = to;
+  }
+  return kept.size() >= 3 ? kept : ring;
+}
+
 }  // namespace
 
 struct Prism::Crossings {
@@ -91,6 +130,7 @@ Prism::Prism(std::vector<Eigen::Vector2d> contour, double thickness)
   while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
   if (ring.size() < 3) throw std::invalid_argument("Prism: the contour needs at least 3 distinct vertices");
   if (ring.size() >= (std::size_t{1} << 31)) throw std::invalid_argument("Prism: too many contour vertices");
+  ring = drop_collinear_vertices(std::move(ring));
   const std::size_t n = ring.size();
   double twice_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) twice_area += cross(ring[i], ring[(i + 1) % n]);

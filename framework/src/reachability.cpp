@@ -131,7 +131,7 @@ Reachability::Reachability(const Hand& hand, const Prism* solid, ReachCriterion 
   }
   const auto fingers = static_cast<Index>(hand.finger_count());
   const bool has_bodies = !bodies_.empty();
-  residual_count_ = (normals_ ? 6 : 3) * fingers;
+  objective_count_ = residual_count_ = (normals_ ? 6 : 3) * fingers;
   if (normals_ && criterion_.check_normal) residual_count_ += 3 * fingers;
   if (has_bodies && solid_ && criterion_.check_penetration) residual_count_ += fingers;
   if (solid_ && criterion_.check_hand_object)
@@ -414,11 +414,13 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
       });
     }
   // A body or a pair whose bounding spheres are farther apart than the margin has a zero
-  // hinge: no exact distance is needed.
+  // hinge: no exact distance is needed. Against the solid: the sphere against its
+  // bounding box, then against the solid itself (sd of the centre, a point query, is a
+  // fraction of a segment's or a box's).
   const auto clear_of_solid = [&](std::size_t k) {
     const BoundingSphere sphere = bounding_sphere(bodies_[k], bodies.poses[k]);
     const Vector3d outside = (sphere.centre - solid_upper_).cwiseMax(solid_lower_ - sphere.centre).cwiseMax(0.0);
-    return outside.norm() - sphere.radius > margin;
+    return outside.norm() - sphere.radius > margin || solid_->point(sphere.centre).distance - sphere.radius > margin;
   };
   if (solid_ && c.check_hand_object)
     for (std::size_t k = 0; k < bodies_.size(); ++k) {

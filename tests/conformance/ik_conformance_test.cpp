@@ -41,7 +41,7 @@ namespace {
 
 namespace po = boost::program_options;
 
-const std::string kSolvers[] = {"ceres", "nlopt"};
+const std::string kSolvers[] = {"ceres", "nlopt", "lm"};
 
 struct HandCase {
   std::string name;

@@ -234,6 +234,30 @@ TEST(PrismConstruction, RejectsBadContoursAndThicknesses) {
   EXPECT_DOUBLE_EQ(prism.point({2, 0.5, 0}).distance, 1.0);
 }
 
+// Points spaced along straight sides (as an object's contact points are) are merged
+// away: the solid, and every query on it, is that of the corners alone.
+TEST(PrismConstruction, VerticesAlongStraightSidesChangeNoQuery) {
+  const Contour corners = u_shape();
+  Contour dense;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const Eigen::Vector2d a = corners[k], b = corners[(k + 1) % corners.size()];
+    for (int s = 0; s < 37; ++s) dense.push_back(a + (s / 37.0) * (b - a));
+  }
+  const Prism exact(corners, 3.0), spaced(dense, 3.0);
+  std::mt19937_64 random(41);
+  std::uniform_real_distribution<double> coordinate(-2.0, 8.0), height(-3.0, 3.0), angle(-3.2, 3.2);
+  const auto point = [&] { return Eigen::Vector3d(coordinate(random), coordinate(random), height(random)); };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Vector3d x = point(), y = point();
+    ASSERT_NEAR(spaced.point(x).distance, exact.point(x).distance, 1e-12) << x.transpose();
+    ASSERT_NEAR(spaced.segment(x, y).distance, exact.segment(x, y).distance, 1e-9) << x.transpose() << " " << y.transpose();
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle(random), Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Eigen::Vector3d half(0.5, 1.0, 0.25);
+    ASSERT_NEAR(spaced.box(x, rotation, half).distance, exact.box(x, rotation, half).distance, 1e-9) << x.transpose();
+  }
+  EXPECT_EQ(spaced.contour().size(), dense.size()) << "the contour as given";
+}
+
 // --- points --------------------------------------------------------------------------
 
 // The rectangle 12 x 6, thickness 4: x in [-6, 6], y in [-3, 3], z in [-2, 2].

@@ -27,7 +27,8 @@ class Prism {
  public:
   // contour: N >= 3 vertices of a simple polygon, in order, either orientation (an edge
   // joins the last vertex to the first), up to ~10^6 of them; consecutive duplicates are
-  // ignored; simplicity is not checked (a self-intersecting contour gives meaningless
+  // ignored, and so are vertices on the straight segment between their neighbours (to within
+  // 1e-12 of the contour's extent: the same solid, fewer edges); simplicity is not checked (a self-intersecting contour gives meaningless
   // signs). thickness: the full extent along z, > 0. Throws std::invalid_argument on fewer
   // than 3 distinct vertices, a non-finite value, a thickness <= 0 or not finite, or zero
   // area. Queries take finite coordinates.

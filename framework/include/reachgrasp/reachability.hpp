@@ -137,6 +137,9 @@ class Reachability {
   // gets d residuals / dq (residual_count() x variable_count()). Throws std::logic_error
   // on data of the wrong size, std::domain_error on non-finite kinematics.
   Eigen::Index residual_count() const { return residual_count_; }
+  // The leading residuals that are the objective (3 or 6 per finger); every later one is
+  // a hinge, whose Jacobian row is zero wherever the residual is.
+  Eigen::Index objective_count() const { return objective_count_; }
   void residuals(const ContactTargets& targets, const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> residuals,
                  Eigen::MatrixXd* jacobian, ReachWorkspace& workspace) const;
   // A value of ‖r‖² below which R <= reach_tolerance / 2 and every finger distance <=
@@ -165,6 +168,7 @@ class Reachability {
   std::vector<BodyPair> finger_pairs_;          // check 6 (bodies of different fingers, not both tips)
   bool normals_ = false;
   Eigen::Index residual_count_ = 0;
+  Eigen::Index objective_count_ = 0;
 };
 
 }  // namespace reachgrasp

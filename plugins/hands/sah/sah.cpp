@@ -286,14 +286,15 @@ class SahHand final : public reachgrasp::Hand {
   // palm-frame contact points and sphere centres onto the targets and the authors' second
   // targets p − r n (finger i onto target i): the rigid least-squares fit of Umeyama,
   // without scaling, which turns the fingertip normals towards the surface normals as
-  // far as the posture allows. Always in kPostures' order.
+  // far as the posture allows. Best fit first (smallest squared fit residual; ties in
+  // kPostures' order), so that a solver trying only the first few tries the likeliest.
   std::vector<Eigen::VectorXd> starting_postures(const reachgrasp::ContactTargets& targets) const override {
     if (targets.points.cols() != kFingers) throw std::invalid_argument("sah: expected 4 contact targets");
     Eigen::Matrix<double, 3, 2 * kFingers> goal;
     goal.leftCols<kFingers>() = targets.points;
     goal.rightCols<kFingers>() = targets.points - kTipRadius * targets.normals;
-    std::vector<Eigen::VectorXd> postures;
-    postures.reserve(kPostureCount);
+    std::vector<std::pair<double, Eigen::VectorXd>> fitted;
+    fitted.reserve(kPostureCount);
     for (const auto& degrees : kPostures) {
       Eigen::VectorXd q = Eigen::VectorXd::Zero(kVariables);
       for (Index j = 0; j < 13; ++j) q[kFirstJoint + j] = degrees[j] * kDeg;
@@ -307,8 +308,14 @@ class SahHand final : public reachgrasp::Hand {
       const Eigen::Matrix4d fit = Eigen::umeyama(palm, goal, false);
       q.head<3>() = fit.topRightCorner<3, 1>();
       q.segment<3>(3) = euler_zyx_of(fit.topLeftCorner<3, 3>());
-      postures.push_back(std::move(q));
+      const double residual =
+          ((fit.topLeftCorner<3, 3>() * palm).colwise() + fit.topRightCorner<3, 1>() - goal).squaredNorm();
+      fitted.emplace_back(residual, std::move(q));
     }
+    std::stable_sort(fitted.begin(), fitted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Eigen::VectorXd> postures;
+    postures.reserve(kPostureCount);
+    for (auto& [residual, q] : fitted) postures.push_back(std::move(q));
     return postures;
   }
 

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(ik lm SOURCES lm_ik.cpp)
