@@ -340,7 +340,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")
         ("max_starts", option(&search.max_starts), "starting FC grasps, at most")
         ("start_candidates", option(&search.start_candidates), "random FC grasps to pick each start from")
-        ("start", po::value(&start)->default_value(""), "first start 'i,j,...' in finger order (default: random)");
+        ("start", po::value(&start)->default_value("random"),
+         "first start 'i,j,...' in finger order, or 'random' (the best-epsilon random FC grasp)");
     store_section("search", options, entries, config);
     std::string why;
     if (!search.IsValid(&why)) {
@@ -359,7 +360,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // The object, then what depends on it and on the plugins together.
   experiment.object = std::make_shared<const Object>(make_object(spec));
   experiment.solid = std::make_shared<const Prism>(experiment.object->points(), spec.thickness);
-  if (!start.empty()) {
+  if (!start.empty() && start != "random") {
     const std::string where = location_of(config, name, "search", "start");
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);

@@ -195,10 +195,10 @@ class Search {
                                                          : describe_configuration(hand_, result_.ik.variables);
   }
 
-  // Whether some finger ordering of `grasp` lies in a box explored so far (boxes
-  // [0, box_count)).
-  bool covered(const Grasp& grasp, std::size_t box_count) const {
-    for (std::size_t b = 0; b < box_count; ++b)
+  // Whether some finger ordering of `grasp` lies in one of the explored boxes
+  // [first, end).
+  bool covered(const Grasp& grasp, std::size_t first, std::size_t end) const {
+    for (std::size_t b = first; b < end; ++b)
       for (const auto& permutation : all_permutations_)
         if (explored_[b].contains(grasp.permuted(permutation))) return true;
     return false;
@@ -207,33 +207,43 @@ class Search {
   // DESIGN §1.6 step 1 (and step 4, restarts): the best-ε FC grasp among
   // start_candidates random FC grasps outside every explored box whose contacts the
   // fingertips can touch at once (distinct points; sphere tips that do not intersect).
+  //
+  // The random FC grasps drawn for one start that were not chosen stay in a pool for the
+  // next: a restart first drops those that the boxes explored since lie in, then draws
+  // only as many new ones as it lacks. The pool's grasps are independent uniform draws
+  // among the FC grasps outside the boxes, as fresh ones would be, so the choice has the
+  // same law as drawing start_candidates anew; it costs the FC tests of the grasps it
+  // lacks, not of all of them.
   std::optional<Grasp> pick_start() {
     PhaseTimer timer(start_seconds_);
+    std::erase_if(pool_, [&](const Candidate& c) { return covered(c.grasp, pool_boxes_, explored_.size()); });
+    pool_boxes_ = explored_.size();
+
     const std::size_t fingers = hand_.finger_count();
     std::uniform_int_distribution<std::size_t> contact(0, object_.size() - 1);
     const std::size_t max_draws = 200 * options_.start_candidates + 10000;
-    std::optional<Grasp> best;
-    double best_epsilon = -std::numeric_limits<double>::infinity();
-    std::size_t candidates = 0;
     GraspWrenches w;
-    for (std::size_t draw = 0; draw < max_draws && candidates < options_.start_candidates; ++draw) {
+    for (std::size_t draw = 0; draw < max_draws && pool_.size() < options_.start_candidates; ++draw) {
       if (draw % 256 == 0) check_time();
       Grasp grasp;
       for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
       // Distinct contacts the fingertips can touch at once, outside the explored boxes.
       if (!reachability_.contacts_compatible(contact_targets(object_, grasp))) continue;
-      if (covered(grasp, explored_.size())) continue;
+      if (covered(grasp, 0, explored_.size())) continue;
       wrenches_.grasp_wrenches(grasp, w);
       ++result_.fc_calls;
       if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status != FcStatus::force_closure) continue;
-      ++candidates;
-      const double epsilon = evaluate_grasp_quality(wrenches_, grasp).epsilon;
-      if (epsilon > best_epsilon) {
-        best_epsilon = epsilon;
-        best = grasp;
-      }
+      pool_.push_back({grasp, evaluate_grasp_quality(wrenches_, grasp).epsilon});
     }
-    return best;
+    if (pool_.empty()) return std::nullopt;
+    // The best ε among the first start_candidates in draw order (the first on ties).
+    const auto end = pool_.begin() + static_cast<std::ptrdiff_t>(std::min(pool_.size(), options_.start_candidates));
+    const auto best = std::max_element(pool_.begin(), end, [](const Candidate& a, const Candidate& b) {
+      return a.epsilon < b.epsilon;
+    });
+    const Grasp chosen = best->grasp;
+    pool_.erase(best);
+    return chosen;
   }
 
   void explore_from_start(std::size_t start) {
@@ -364,6 +374,14 @@ class Search {
   SearchResult result_;
   std::unordered_map<Grasp, IkResult, GraspHash> costs_;
   std::vector<GraspBox> explored_;
+  // Start candidates not chosen yet (DESIGN §1.6 step 4): FC, compatible, in draw order,
+  // outside the boxes [0, pool_boxes_).
+  struct Candidate {
+    Grasp grasp;
+    double epsilon;
+  };
+  std::vector<Candidate> pool_;
+  std::size_t pool_boxes_ = 0;
   std::optional<Grasp> best_;
   std::size_t best_assignment_ = 0;
   std::size_t current_assignment_ = 0;
