@@ -44,7 +44,7 @@ void BM_IkSolve(benchmark::State& state, const std::string& solver_name, const s
 
 int main(int argc, char** argv) {
   for (const std::string hand : {"two_finger_opening", "sah"})
-    for (const std::string solver : {"closed_form", "ceres", "nlopt"}) {
+    for (const std::string solver : {"closed_form", "ceres", "nlopt", "lm"}) {
       if (solver == "closed_form" && hand == "sah") continue;  // the SAH has no closed form
       benchmark::RegisterBenchmark(("BM_IkSolve/" + solver + "/" + hand).c_str(), BM_IkSolve, solver, hand)
           ->Unit(benchmark::kMicrosecond);

@@ -1,6 +1,7 @@
 // Wall time of one full search per paper example (DESIGN §1.6), as the command runs it
-// but without reading the experiment or writing the result. The SAH examples walk for
-// tens of seconds: they run once each (a whole-run figure: scripts/time-examples.sh).
+// but without reading the experiment or writing the result. The SAH examples run one
+// search per repetition: build/bin/search_benchmark --benchmark_repetitions=5 gives the
+// median of five (a whole-run figure: scripts/time-examples.sh).
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -27,9 +28,9 @@ void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a, std::string("ex1a_rectangle_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex4, std::string("ex4_sah_ellipse"))->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex5, std::string("ex5_sah_star"))->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex4, std::string("ex4_sah_ellipse"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex5, std::string("ex5_sah_star"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
