@@ -236,9 +236,8 @@ class Search {
       pool_.push_back({grasp, evaluate_grasp_quality(wrenches_, grasp).epsilon});
     }
     if (pool_.empty()) return std::nullopt;
-    // The best ε among the first start_candidates in draw order (the first on ties).
-    const auto end = pool_.begin() + static_cast<std::ptrdiff_t>(std::min(pool_.size(), options_.start_candidates));
-    const auto best = std::max_element(pool_.begin(), end, [](const Candidate& a, const Candidate& b) {
+    // The best ε (the first drawn on ties); the pool never holds more than start_candidates.
+    const auto best = std::max_element(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) {
       return a.epsilon < b.epsilon;
     });
     const Grasp chosen = best->grasp;
