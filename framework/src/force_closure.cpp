@@ -1,6 +1,7 @@
 #include "reachgrasp/force_closure.hpp"
 
 #include "reachgrasp/convex_hull.hpp"
+#include "reachgrasp/planar_hull.hpp"
 
 namespace reachgrasp {
 
@@ -13,7 +14,10 @@ const char* to_string(FcStatus status) {
   return "unknown";
 }
 
-GraspQuality hull_quality(const ConvexHull& hull, double tolerance) {
+namespace {
+
+template <class Hull>
+GraspQuality quality_of(const Hull& hull, double tolerance) {
   GraspQuality quality;
   quality.epsilon = hull.origin_depth();
   if (!hull.full_dimensional()) {
@@ -25,12 +29,20 @@ GraspQuality hull_quality(const ConvexHull& hull, double tolerance) {
   return quality;
 }
 
+}  // namespace
+
+GraspQuality hull_quality(const ConvexHull& hull, double tolerance) { return quality_of(hull, tolerance); }
+
+GraspQuality hull_quality(const PlanarHull& hull, double tolerance) { return quality_of(hull, tolerance); }
+
 GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance) {
   return hull_quality(ConvexHull(wrenches), tolerance);
 }
 
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {
-  return evaluate_wrench_quality(wrenches.grasp_wrenches(grasp), tolerance);
+  GraspWrenches w;
+  wrenches.grasp_wrenches(grasp, w);
+  return hull_quality(PlanarHull(w), tolerance);
 }
 
 }  // namespace reachgrasp

@@ -32,6 +32,10 @@ struct IndependentContactRegions {
 // contour neighbours while contacts qualify. A finger none of whose wrenches is a hull
 // vertex is unconstrained: its region is the whole contour.
 //
+// The hull is the seed's PlanarHull: coplanar facets are one, and of coincident wrenches
+// (two fingers on one contact) only the first finger's is a vertex. Allocates nothing but
+// the box and, when the seed is not FC, the message.
+//
 // quality_ratio in (0, 1]; tolerance as in evaluate_grasp_quality.
 IndependentContactRegions compute_independent_contact_regions(const WrenchModel& wrenches,
                                                               const Grasp& seed,
