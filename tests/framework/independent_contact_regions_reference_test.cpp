@@ -28,6 +28,7 @@ struct ReferenceRegions {
   double seed_quality = 0.0;
   double guaranteed_quality = 0.0;
   std::vector<CircularInterval> regions;
+  bool has_unconstrained_finger = false;  // one that owns no hull vertex
 };
 
 // DESIGN §1.4 with qhull: a zone per hull vertex (the facets qhull lists it on), owned by
@@ -58,6 +59,7 @@ ReferenceRegions qhull_regions(const WrenchModel& wrenches, const Grasp& seed, d
   };
   const Object& object = wrenches.object();
   for (std::size_t finger = 0; finger < seed.size(); ++finger) {
+    out.has_unconstrained_finger = out.has_unconstrained_finger || zones[finger].empty();
     const auto ok = [&](std::size_t k) {
       const Eigen::Matrix<double, 3, 2>& w = wrenches.primitive_wrenches(k);
       for (const auto& zone : zones[finger])
@@ -115,12 +117,14 @@ struct Tally {
   long drawn = 0;
   long force_closure = 0;
   long identical = 0;
-  long ties = 0;  // FC seeds whose boxes differ by contacts exactly on a shifted plane
+  long ties = 0;           // FC seeds whose boxes differ by contacts exactly on a shifted plane
+  long unconstrained = 0;  // FC seeds with a finger that owns no hull vertex (its region: all)
   void add(const Tally& other) {
     drawn += other.drawn;
     force_closure += other.force_closure;
     identical += other.identical;
     ties += other.ties;
+    unconstrained += other.unconstrained;
   }
 };
 
@@ -162,6 +166,7 @@ Tally compare_on_random_seeds(const Object& object, const std::string& name, std
     EXPECT_TRUE(same_quality(icrs.guaranteed_quality, expected.guaranteed_quality)) << where;
     EXPECT_EQ(icrs.box.finger_count(), fingers) << where;
     if (icrs.box.finger_count() != fingers) return tally;
+    tally.unconstrained += expected.has_unconstrained_finger;
     if (icrs.box.regions() == expected.regions) {
       ++tally.identical;
       continue;
@@ -196,29 +201,34 @@ TEST(IndependentContactRegionsReference, SameAsQhullOnRandomForceClosureSeeds) {
   objects.emplace_back("L polygon", l_polygon());
 
   std::mt19937_64 random(20261215);
-  constexpr long kPerCase = 220;
+  // FC seeds wanted per case: fewer where FC is rare (two fingers), so that the qhull
+  // reference runs on ~60 000 seeds in all (the suite also runs under ASan).
+  const auto wanted = [](std::size_t fingers) { return fingers == 2 ? 150L : fingers == 3 ? 220L : 290L; };
   Tally total;
   for (const auto& [name, object] : objects)
     for (std::size_t fingers : {2, 3, 4})
       for (const Contact& c : contacts) {
-        total.add(compare_on_random_seeds(object, name, fingers, c.friction, c.quality_ratio, kPerCase, random));
+        total.add(compare_on_random_seeds(object, name, fingers, c.friction, c.quality_ratio, wanted(fingers), random));
         if (HasFailure()) return;
       }
   // Frictionless: four contacts can hold a polygon by their normals alone; each wrench is
   // there twice (both friction-cone edges are the normal).
   for (const auto& [name, object] : objects) {
     if (name == "ellipse" || name == "star") continue;  // frictionless FC is rare on smooth curves
-    total.add(compare_on_random_seeds(object, name, 4, 0.0, 0.5, kPerCase, random));
+    total.add(compare_on_random_seeds(object, name, 4, 0.0, 0.5, 120, random));
     if (HasFailure()) return;
   }
   EXPECT_GE(total.force_closure, 10000);
   EXPECT_LT(total.ties, total.force_closure / 100) << "ties are the exception";
-  std::printf("[ compared ] %ld FC seeds of %ld drawn (same status on all): %ld identical boxes, %ld ties\n",
-              total.force_closure, total.drawn, total.identical, total.ties);
+  EXPECT_GT(total.unconstrained, 0) << "no seed with a finger that owns no hull vertex";
+  std::printf("[ compared ] %ld FC seeds of %ld drawn (same status on all): %ld identical boxes, %ld ties; "
+              "%ld with an unconstrained finger\n",
+              total.force_closure, total.drawn, total.identical, total.ties, total.unconstrained);
   RecordProperty("seeds_drawn", static_cast<int>(total.drawn));
   RecordProperty("fc_seeds_compared", static_cast<int>(total.force_closure));
   RecordProperty("identical_boxes", static_cast<int>(total.identical));
   RecordProperty("ties", static_cast<int>(total.ties));
+  RecordProperty("with_unconstrained_finger", static_cast<int>(total.unconstrained));
 }
 
 }  // namespace
