@@ -3,6 +3,7 @@
 // search per repetition: build/bin/search_benchmark --benchmark_repetitions=5 gives the
 // median of five (a whole-run figure: scripts/time-examples.sh).
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -11,10 +12,11 @@
 
 namespace {
 
-void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
+void BM_PaperExampleSearch(benchmark::State& state, const std::string& name,
+                           const std::vector<std::string>& overrides = {}) {
   const reachgrasp::PluginLoader loader({REACHGRASP_PLUGIN_DIR});
-  const reachgrasp::Experiment experiment =
-      reachgrasp::load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + name + ".ini", {}, loader);
+  const reachgrasp::Experiment experiment = reachgrasp::load_experiment(
+      std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + name + ".ini", overrides, loader);
   reachgrasp::SearchResult result;
   for (auto _ : state) {
     result = reachgrasp::run_search(experiment);
@@ -22,11 +24,19 @@ void BM_PaperExampleSearch(benchmark::State& state, const std::string& name) {
   }
   state.counters["icrs"] = static_cast<double>(result.icrs.size());
   state.counters["evaluations"] = static_cast<double>(result.evaluations);
+  state.counters["starts"] = static_cast<double>(result.starts.size());
+  for (const reachgrasp::PhaseTiming& phase : result.timing)
+    if (phase.phase == "start_selection") state.counters["start_selection_s"] = phase.seconds;
   state.SetLabel(reachgrasp::to_string(result.status));
 }
 
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a, std::string("ex1a_rectangle_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2"))->Unit(benchmark::kMillisecond);
+// Restarts: ex1a with fingertips at most 2 apart, random starts, ratio 0.5: none of its
+// 10 starts is reachable, so the search explores each and picks the next.
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a_L2_random_restarts, std::string("ex1a_rectangle_open6.1"),
+                  std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex4, std::string("ex4_sah_ellipse"))->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/planar_hull.hpp"
 #include "reachgrasp/reachability.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/wrench.hpp"
@@ -72,6 +73,65 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
 
+// Whether the force parts (rows 0, 1) of planar wrenches positively span the plane, a
+// necessary condition of force closure: if one line through the origin has every force
+// on one closed side, the force normal to it away from them is resisted by none. Such a
+// line can be turned onto one of the forces, so it suffices to try those.
+bool forces_span_plane(const GraspWrenches& w) {
+  for (Eigen::Index i = 0; i < w.cols(); ++i) {
+    bool left = false, right = false;
+    for (Eigen::Index j = 0; j < w.cols(); ++j) {
+      const double side = w(0, i) * w(1, j) - w(1, i) * w(0, j);
+      left = left || side > 0.0;
+      right = right || side < 0.0;
+    }
+    if (!(left && right)) return false;
+  }
+  return true;
+}
+
+// The explored boxes, indexed for membership: per finger and contact, one bit per box
+// whose region for that finger holds the contact. A grasp lies in box b iff bit b is set
+// in the rows of all its (finger, contact) pairs, so a test against every box is an AND
+// of n rows of ⌈boxes / 64⌉ words instead of a loop over the boxes.
+class BoxIndex {
+ public:
+  BoxIndex(std::size_t fingers, std::size_t ring) : fingers_(fingers), ring_(ring) {}
+
+  std::size_t size() const { return count_; }
+  void add(const GraspBox& box) {
+    const std::size_t b = count_++;
+    if (b % 64 == 0) words_.emplace_back(fingers_ * ring_, 0);
+    std::vector<std::uint64_t>& word = words_.back();
+    for (std::size_t i = 0; i < fingers_; ++i) {
+      const CircularInterval& region = box.region(i);
+      for (std::size_t offset = 0; offset < region.length(); ++offset)
+        word[i * ring_ + region.at(offset)] |= std::uint64_t{1} << (b % 64);
+    }
+  }
+  // Whether a box in [first, end) other than `skip` holds the grasp whose finger i takes
+  // contact grasp[order[i]] (order: a permutation, or null for the identity).
+  bool contains(const Grasp& grasp, const std::vector<std::size_t>* order, std::size_t first, std::size_t end,
+                std::size_t skip = static_cast<std::size_t>(-1)) const {
+    end = std::min(end, count_);
+    for (std::size_t w = first / 64; w * 64 < end; ++w) {
+      std::uint64_t bits = ~std::uint64_t{0};
+      if (w == first / 64) bits &= ~std::uint64_t{0} << (first % 64);
+      if (end < (w + 1) * 64) bits &= (std::uint64_t{1} << (end % 64)) - 1;
+      if (skip / 64 == w) bits &= ~(std::uint64_t{1} << (skip % 64));
+      const std::vector<std::uint64_t>& word = words_[w];
+      for (std::size_t i = 0; i < fingers_ && bits != 0; ++i)
+        bits &= word[i * ring_ + grasp[order ? (*order)[i] : i]];
+      if (bits != 0) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::size_t fingers_, ring_, count_ = 0;
+  std::vector<std::vector<std::uint64_t>> words_;  // per 64 boxes: fingers x ring words
+};
+
 // Ends the walk early: a limit was reached or a reachable grasp found.
 struct StopSearch {
   SearchStatus status;
@@ -108,7 +168,8 @@ class Search {
          const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options)
       : wrenches_(wrenches), object_(wrenches.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
         ik_(ik), options_(options), reachability_(hand, solid, options.reach), random_(options.seed),
-        assignments_(hand.distinct_assignments()), began_(Clock::now()) {
+        assignments_(hand.distinct_assignments()), began_(Clock::now()),
+        boxes_(hand.finger_count(), wrenches.object().size()) {
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);
@@ -198,9 +259,8 @@ class Search {
   // Whether some finger ordering of `grasp` lies in one of the explored boxes
   // [first, end).
   bool covered(const Grasp& grasp, std::size_t first, std::size_t end) const {
-    for (std::size_t b = first; b < end; ++b)
-      for (const auto& permutation : all_permutations_)
-        if (explored_[b].contains(grasp.permuted(permutation))) return true;
+    for (const auto& permutation : all_permutations_)
+      if (boxes_.contains(grasp, &permutation, first, end)) return true;
     return false;
   }
 
@@ -208,41 +268,51 @@ class Search {
   // start_candidates random FC grasps outside every explored box whose contacts the
   // fingertips can touch at once (distinct points; sphere tips that do not intersect).
   //
-  // The random FC grasps drawn for one start that were not chosen stay in a pool for the
+  // FC and ε of a candidate come from the framework's exact planar hull (PlanarHull, a
+  // microsecond: the ICRS needs that verdict of its seed anyway); the selected fc_test
+  // confirms the chosen start, and a start it refuses is dropped for the next best. The
+  // random FC grasps drawn for one start that were not chosen stay in a pool for the
   // next: a restart first drops those that the boxes explored since lie in, then draws
   // only as many new ones as it lacks. The pool's grasps are independent uniform draws
   // among the FC grasps outside the boxes, as fresh ones would be, so the choice has the
-  // same law as drawing start_candidates anew; it costs the FC tests of the grasps it
-  // lacks, not of all of them.
+  // same law as drawing start_candidates anew.
   std::optional<Grasp> pick_start() {
     PhaseTimer timer(start_seconds_);
-    std::erase_if(pool_, [&](const Candidate& c) { return covered(c.grasp, pool_boxes_, explored_.size()); });
-    pool_boxes_ = explored_.size();
+    std::erase_if(pool_, [&](const Candidate& c) { return covered(c.grasp, pool_boxes_, boxes_.size()); });
+    pool_boxes_ = boxes_.size();
 
     const std::size_t fingers = hand_.finger_count();
     std::uniform_int_distribution<std::size_t> contact(0, object_.size() - 1);
     const std::size_t max_draws = 200 * options_.start_candidates + 10000;
+    std::size_t draw = 0;
     GraspWrenches w;
-    for (std::size_t draw = 0; draw < max_draws && pool_.size() < options_.start_candidates; ++draw) {
-      if (draw % 256 == 0) check_time();
-      Grasp grasp;
-      for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
-      // Distinct contacts the fingertips can touch at once, outside the explored boxes.
-      if (!reachability_.contacts_compatible(contact_targets(object_, grasp))) continue;
-      if (covered(grasp, 0, explored_.size())) continue;
-      wrenches_.grasp_wrenches(grasp, w);
+    for (;;) {
+      for (; draw < max_draws && pool_.size() < options_.start_candidates; ++draw) {
+        if (draw % 256 == 0) check_time();
+        Grasp grasp;
+        for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
+        // FC, with distinct contacts the fingertips can touch at once, outside the explored
+        // boxes (the test that rejects most, for the least, first).
+        wrenches_.grasp_wrenches(grasp, w);
+        ++result_.fc_calls;
+        if (!forces_span_plane(w)) continue;
+        const GraspQuality quality = hull_quality(PlanarHull(w));
+        if (quality.status != FcStatus::force_closure) continue;
+        if (!reachability_.contacts_compatible(contact_targets(object_, grasp)) || covered(grasp, 0, boxes_.size()))
+          continue;
+        pool_.push_back({grasp, quality.epsilon});
+      }
+      if (pool_.empty()) return std::nullopt;
+      // The best ε (the first drawn on ties); the pool never holds more than start_candidates.
+      const auto best = std::max_element(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) {
+        return a.epsilon < b.epsilon;
+      });
+      const Grasp chosen = best->grasp;
+      pool_.erase(best);
+      wrenches_.grasp_wrenches(chosen, w);
       ++result_.fc_calls;
-      if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status != FcStatus::force_closure) continue;
-      pool_.push_back({grasp, evaluate_grasp_quality(wrenches_, grasp).epsilon});
+      if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status == FcStatus::force_closure) return chosen;
     }
-    if (pool_.empty()) return std::nullopt;
-    // The best ε (the first drawn on ties); the pool never holds more than start_candidates.
-    const auto best = std::max_element(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) {
-      return a.epsilon < b.epsilon;
-    });
-    const Grasp chosen = best->grasp;
-    pool_.erase(best);
-    return chosen;
   }
 
   void explore_from_start(std::size_t start) {
@@ -271,7 +341,7 @@ class Search {
         result_.message = "no force-closure grasp found among random grasps to start from";
         throw StopSearch{SearchStatus::no_start};
       }
-      result_.message = "no force-closure start left outside the " + std::to_string(explored_.size()) +
+      result_.message = "no force-closure start left outside the " + std::to_string(boxes_.size()) +
                         " boxes explored";
       throw StopSearch{SearchStatus::exhausted};
     }
@@ -325,8 +395,8 @@ class Search {
       const GraspBox box = regions.box;
       const IkResult& node_ik = costs_.at(node.grasp);
       result_.icrs.push_back({std::move(regions), node_ik.cost, node_ik.reach.violation, start, current_assignment_});
-      const std::size_t box_index = explored_.size();
-      explored_.push_back(box);
+      const std::size_t box_index = boxes_.size();
+      boxes_.add(box);
       // Candidates start from the configuration of the grasp they came from (a reference
       // into the memo, which never moves its elements).
       const IkResult& parent_ik = costs_.at(node.grasp);
@@ -352,9 +422,7 @@ class Search {
 
   // Whether `grasp` lies in an explored box other than box `own`.
   bool covered_by_other_box(const Grasp& grasp, std::size_t own) const {
-    for (std::size_t b = 0; b < explored_.size(); ++b)
-      if (b != own && explored_[b].contains(grasp)) return true;
-    return false;
+    return boxes_.contains(grasp, nullptr, 0, boxes_.size(), own);
   }
 
   const WrenchModel& wrenches_;
@@ -372,7 +440,7 @@ class Search {
 
   SearchResult result_;
   std::unordered_map<Grasp, IkResult, GraspHash> costs_;
-  std::vector<GraspBox> explored_;
+  BoxIndex boxes_;  // the boxes explored so far, in generation order
   // Start candidates not chosen yet (DESIGN §1.6 step 4): FC, compatible, in draw order,
   // outside the boxes [0, pool_boxes_).
   struct Candidate {

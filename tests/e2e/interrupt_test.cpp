@@ -22,10 +22,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A search that would run for hours: one-point boxes (quality ratio 1) on a hand that
-// reaches nothing, restarting without end.
-const std::vector<std::string> kEndless = {"--set", "search.quality_ratio=1", "--set", "search.start=",
-                                           "--set", "search.max_starts=100000000", "--set", "search.max_seconds=3600"};
+// A search that would run for hours: the SAH on the ellipse (ex4) with tolerances no
+// configuration meets, so that it walks and restarts without end through a grasp space
+// of 1000^4 grasps, every cost an IK of milliseconds. (A two-finger search is no longer
+// endless: it explores the whole FC region of a 200-point object in a fraction of a
+// second.)
+const std::vector<std::string> kEndless = {
+    "--set", "search.reach_tolerance=1e-9",      "--set", "search.finger_tolerance=1e-9",
+    "--set", "search.max_starts=100000000",      "--set", "search.max_iterations=100000000",
+    "--set", "search.max_evaluations=100000000", "--set", "search.max_seconds=3600"};
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
   std::vector<std::string> argv_strings = {REACHGRASP_COMMAND};
@@ -56,7 +61,7 @@ class InterruptRun : public ::testing::TestWithParam<int> {};
 TEST_P(InterruptRun, WritesAnInterruptedResultAndExitsWith128PlusTheSignal) {
   const int signal = GetParam();
   const fs::path dir = scratch_directory("interrupt_run_" + std::to_string(signal));
-  std::vector<std::string> args = {"run", paper_experiment("ex1b_rectangle_open2"), "--out", (dir / "out").string()};
+  std::vector<std::string> args = {"run", paper_experiment("ex4_sah_ellipse"), "--out", (dir / "out").string()};
   args.insert(args.end(), kEndless.begin(), kEndless.end());
   const pid_t pid = spawn(args, dir / "stdout");
   EXPECT_EQ(interrupt_and_wait(pid, signal, std::chrono::milliseconds(700)), 128 + signal);
@@ -76,9 +81,11 @@ INSTANTIATE_TEST_SUITE_P(Signals, InterruptRun, ::testing::Values(SIGINT, SIGTER
 TEST(InterruptBench, KeepsEveryFinishedRowAndExits143) {
   const fs::path dir = scratch_directory("interrupt_bench");
   // Three quick ex1a cells, then three endless ones.
-  std::ofstream(dir / "endless.ini") << "[object]\nshape = rectangle\n[hand]\nplugin = two_finger_opening\n"
-                                        "max_opening = 2\n[search]\nquality_ratio = 1\nmax_starts = 100000000\n"
-                                        "max_seconds = 3600\n";
+  std::ofstream(dir / "endless.ini") << "[object]\nshape = ellipse\na = 45\nb = 30\npoints = 1000\n[contact]\n"
+                                        "friction = 0.08\n[hand]\nplugin = sah\n[ik]\nplugin = lm\nstarts = 2\n"
+                                        "[search]\nreach_tolerance = 1e-9\nfinger_tolerance = 1e-9\n"
+                                        "max_starts = 100000000\nmax_iterations = 100000000\n"
+                                        "max_evaluations = 100000000\nmax_seconds = 3600\n";
   std::ofstream(dir / "bench.ini") << "experiment = " << paper_experiment("ex1a_rectangle_open6.1") << "\n"
                                    << "experiment = endless.ini\nsearch.seed = 1..3\n";
   const pid_t pid = spawn({"bench", (dir / "bench.ini").string(), "--out", (dir / "out").string()}, dir / "stdout");

@@ -41,10 +41,13 @@ INSTANTIATE_TEST_SUITE_P(PaperExamples, Determinism,
                            return name;
                          });
 
+// 4000 points: exploring the whole FC region of the L = 2 rectangle takes seconds.
 TEST(Pathological, AHugeGraspableRegionWithAnUnreachableHandEndsAtTheTimeLimit) {
   const RunOutcome o = run_experiment(paper_experiment("ex1b_rectangle_open2"),
                                    {"--set", "search.start=", "--set", "search.max_starts=100000000", "--set",
-                                    "search.quality_ratio=1", "--set", "search.max_seconds=0.5"},
+                                    "search.max_iterations=100000000", "--set", "search.max_evaluations=100000000",
+                                    "--set", "object.points=4000", "--set", "search.quality_ratio=1", "--set",
+                                    "search.max_seconds=0.5"},
                                    "huge_region");
   EXPECT_EQ(o.command.exit_code, 1) << o.command.err;
   EXPECT_EQ(o.result["status"], "not_found");

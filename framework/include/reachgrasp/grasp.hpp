@@ -56,7 +56,8 @@ class CircularInterval {
   std::size_t hi() const { return (lo_ + length_ - 1) % ring_size_; }
   std::size_t length() const { return length_; }
   std::size_t ring_size() const { return ring_size_; }
-  bool contains(std::size_t k) const { return (k + ring_size_ - lo_) % ring_size_ < length_; }
+  // k in 0..N-1.
+  bool contains(std::size_t k) const { return (k >= lo_ ? k - lo_ : k + ring_size_ - lo_) < length_; }
   // The index `offset` steps forward from lo, 0 <= offset < length.
   std::size_t at(std::size_t offset) const { return (lo_ + offset) % ring_size_; }
 

@@ -85,7 +85,7 @@ struct SearchResult {
   std::size_t iterations = 0;   // ICRS computed
   std::size_t evaluations = 0;  // reachability costs evaluated (IK calls)
   std::size_t ik_solves = 0;    // local IK solves run by those calls (IkResult::starts summed)
-  std::size_t fc_calls = 0;     // FC test calls (start selection)
+  std::size_t fc_calls = 0;     // FC tests of start selection: the framework's of each candidate, the fc_test's of each start
   std::size_t incompatible = 0; // grasps skipped: fingertips cannot touch those contacts at once
   std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
 };
