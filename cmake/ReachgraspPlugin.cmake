@@ -24,6 +24,9 @@ function(reachgrasp_add_plugin kind name)
       LIBRARY_OUTPUT_DIRECTORY "${REACHGRASP_PLUGIN_OUTPUT_DIR}")
   endif()
   if(DEFINED REACHGRASP_PLUGIN_INSTALL_DIR)
+    # In-tree plugins are installed in <libdir>/reachgrasp/plugins, beside libreachgrasp
+    # and reachgrasp_qhull two levels up.
+    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${target} LIBRARY DESTINATION "${REACHGRASP_PLUGIN_INSTALL_DIR}")
   endif()
 endfunction()

@@ -8,6 +8,10 @@ if(NOT REACHGRASP_GIT_COMMIT)
 endif()
 
 file(GLOB REACHGRASP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# qhull's hull of any dimension is its own library (below): the core, which every run
+# loads, does not load qhull.
+set(REACHGRASP_QHULL_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/convex_hull.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/qhull_quality.cpp")
+list(REMOVE_ITEM REACHGRASP_SOURCES ${REACHGRASP_QHULL_SOURCES})
 add_library(reachgrasp SHARED ${REACHGRASP_SOURCES})
 add_library(reachgrasp::reachgrasp ALIAS reachgrasp)
 target_include_directories(reachgrasp PUBLIC
@@ -17,7 +21,7 @@ target_include_directories(reachgrasp PUBLIC
 # plugins fill in; everything else (qhull, Boost.DLL, JSON) stays private.
 target_link_libraries(reachgrasp
   PUBLIC Eigen3::Eigen Boost::program_options
-  PRIVATE Qhull::qhullcpp Qhull::qhull_r Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3
+  PRIVATE Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3
           Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_features(reachgrasp PUBLIC cxx_std_20)
 target_compile_definitions(reachgrasp
@@ -30,7 +34,16 @@ set_target_properties(reachgrasp PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_options(reachgrasp PRIVATE -Wall -Wextra -Wpedantic)
 
-install(TARGETS reachgrasp EXPORT reachgraspTargets
+# ConvexHull (convex_hull.hpp): qhull's reentrant C++ API, for the `qhull` FC plugin and
+# the tests.
+add_library(reachgrasp_qhull SHARED ${REACHGRASP_QHULL_SOURCES})
+add_library(reachgrasp::reachgrasp_qhull ALIAS reachgrasp_qhull)
+target_link_libraries(reachgrasp_qhull PUBLIC reachgrasp PRIVATE Qhull::qhullcpp Qhull::qhull_r)
+set_target_properties(reachgrasp_qhull PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_compile_options(reachgrasp_qhull PRIVATE -Wall -Wextra -Wpedantic)
+
+install(TARGETS reachgrasp reachgrasp_qhull EXPORT reachgraspTargets
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(DIRECTORY include/reachgrasp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 

@@ -11,7 +11,7 @@ set(REACHGRASP_TEST_DEFINITIONS
 file(GLOB FRAMEWORK_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/framework/*_test.cpp")
 add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
-target_link_libraries(framework_tests PRIVATE reachgrasp GTest::gtest_main)
+target_link_libraries(framework_tests PRIVATE reachgrasp reachgrasp_qhull GTest::gtest_main)
 # FCL (Debian libfcl-dev, with libccd and octomap) is the reference of the prism and
 # shape-distance tests only; the library never uses it.
 find_package(fcl 0.7 REQUIRED)

@@ -1,6 +1,5 @@
 #include "reachgrasp/force_closure.hpp"
 
-#include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/planar_hull.hpp"
 
 namespace reachgrasp {
@@ -14,29 +13,20 @@ const char* to_string(FcStatus status) {
   return "unknown";
 }
 
-namespace {
-
-template <class Hull>
-GraspQuality quality_of(const Hull& hull, double tolerance) {
+GraspQuality hull_quality(bool full_dimensional, double origin_depth, const std::string& message, double tolerance) {
   GraspQuality quality;
-  quality.epsilon = hull.origin_depth();
-  if (!hull.full_dimensional()) {
+  quality.epsilon = origin_depth;
+  if (!full_dimensional) {
     quality.status = FcStatus::degenerate;
-    quality.message = hull.message();
+    quality.message = message;
   } else {
     quality.status = quality.epsilon > tolerance ? FcStatus::force_closure : FcStatus::not_force_closure;
   }
   return quality;
 }
 
-}  // namespace
-
-GraspQuality hull_quality(const ConvexHull& hull, double tolerance) { return quality_of(hull, tolerance); }
-
-GraspQuality hull_quality(const PlanarHull& hull, double tolerance) { return quality_of(hull, tolerance); }
-
-GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance) {
-  return hull_quality(ConvexHull(wrenches), tolerance);
+GraspQuality hull_quality(const PlanarHull& hull, double tolerance) {
+  return hull_quality(hull.full_dimensional(), hull.origin_depth(), hull.message(), tolerance);
 }
 
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {

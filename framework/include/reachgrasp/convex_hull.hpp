@@ -1,5 +1,8 @@
 #pragma once
-// Convex hull of a wrench set with qhull's reentrant C++ API (DESIGN §1.3).
+// Convex hull of a wrench set with qhull's reentrant C++ API (DESIGN §1.3), for wrench
+// sets of any dimension. Its own library, reachgrasp_qhull (target
+// reachgrasp::reachgrasp_qhull), so that qhull is loaded only by what uses it (the `qhull`
+// FC plugin, the tests); planar grasps use PlanarHull in the core library.
 
 #include <cstddef>
 #include <string>
@@ -43,5 +46,14 @@ class ConvexHull {
   std::vector<std::size_t> vertices_;
   double origin_depth_;
 };
+
+struct GraspQuality;  // force_closure.hpp
+
+// FC and ε of a wrench set from its qhull hull (as hull_quality of force_closure.hpp).
+GraspQuality hull_quality(const ConvexHull& hull, double tolerance = 1e-9);
+
+// FC and ε of a wrench set (d x m, one wrench per column) by its convex hull: FC iff
+// the hull is full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
+GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double tolerance = 1e-9);
 
 }  // namespace reachgrasp

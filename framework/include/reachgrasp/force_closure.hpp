@@ -26,20 +26,15 @@ struct GraspQuality {
   std::string message;  // why, when degenerate
 };
 
-class ConvexHull;
 class PlanarHull;
 
 // FC and ε of a wrench set from its convex hull (DESIGN §1.3): degenerate when the hull
-// is not full-dimensional (message: why), else FC iff ε > tolerance.
-GraspQuality hull_quality(const ConvexHull& hull, double tolerance = 1e-9);
+// is not full-dimensional (message: why), else FC iff ε = origin_depth > tolerance.
+GraspQuality hull_quality(bool full_dimensional, double origin_depth, const std::string& message,
+                          double tolerance = 1e-9);
 GraspQuality hull_quality(const PlanarHull& hull, double tolerance = 1e-9);
 
-// FC and ε of a wrench set (d x m, one wrench per column) by its convex hull: FC iff
-// the hull is full-dimensional and ε > tolerance (tolerance >= 0, wrench units).
-GraspQuality evaluate_wrench_quality(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
-                                     double tolerance = 1e-9);
-
-// The same for the primitive wrenches of a grasp, by their PlanarHull.
+// FC and ε of the primitive wrenches of a grasp, by their PlanarHull.
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp,
                                     double tolerance = 1e-9);
 

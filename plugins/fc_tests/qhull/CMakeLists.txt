@@ -1,1 +1,1 @@
-reachgrasp_add_plugin(fc_test qhull SOURCES qhull_test.cpp)
+reachgrasp_add_plugin(fc_test qhull SOURCES qhull_test.cpp LIBRARIES reachgrasp_qhull)

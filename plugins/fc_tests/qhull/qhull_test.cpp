@@ -5,6 +5,7 @@
 
 #include <boost/program_options/options_description.hpp>
 
+#include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
