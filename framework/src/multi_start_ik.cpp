@@ -82,25 +82,28 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
   std::size_t best_start = 0, tried = 0;
   std::string best_termination;
   ReachWorkspace workspace;
-  bool postures_added = false;
-  for (std::size_t s = 0;; ++s) {
-    if (s == starts.size() && !postures_added) {
-      add_postures();
-      postures_added = true;
+  // Solves from starts [first, starts.size()) in turn; true once one is reachable.
+  const auto solve_starts = [&](std::size_t first) {
+    for (std::size_t s = first; s < starts.size(); ++s) {
+      ++tried;
+      LocalResult local = solve_from(hand, request, starts[s], bounds);
+      result.iterations += local.iterations;
+      const ReachReport grade = request.reachability->evaluate(request.targets, local.variables, workspace);
+      const double merit = grade.cost + grade.violation;
+      if (grade.reachable() || merit < best || result.variables.size() == 0) {
+        best = merit;
+        best_start = s;
+        result.variables = std::move(local.variables);
+        best_termination = std::move(local.termination);
+      }
+      if (grade.reachable()) return true;
     }
-    if (s == starts.size()) break;
-    ++tried;
-    LocalResult local = solve_from(hand, request, starts[s], bounds);
-    result.iterations += local.iterations;
-    const ReachReport grade = request.reachability->evaluate(request.targets, local.variables, workspace);
-    const double merit = grade.cost + grade.violation;
-    if (grade.reachable() || merit < best || result.variables.size() == 0) {
-      best = merit;
-      best_start = s;
-      result.variables = std::move(local.variables);
-      best_termination = std::move(local.termination);
-    }
-    if (grade.reachable()) break;
+    return false;
+  };
+  if (!solve_starts(0)) {
+    const std::size_t first_posture = starts.size();
+    add_postures();
+    solve_starts(first_posture);
   }
   result.starts = static_cast<int>(tried);
   if (starts.empty() || !std::isfinite(best)) {
