@@ -27,17 +27,13 @@ namespace {
 
 using reachgrasp::Grasp;
 
-struct Target {
-  reachgrasp::IkRequest request;
-};
-
 struct Setup {
   reachgrasp::PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
   reachgrasp::Experiment experiment = reachgrasp::load_experiment(
       std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {}, loader);
   reachgrasp::Reachability reachability{*experiment.hand, experiment.solid.get(), experiment.search.reach};
   Eigen::VectorXd found;
-  std::vector<Target> reachable, unreachable;
+  std::vector<reachgrasp::IkRequest> reachable, unreachable;
 
   Setup() {
     const reachgrasp::SearchResult result = reachgrasp::run_search(experiment);
@@ -55,9 +51,9 @@ struct Setup {
         grasp.push_back(static_cast<std::size_t>((static_cast<long>(contact) + shift + 10 * static_cast<long>(ring)) %
                                                  static_cast<long>(ring)));
       }
-      Target target{{reachgrasp::contact_targets(*experiment.object, grasp), &found, &reachability}};
-      if (!reachability.contacts_compatible(target.request.targets)) continue;
-      const bool solved = experiment.ik->solve(*experiment.hand, target.request).status == reachgrasp::IkStatus::solved;
+      const reachgrasp::IkRequest target{reachgrasp::contact_targets(*experiment.object, grasp), &found, &reachability};
+      if (!reachability.contacts_compatible(target.targets)) continue;
+      const bool solved = experiment.ik->solve(*experiment.hand, target).status == reachgrasp::IkStatus::solved;
       if (want_near && solved && reachable.size() < 50) reachable.push_back(target);
       if (!want_near && !solved && unreachable.size() < 50) unreachable.push_back(target);
     }
@@ -71,7 +67,7 @@ const Setup& setup() {
 
 void BM_ReachCost(benchmark::State& state, bool reachable) {
   const Setup& s = setup();
-  const std::vector<Target>& targets = reachable ? s.reachable : s.unreachable;
+  const std::vector<reachgrasp::IkRequest>& targets = reachable ? s.reachable : s.unreachable;
   if (targets.empty()) {
     state.SkipWithError("no targets of this kind");
     return;
@@ -80,9 +76,9 @@ void BM_ReachCost(benchmark::State& state, bool reachable) {
   double solves = 0.0;
   std::size_t next = 0;
   for (auto _ : state) {
-    const Target& target = targets[next++ % targets.size()];
+    const reachgrasp::IkRequest& target = targets[next++ % targets.size()];
     const auto begin = std::chrono::steady_clock::now();
-    const reachgrasp::IkResult result = s.experiment.ik->solve(*s.experiment.hand, target.request);
+    const reachgrasp::IkResult result = s.experiment.ik->solve(*s.experiment.hand, target);
     microseconds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
     solves += result.starts;
     benchmark::DoNotOptimize(result.cost);
