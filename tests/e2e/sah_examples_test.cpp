@@ -3,8 +3,8 @@
 // written from sah.md): the fingertips recomputed from the reported wrist, joints and
 // tip angles equal the reported ones; every check of the reachability criterion holds
 // for that recomputed hand against the object read as a prism of the reported
-// thickness (no plugin or framework check is asked); the walk ran (more than 0 ICRS, as
-// in the paper); and the contacts are FC by an oracle that shares no code with the
+// thickness (no plugin or framework check is asked); the walk ran past its first box
+// (more than one ICRS, as in the paper, which walked 32 to 65); and the contacts are FC by an oracle that shares no code with the
 // framework's hull.
 #include <cmath>
 #include <fstream>
@@ -127,7 +127,7 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
-  EXPECT_GT(r["search"]["icrs"].size(), 0u) << "found at the start: the walk was not exercised";
+  EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start or inside the first box: the walk was not exercised";
   expect_executable(r);
   EXPECT_EQ(run.figure.find("class=\"body violation\""), std::string::npos) << "the figure marks a violation";
   EXPECT_NE(run.figure.find("class=\"body\""), std::string::npos) << "the figure draws no collision body";
