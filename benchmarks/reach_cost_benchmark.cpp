@@ -8,7 +8,8 @@
 // started from the found configuration: near ones (shifts up to ±3 points, 1.5 mm) that
 // it reaches, and far ones (shifts of 40 to 120 points) that it does not. Each benchmark
 // iteration solves one target, in turn; `median_us` is the median over the targets of
-// their own time, `solves` the local solves per call.
+// their own time, `solves` the local solves and `iterations` the
+// solver's iterations per call.
 // Run: build/bin/reach_cost_benchmark --benchmark_repetitions=5
 #include <algorithm>
 #include <chrono>
@@ -73,7 +74,7 @@ void BM_ReachCost(benchmark::State& state, bool reachable) {
     return;
   }
   std::vector<double> microseconds;
-  double solves = 0.0;
+  double solves = 0.0, iterations = 0.0;
   std::size_t next = 0;
   for (auto _ : state) {
     const reachgrasp::IkRequest& target = targets[next++ % targets.size()];
@@ -81,12 +82,14 @@ void BM_ReachCost(benchmark::State& state, bool reachable) {
     const reachgrasp::IkResult result = s.experiment.ik->solve(*s.experiment.hand, target);
     microseconds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
     solves += result.starts;
+    iterations += result.iterations;
     benchmark::DoNotOptimize(result.cost);
   }
   std::nth_element(microseconds.begin(), microseconds.begin() + static_cast<long>(microseconds.size() / 2),
                    microseconds.end());
   state.counters["median_us"] = microseconds[microseconds.size() / 2];
   state.counters["solves"] = solves / static_cast<double>(microseconds.size());
+  state.counters["iterations"] = iterations / static_cast<double>(microseconds.size());
   state.counters["targets"] = static_cast<double>(targets.size());
 }
 

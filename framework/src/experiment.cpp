@@ -340,6 +340,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")
         ("max_starts", option(&search.max_starts), "starting FC grasps, at most")
         ("start_candidates", option(&search.start_candidates), "random FC grasps to pick each start from")
+        ("restart_after", option(&search.restart_after), "restart once a start's walk has computed this many ICRS without a lower merit (0: never)")
         ("start", po::value(&start)->default_value("random"),
          "first start 'i,j,...' in finger order, or 'random' (the best-epsilon random FC grasp)");
     store_section("search", options, entries, config);

@@ -371,10 +371,13 @@ void Prism::deepest_in_interval(const Eigen::Vector3d& a, const Eigen::Vector3d&
 }
 
 // The segment does not meet the prism: the closest pair has an end of the segment, or a
-// prism edge (vertical at a vertex, a contour edge at z = ±h), or both.
-Prism::Distance Prism::separated_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+// prism edge (vertical at a vertex, a contour edge at z = ±h), or both. Only pairs nearer
+// than the cutoff are looked for.
+Prism::Distance Prism::separated_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double cutoff) const {
   Distance best = point(a);
   if (const Distance at_b = point(b); at_b.distance < best.distance) best = at_b;
+  const bool beyond_ends = best.distance >= cutoff;
+  if (beyond_ends) best.distance = cutoff;
   const double h = half_thickness_;
   const Eigen::Vector3d low = a.cwiseMin(b), high = a.cwiseMax(b);
   const double gap_z = std::max({-h - high.z(), low.z() - h, 0.0});
@@ -405,14 +408,18 @@ Prism::Distance Prism::separated_segment(const Eigen::Vector3d& a, const Eigen::
           if (bottom) consider(edge.start, -h, edge.end, -h);
         }
       });
+  if (beyond_ends && best.distance >= cutoff) return {kInfinity, a, Eigen::Vector3d::UnitZ()};
   if (!best.direction.allFinite()) best.direction = point(best.witness).direction;  // touching
   return best;
 }
 
-Prism::Distance Prism::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  if (a == b) return point(a);
+Prism::Distance Prism::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double cutoff) const {
+  if (a == b) {
+    const Distance at = point(a);
+    return at.distance < cutoff ? at : Distance{kInfinity, a, Eigen::Vector3d::UnitZ()};
+  }
   double depth = -kInfinity, parameter = 0.0;
-  if (!deepest_point(a, b, depth, parameter)) return separated_segment(a, b);
+  if (!deepest_point(a, b, depth, parameter)) return separated_segment(a, b, cutoff);
   const Eigen::Vector3d witness = a + parameter * (b - a);
   Distance out{-std::max(depth, 0.0), witness, point(witness).direction};
   kink_gradient([&](double t) { return point(a + t * (b - a)).direction; }, b - a, parameter, out);

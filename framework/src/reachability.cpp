@@ -28,11 +28,13 @@ CheckStatus status_of(bool on, bool applies, bool passed) {
   return passed ? CheckStatus::pass : CheckStatus::fail;
 }
 
-// The closest point of a body's core (its centre, axis or box) to the solid.
-Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, const BodyPose& pose) {
+// The closest point of a body's core (its centre, axis or box) to the solid. A capsule's
+// axis is searched only nearer than `cutoff` (farther: distance +inf).
+Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, const BodyPose& pose,
+                               double cutoff = std::numeric_limits<double>::infinity()) {
   switch (body.shape) {
     case BodyShape::sphere: return solid.point(pose.a);
-    case BodyShape::capsule: return solid.segment(pose.a, pose.b);
+    case BodyShape::capsule: return solid.segment(pose.a, pose.b, cutoff);
     case BodyShape::box: return solid.box(pose.a, pose.rotation, body.half_extents);
   }
   throw std::logic_error("unknown body shape");
@@ -429,7 +431,8 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
         residuals[row++] = 0.0;
         continue;
       }
-      const Prism::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k]);
+      // The hinge is zero once the core is margin + radius away.
+      const Prism::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k], margin + bodies_[k].radius);
       hinge(margin - (core.distance - bodies_[k].radius), [&](JacobianRow out) {
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });

@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <Eigen/Geometry>
+
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/planar_hull.hpp"
 #include "reachgrasp/reachability.hpp"
@@ -45,8 +47,10 @@ bool SearchOptions::IsValid(std::string* why) const {
   return true;
 }
 
-ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
-  ContactTargets targets;
+namespace {
+
+// contact_targets into `targets`, reusing its storage.
+void fill_contact_targets(const Object& object, const Grasp& grasp, ContactTargets& targets) {
   const auto n = static_cast<Eigen::Index>(grasp.size());
   targets.points.resize(3, n);
   targets.normals.resize(3, n);
@@ -54,6 +58,13 @@ ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
     targets.points.col(i) << object.point(grasp[static_cast<std::size_t>(i)]), 0.0;
     targets.normals.col(i) << object.normal(grasp[static_cast<std::size_t>(i)]), 0.0;
   }
+}
+
+}  // namespace
+
+ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
+  ContactTargets targets;
+  fill_contact_targets(object, grasp, targets);
   return targets;
 }
 
@@ -88,6 +99,28 @@ bool forces_span_plane(const GraspWrenches& w) {
     if (!(left && right)) return false;
   }
   return true;
+}
+
+// Whether a plane through the origin has every wrench on one closed side (then the
+// origin is not interior to their hull: not force closure). The normals of such planes
+// form a cone whose edges are orthogonal to two of the wrenches, so the planes through
+// pairs of wrenches are the ones to try. A certificate only: a set that passes is
+// decided by the hull.
+bool separated_by_a_plane(const GraspWrenches& w) {
+  const Eigen::Index n = w.cols();
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const Eigen::Vector3d normal = w.col(i).cross(w.col(j));
+      if (normal.isZero(0.0)) continue;
+      bool above = false, below = false;
+      for (Eigen::Index k = 0; k < n && !(above && below); ++k) {
+        const double side = normal.dot(w.col(k));
+        above = above || side > 0.0;
+        below = below || side < 0.0;
+      }
+      if (!(above && below)) return true;
+    }
+  return false;
 }
 
 // The explored boxes, indexed for membership: per finger and contact, one bit per box
@@ -181,7 +214,7 @@ class Search {
       for (std::size_t start = 0; start < options_.max_starts; ++start) explore_from_start(start);
       result_.status = SearchStatus::exhausted;
       result_.message = "explored the graspable region of " + std::to_string(result_.starts.size()) +
-                        " start(s) without finding a reachable grasp";
+                        " start(s) without finding a reachable grasp" + abandoned_note();
     } catch (const StopSearch& stop) {
       result_.status = stop.status;
     }
@@ -193,6 +226,12 @@ class Search {
 
  private:
   double seconds_since_begin() const { return std::chrono::duration<double>(Clock::now() - began_).count(); }
+
+  std::string abandoned_note() const {
+    if (abandoned_starts_ == 0) return "";
+    return " (" + std::to_string(abandoned_starts_) + " of them abandoned after restart_after = " +
+           std::to_string(options_.restart_after) + " ICRS without a lower merit)";
+  }
 
   void check_time() {
     if (options_.interrupt && options_.interrupt->load()) {
@@ -230,6 +269,7 @@ class Search {
     ++result_.evaluations;
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
     result_.ik_solves += static_cast<std::size_t>(ik.starts);
+    if (ik.merit() < start_best_merit_) start_best_merit_ = ik.merit(), icrs_without_progress_ = 0;
     if (!best_ || ik.merit() < costs_.at(*best_).merit()) {
       best_ = grasp;
       best_assignment_ = current_assignment_;
@@ -286,20 +326,22 @@ class Search {
     const std::size_t max_draws = 200 * options_.start_candidates + 10000;
     std::size_t draw = 0;
     GraspWrenches w;
+    ContactTargets targets;
     for (;;) {
       for (; draw < max_draws && pool_.size() < options_.start_candidates; ++draw) {
         if (draw % 256 == 0) check_time();
         Grasp grasp;
         for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
-        // FC, with distinct contacts the fingertips can touch at once, outside the explored
-        // boxes (the test that rejects most, for the least, first).
+        // FC, outside the explored boxes, with contacts the fingertips can touch at once:
+        // the test that rejects most, for the least, first (the forces spanning the plane),
+        // the hull last.
         wrenches_.grasp_wrenches(grasp, w);
         ++result_.fc_calls;
-        if (!forces_span_plane(w)) continue;
+        if (!forces_span_plane(w) || covered(grasp, 0, boxes_.size())) continue;
+        fill_contact_targets(object_, grasp, targets);
+        if (!reachability_.contacts_compatible(targets) || separated_by_a_plane(w)) continue;
         const GraspQuality quality = hull_quality(PlanarHull(w));
         if (quality.status != FcStatus::force_closure) continue;
-        if (!reachability_.contacts_compatible(contact_targets(object_, grasp)) || covered(grasp, 0, boxes_.size()))
-          continue;
         pool_.push_back({grasp, quality.epsilon});
       }
       if (pool_.empty()) return std::nullopt;
@@ -342,10 +384,12 @@ class Search {
         throw StopSearch{SearchStatus::no_start};
       }
       result_.message = "no force-closure start left outside the " + std::to_string(boxes_.size()) +
-                        " boxes explored";
+                        " boxes explored" + abandoned_note();
       throw StopSearch{SearchStatus::exhausted};
     }
     result_.starts.push_back(*g0);
+    start_best_merit_ = std::numeric_limits<double>::infinity();
+    icrs_without_progress_ = 0;
 
     // DESIGN §1.6 step 2: every distinct finger assignment, cheapest first. An assignment
     // that reaches the start ends the search at once (the rest need no IK).
@@ -363,12 +407,16 @@ class Search {
     if (start == 0) result_.first_start_ik = costs_.at(g0->permuted(assignments_[order.front().second]));
     for (const auto& [seed_cost, a] : order) {
       current_assignment_ = a;
-      walk(g0->permuted(assignments_[a]), start);
+      if (!walk(g0->permuted(assignments_[a]), start)) {
+        ++abandoned_starts_;
+        return;
+      }
     }
   }
 
-  // DESIGN §1.6 steps 2-3 from one grasp in finger order.
-  void walk(const Grasp& g0, std::size_t start) {
+  // DESIGN §1.6 steps 2-3 from one grasp in finger order. False when the walk stagnated
+  // (restart_after): the start is abandoned.
+  bool walk(const Grasp& g0, std::size_t start) {
     if (reachable(cost(g0, nullptr))) found(g0);
     std::priority_queue<Node, std::vector<Node>, std::greater<>> list;
     std::unordered_set<Grasp, GraspHash> queued{g0};
@@ -417,7 +465,9 @@ class Search {
         queued.insert(vertex);
         list.push({ik.merit(), order++, vertex, box_index});
       }
+      if (options_.restart_after > 0 && ++icrs_without_progress_ >= options_.restart_after) return false;
     }
+    return true;
   }
 
   // Whether `grasp` lies in an explored box other than box `own`.
@@ -452,6 +502,9 @@ class Search {
   std::optional<Grasp> best_;
   std::size_t best_assignment_ = 0;
   std::size_t current_assignment_ = 0;
+  // The current start's lowest merit, the ICRS computed since, and the starts abandoned.
+  double start_best_merit_ = std::numeric_limits<double>::infinity();
+  std::size_t icrs_without_progress_ = 0, abandoned_starts_ = 0;
   double start_seconds_ = 0, icrs_seconds_ = 0, sampling_seconds_ = 0, cost_seconds_ = 0;
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -410,6 +411,33 @@ TEST(PrismSegment, MeetingDepthIsTheMinimumOfTheSignedDistanceAlongIt) {
       ASSERT_NEAR(brute_signed_distance(contour, h, d.witness), d.distance, 2e-7) << "the witness attains it";
     }
   }
+}
+
+// A cutoff changes nothing below it and turns every distance at or beyond it into +inf.
+TEST(PrismSegment, CutoffKeepsWhatIsNearerAndDropsTheRest) {
+  const Contour contour = star(1000);
+  const Prism prism(contour, 10.0);
+  std::mt19937_64 random(13);
+  Around around(contour, 5.0, 12.0);
+  std::uniform_real_distribution<double> length(0.0, 40.0), cutoff(0.5, 8.0);
+  int kept = 0, dropped = 0, meeting = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector3d a = around(random), b = a + length(random) * random_direction(random);
+    const double limit = cutoff(random);
+    const Prism::Distance exact = prism.segment(a, b), cut = prism.segment(a, b, limit);
+    if (exact.distance >= limit) {
+      ASSERT_EQ(cut.distance, std::numeric_limits<double>::infinity()) << exact.distance << " vs cutoff " << limit;
+      ++dropped;
+      continue;
+    }
+    ASSERT_EQ(cut.distance, exact.distance) << a.transpose() << " -> " << b.transpose();
+    ASSERT_EQ(cut.witness, exact.witness);
+    ASSERT_EQ(cut.direction, exact.direction);
+    ++(exact.distance > 0.0 ? kept : meeting);
+  }
+  EXPECT_GT(kept, 300);
+  EXPECT_GT(dropped, 300);
+  EXPECT_GT(meeting, 300);
 }
 
 // A line through 100 teeth crosses the contour 200 times, more than are held at once: they

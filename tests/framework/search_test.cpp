@@ -68,6 +68,23 @@ TEST(Search, RestartsFromGraspsOutsideEveryExploredBox) {
     if (record.regions.seed == r.starts[record.start]) EXPECT_GT(record.regions.seed_quality, 0.05);
 }
 
+// restart_after: a start whose walk computes that many ICRS in a row without a grasp of
+// lower merit is given up for the next (the paper's walk of ex1b explores 46 ICRS).
+TEST(Search, AbandonsAStartWhoseWalkStopsImproving) {
+  const SearchResult paper = search(kUnreachable, {"search.max_starts=1"});
+  const SearchResult r = search(kUnreachable, {"search.max_starts=4", "search.restart_after=3"});
+  ASSERT_EQ(r.starts.size(), 4u);
+  EXPECT_EQ(r.status, SearchStatus::exhausted);
+  EXPECT_NE(r.message.find("abandoned after restart_after = 3 ICRS"), std::string::npos) << r.message;
+  std::vector<std::size_t> per_start(r.starts.size(), 0);
+  for (const IcrsRecord& record : r.icrs) ++per_start[record.start];
+  EXPECT_LT(per_start[0], paper.icrs.size()) << "the first start's walk was cut short";
+  for (std::size_t s = 0; s < per_start.size(); ++s) EXPECT_GE(per_start[s], 3u) << "start " << s;
+  // Until it was abandoned, the first start walked as the paper's walk does.
+  for (std::size_t i = 0; i < per_start[0]; ++i)
+    EXPECT_EQ(r.icrs[i].regions.box.regions(), paper.icrs[i].regions.box.regions()) << "ICRS " << i;
+}
+
 TEST(Search, IsReproducibleForASeedAndVariesWithIt) {
   const SearchResult a = search(kUnreachable, {"search.start=", "search.max_starts=2"});
   const SearchResult b = search(kUnreachable, {"search.start=", "search.max_starts=2"});

@@ -3,6 +3,7 @@
 // thickness, with exact distances to points, segments and boxes (hand–object collision).
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -71,7 +72,11 @@ class Prism {
   // convexity, along a line, of the distance to each contour edge). The witness is that
   // deepest point. The bound search is capped; past the cap (never met in the tests) the
   // magnitude is still the depth of a segment point, a lower bound on the deepest depth.
-  Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // With a cutoff, a segment separated from the prism by cutoff or more gives distance
+  // +inf (witness and direction then say nothing), and only the contour nearer than the
+  // cutoff is searched: the query for a penalty that vanishes beyond a clearance.
+  Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double cutoff = std::numeric_limits<double>::infinity()) const;
 
   // The solid box centre + rotation·y, |y_k| <= half_extents(k) (rotation orthonormal,
   // half_extents >= 0). Separated: the exact distance. Meeting: the magnitude is the
@@ -125,7 +130,7 @@ class Prism {
   bool deepest_point(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double& depth, double& parameter) const;
   void deepest_in_interval(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Probe from, Probe to, double& depth,
                            double& parameter) const;
-  Distance separated_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  Distance separated_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double cutoff) const;
   void box_against_prism_edges(BoxSearch& search) const;
 
   std::vector<Eigen::Vector2d> contour_;

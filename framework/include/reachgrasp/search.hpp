@@ -32,6 +32,10 @@ struct SearchOptions {
   double max_seconds = 60.0;            // wall time of the search (s), > 0
   std::size_t max_starts = 10;          // starting FC grasps (graspable regions explored), >= 1
   std::size_t start_candidates = 100;   // random FC grasps drawn to pick a start from (best ε), >= 1
+  // A start whose walk has computed this many ICRS in a row without evaluating a grasp of
+  // lower merit than its best so far is abandoned, and the search restarts (DESIGN §1.6
+  // step 4, on stagnation instead of exhaustion); 0: never (the paper's walk).
+  std::size_t restart_after = 0;
   std::optional<Grasp> start;           // the first start, in finger order (to reproduce a figure)
   // Not from the experiment file: set by the caller (e.g. on SIGINT) to stop the search
   // early with status `interrupted`. Checked between cost evaluations.
@@ -43,7 +47,7 @@ struct SearchOptions {
 
 enum class SearchStatus {
   found,             // a reachable FC grasp
-  exhausted,         // every graspable region started from was explored (max_starts or no start left)
+  exhausted,         // every graspable region started from was explored or abandoned (max_starts or no start left)
   iteration_limit,   // max_iterations ICRS computed
   evaluation_limit,  // max_evaluations costs evaluated
   time_limit,        // max_seconds elapsed

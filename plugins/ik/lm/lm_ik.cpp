@@ -14,7 +14,10 @@
 // - the step is accepted when the cost ½‖r‖² falls by a positive fraction of what the
 //   linear model predicts for the projected step; λ follows Nielsen's update.
 // A start ends at the cost goal (Reachability::squared_residual_goal: R <=
-// reach_tolerance / 2 and each finger distance <= finger_tolerance / 2), at convergence
+// reach_tolerance / 2 and each finger distance <= finger_tolerance / 2), at a point that
+// meets the whole criterion (Reachability::evaluate, asked after each accepted step whose
+// finger distances are within their tolerances: the penalties of a grasp the hand can
+// execute often balance above the cost goal, and the walk needs no better), at convergence
 // (the projected gradient, the step or the relative decrease of the cost below its
 // tolerance; λ beyond any useful value), when it has stalled (at its rate of the last
 // iterations it could not reach the goal in a hundred times its remaining budget), when
@@ -44,7 +47,7 @@ using Eigen::VectorXd;
 using reachgrasp::Hand;
 using reachgrasp::Reachability;
 
-constexpr double kFunctionTolerance = 1e-10;   // relative decrease of the cost
+constexpr double kFunctionTolerance = 1e-6;    // relative decrease of the cost (Ceres' default)
 constexpr double kParameterTolerance = 1e-12;  // relative step
 constexpr double kGradientTolerance = 1e-14;   // projected gradient, absolute
 constexpr double kMaxDamping = 1e16;
@@ -89,9 +92,25 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         return false;
       }
       point.cost = 0.5 * point.r.squaredNorm();
-      return point.jacobian.allFinite();
+      // Reachability checks the residuals. Of the Jacobian only the live rows can be
+      // non-finite: a hinge's row is zero wherever its residual is.
+      for (Index row = 0; row < m; ++row)
+        if ((row < objective || point.r[row] != 0.0) && !point.jacobian.row(row).allFinite()) return false;
+      return true;
     };
 
+    // The distance check from the objective rows (the position errors come first): only
+    // then is the full criterion worth evaluating.
+    const reachgrasp::ReachCriterion& criterion = reach.criterion();
+    const auto meets_distances = [&](const VectorXd& r) {
+      double sum = 0.0;
+      for (Index i = 0; i < static_cast<Index>(hand.finger_count()); ++i) {
+        const double distance = r.segment<3>(3 * i).norm();
+        if (distance > criterion.finger_tolerance) return false;
+        sum += distance;
+      }
+      return sum <= criterion.reach_tolerance;
+    };
     LocalResult local;
     Point current{start, VectorXd(m), MatrixXd(), 0.0}, trial{start, VectorXd(m), MatrixXd(), 0.0};
     if (!evaluate(current)) {
@@ -117,7 +136,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     };
     for (;;) {
       if (2.0 * current.cost <= goal) return finish("goal");
-      if (rebuild) {  // the live rows' normal equations at the current point
+      if (rebuild) {  // the current point is new: is it already a solution? Then its normal equations.
+        if (meets_distances(current.r) && reach.evaluate(request.targets, current.x, workspace).reachable())
+          return finish("reachable");
         live.clear();
         for (Index row = 0; row < m; ++row)
           if (row < objective || current.r[row] != 0.0) live.push_back(row);
