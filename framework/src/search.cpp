@@ -337,9 +337,9 @@ class Search {
         // the hull last.
         wrenches_.grasp_wrenches(grasp, w);
         ++result_.fc_calls;
-        if (!forces_span_plane(w) || covered(grasp, 0, boxes_.size())) continue;
+        if (!forces_span_plane(w) || covered(grasp, 0, boxes_.size()) || separated_by_a_plane(w)) continue;
         fill_contact_targets(object_, grasp, targets);
-        if (!reachability_.contacts_compatible(targets) || separated_by_a_plane(w)) continue;
+        if (!reachability_.contacts_compatible(targets)) continue;
         const GraspQuality quality = hull_quality(PlanarHull(w));
         if (quality.status != FcStatus::force_closure) continue;
         pool_.push_back({grasp, quality.epsilon});
