@@ -9,8 +9,6 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include <Eigen/Geometry>
-
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/planar_hull.hpp"
 #include "reachgrasp/reachability.hpp"
@@ -83,45 +81,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
-
-// Whether the force parts (rows 0, 1) of planar wrenches positively span the plane, a
-// necessary condition of force closure: if one line through the origin has every force
-// on one closed side, the force normal to it away from them is resisted by none. Such a
-// line can be turned onto one of the forces, so it suffices to try those.
-bool forces_span_plane(const GraspWrenches& w) {
-  for (Eigen::Index i = 0; i < w.cols(); ++i) {
-    bool left = false, right = false;
-    for (Eigen::Index j = 0; j < w.cols(); ++j) {
-      const double side = w(0, i) * w(1, j) - w(1, i) * w(0, j);
-      left = left || side > 0.0;
-      right = right || side < 0.0;
-    }
-    if (!(left && right)) return false;
-  }
-  return true;
-}
-
-// Whether a plane through the origin has every wrench on one closed side (then the
-// origin is not interior to their hull: not force closure). The normals of such planes
-// form a cone whose edges are orthogonal to two of the wrenches, so the planes through
-// pairs of wrenches are the ones to try. A certificate only: a set that passes is
-// decided by the hull.
-bool separated_by_a_plane(const GraspWrenches& w) {
-  const Eigen::Index n = w.cols();
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = i + 1; j < n; ++j) {
-      const Eigen::Vector3d normal = w.col(i).cross(w.col(j));
-      if (normal.isZero(0.0)) continue;
-      bool above = false, below = false;
-      for (Eigen::Index k = 0; k < n && !(above && below); ++k) {
-        const double side = normal.dot(w.col(k));
-        above = above || side > 0.0;
-        below = below || side < 0.0;
-      }
-      if (!(above && below)) return true;
-    }
-  return false;
-}
 
 // The explored boxes, indexed for membership: per finger and contact, one bit per box
 // whose region for that finger holds the contact. A grasp lies in box b iff bit b is set
@@ -337,7 +296,7 @@ class Search {
         // the hull last.
         wrenches_.grasp_wrenches(grasp, w);
         ++result_.fc_calls;
-        if (!forces_span_plane(w) || covered(grasp, 0, boxes_.size()) || separated_by_a_plane(w)) continue;
+        if (certainly_not_force_closure(w) || covered(grasp, 0, boxes_.size())) continue;
         fill_contact_targets(object_, grasp, targets);
         if (!reachability_.contacts_compatible(targets)) continue;
         const GraspQuality quality = hull_quality(PlanarHull(w));

@@ -4,6 +4,7 @@
 // sets) and on random sets full of coplanar and repeated points.
 #include "reachgrasp/planar_hull.hpp"
 
+#include <algorithm>
 #include <bitset>
 #include <cmath>
 #include <initializer_list>
@@ -234,6 +235,44 @@ TEST(PlanarHull, AgreesWithQhullOnManyFingeredRectangleGrasps) {
       if (HasFailure()) return;
     }
   }
+}
+
+// The certificate never refuses a grasp the hull finds FC, and for full-dimensional
+// wrenches refuses every grasp whose hull leaves the origin outside.
+TEST(CertainlyNotForceClosure, RefusesOnlyWhatTheHullRefusesAndAllItLeavesOutside) {
+  ObjectSpec star;
+  star.shape = "star";
+  star.points = 100;
+  ObjectSpec rectangle;
+  rectangle.shape = "rectangle";
+  rectangle.points = 40;
+  std::mt19937_64 random(6);
+  std::uniform_int_distribution<std::size_t> fingers(2, kMaxFingers);
+  int refused = 0, fc = 0;
+  for (const ObjectSpec& spec : {star, rectangle}) {
+    const Object object = make_object(spec);
+    std::uniform_int_distribution<std::size_t> contact(0, object.size() - 1);
+    for (double friction : {0.0, 0.1, 0.5}) {
+      const WrenchModel wrenches(object, friction);
+      for (int draw = 0; draw < 2000; ++draw) {
+        Grasp grasp;
+        // Half the draws with few fingers, where most grasps are not FC.
+        for (std::size_t i = std::max<std::size_t>(2, fingers(random) / (draw % 2 + 1)); i > 0; --i)
+          grasp.push_back(contact(random));
+        const GraspWrenches w = wrenches.grasp_wrenches(grasp);
+        const PlanarHull hull(w);
+        const GraspQuality quality = hull_quality(hull);
+        const bool certain = certainly_not_force_closure(w);
+        if (certain) EXPECT_NE(quality.status, FcStatus::force_closure) << grasp.to_string();
+        if (hull.full_dimensional() && quality.epsilon < -1e-12) EXPECT_TRUE(certain) << grasp.to_string();
+        refused += certain;
+        fc += quality.status == FcStatus::force_closure;
+        if (HasFailure()) return;
+      }
+    }
+  }
+  EXPECT_GT(refused, 2000);
+  EXPECT_GT(fc, 2000);
 }
 
 }  // namespace

@@ -34,6 +34,17 @@ GraspQuality hull_quality(bool full_dimensional, double origin_depth, const std:
                           double tolerance = 1e-9);
 GraspQuality hull_quality(const PlanarHull& hull, double tolerance = 1e-9);
 
+// Whether a line or a plane through the origin leaves every planar wrench on one closed
+// side, which proves the grasp is not FC (the origin is not interior to their hull),
+// without a hull: the force parts against the lines along the forces, then the wrenches
+// against the planes through pairs of them (the normals of the separating planes form a
+// cone whose edges are orthogonal to two wrenches). O(n³) for n wrenches, tens of
+// nanoseconds for a few. True only when the origin is outside the hull, on its boundary
+// or within 1e-12 of the wrenches' size of it (not FC at hull_quality's tolerance); false leaves
+// the verdict to the hull, and for full-dimensional wrenches means the origin is not
+// outside the hull by more than rounding.
+bool certainly_not_force_closure(const GraspWrenches& w);
+
 // FC and ε of the primitive wrenches of a grasp, by their PlanarHull.
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp,
                                     double tolerance = 1e-9);
