@@ -268,7 +268,8 @@ class Search {
   // fingertips can touch at once (distinct points; sphere tips that do not intersect).
   //
   // FC and ε of a candidate come from the framework's exact planar hull (PlanarHull, a
-  // microsecond: the ICRS needs that verdict of its seed anyway); the selected fc_test
+  // microsecond: the ICRS needs that verdict of its seed anyway), asked only of the draws
+  // that certainly_not_force_closure and the boxes leave; the selected fc_test
   // confirms the chosen start, and a start it refuses is dropped for the next best. The
   // random FC grasps drawn for one start that were not chosen stay in a pool for the
   // next: a restart first drops those that the boxes explored since lie in, then draws
