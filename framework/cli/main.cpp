@@ -3,9 +3,11 @@
 // Exit status: 0 found (run) or done; 1 searched and not found (run); 2 bad input or
 // configuration (nothing written); 3 an internal error (a bug: please report it).
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -18,6 +20,7 @@
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/figure.hpp"
+#include "reachgrasp/output_directory.hpp"
 #include "reachgrasp/result.hpp"
 #include "reachgrasp/search.hpp"
 
@@ -123,8 +126,10 @@ int run(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
   experiment.search.interrupt = &g_interrupt;
+  OutputDirectory output(line.out.empty() ? default_output_directory("out", line.experiment) : fs::path(line.out),
+                         {"result.json", "figure.svg"});
+  const fs::path& out = output.path();
   const double setup_seconds = seconds_since(begin);
-  const fs::path out = line.out.empty() ? fs::path("out") / fs::path(line.experiment).stem() : fs::path(line.out);
 
   const SearchResult result = run_search(experiment);
   std::vector<std::pair<std::string, std::string>> files;
@@ -137,7 +142,7 @@ int run(const CommandLine& line) {
   const double total_seconds = seconds_since(begin);
   files.insert(files.begin(), {"result.json", result_json(experiment, result, {{"setup", setup_seconds},
                                                                                {"total", total_seconds}})});
-  write_files_atomically(out, files);
+  output.commit(files);
 
   const bool found = result.status == SearchStatus::found;
   std::ostringstream summary;
@@ -159,7 +164,8 @@ int check(const CommandLine& line) {
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
   const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
   check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
-  std::cout << check_json(experiment, check_grasp(experiment, grasp));
+  std::cout << check_json(experiment, check_grasp(experiment, grasp)) << std::flush;
+  if (!std::cout) throw InputError("standard output: cannot write the result (" + std::string(std::strerror(errno)) + ")");
   return 0;
 }
 

@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/reachability.hpp"
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace reachgrasp {
@@ -108,6 +105,12 @@ json reach_json(const ReachReport& reach, const std::vector<std::string>& finger
   return out;
 }
 
+// Text that is not UTF-8 (a file name from the command line) is written with U+FFFD in
+// place of the bytes JSON cannot hold, rather than failing after the search.
+std::string dump_json(const json& doc, int indent = -1) {
+  return doc.dump(indent, ' ', false, json::error_handler_t::replace);
+}
+
 json config_json(const Experiment& experiment) {
   json out = json::object();
   for (const ConfigEntry& entry : experiment.config) out[entry.section][entry.key] = entry.value;
@@ -122,7 +125,7 @@ json regions_json(const GraspBox& box) {
 
 }  // namespace
 
-std::string effective_configuration_json(const Experiment& experiment) { return config_json(experiment).dump(); }
+std::string effective_configuration_json(const Experiment& experiment) { return dump_json(config_json(experiment)); }
 
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing) {
@@ -186,7 +189,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   for (const PhaseTiming& phase : result.timing) times[phase.phase] = phase.seconds;
   for (const PhaseTiming& phase : timing) times[phase.phase] = phase.seconds;
   doc["config"] = config_json(experiment);
-  return doc.dump(1) + "\n";
+  return dump_json(doc, 1) + "\n";
 }
 
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
@@ -222,29 +225,7 @@ std::string check_json(const Experiment& experiment, const GraspCheck& check) {
   doc["contacts_compatible"] = check.contacts_compatible;
   if (!check.contacts_compatible) doc["contacts_message"] = check.contacts_message;
   doc["hand"] = hand_json(check.hand);
-  return doc.dump() + "\n";
-}
-
-void write_files_atomically(const fs::path& directory, const std::vector<std::pair<std::string, std::string>>& files) {
-  fs::create_directories(directory);
-  std::vector<std::pair<fs::path, fs::path>> staged;
-  const auto discard = [&] {
-    for (const auto& [temporary, final_path] : staged) fs::remove(temporary);
-  };
-  for (const auto& [file_name, content] : files) {
-    const fs::path final_path = directory / file_name;
-    const fs::path temporary = directory / ("." + file_name + ".tmp" + std::to_string(::getpid()));
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) {
-      discard();
-      fs::remove(temporary);
-      throw std::runtime_error("cannot write " + final_path.string());
-    }
-    staged.emplace_back(temporary, final_path);
-  }
-  for (const auto& [temporary, final_path] : staged) fs::rename(temporary, final_path);
+  return dump_json(doc) + "\n";
 }
 
 }  // namespace reachgrasp

@@ -1,7 +1,6 @@
 #pragma once
-// result.json, the `check` report, and writing output files all or nothing (DESIGN §3).
+// result.json and the `check` report (DESIGN §3).
 
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,11 +32,5 @@ struct GraspCheck {
 };
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp);
 std::string check_json(const Experiment& experiment, const GraspCheck& check);
-
-// Writes every (file name, content) pair into `directory` (created if needed) through
-// temporary files renamed into place once all are written: a reader sees each file
-// complete or not at all. Throws std::runtime_error naming the file on I/O failure.
-void write_files_atomically(const std::filesystem::path& directory,
-                            const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace reachgrasp
