@@ -123,6 +123,16 @@ TEST(OutputDirectory, AnExperimentWhoseNameGivesNoDirectoryNeedsOut) {
   fs::remove_all(scratch);
 }
 
+TEST(OutputDirectory, AFileNameThatIsNotUtf8IsWrittenNotAFailureAfterTheSearch) {
+  const fs::path scratch = scratch_directory("out_latin1");
+  const fs::path experiment = scratch / "caf\xe9.ini";  // Latin-1, not UTF-8
+  fs::copy_file(kExample, experiment);
+  const CommandResult r = run_command({"run", experiment.string(), "--out", (scratch / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(read_file(scratch / "out" / "result.json")));
+  fs::remove_all(scratch);
+}
+
 TEST(OutputDirectory, CheckToAFullDeviceIsAnError) {
   const std::string line = quote(REACHGRASP_COMMAND) + " check " + quote(kExample) + " --contacts 33,125 >/dev/full 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(line.c_str())), 2);
