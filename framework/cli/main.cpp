@@ -195,7 +195,8 @@ int plugins(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   std::cout << "plugin search path:\n";
   for (const fs::path& dir : loader.search_path()) std::cout << "  " << dir.string() << "\n";
-  for (const PluginInfo& info : loader.discover()) {
+  std::vector<std::string> refused;
+  for (const PluginInfo& info : loader.discover(&refused)) {
     const PluginPtr<Plugin> plugin = loader.load_plugin(info.kind, info.name);
     po::options_description options("  options");
     plugin->declare_options(options);
@@ -206,7 +207,8 @@ int plugins(const CommandLine& line) {
     if (options.options().empty()) std::cout << "  options: none\n";
     else std::cout << options;
   }
-  return 0;
+  for (const std::string& why : refused) std::cerr << "error: " << why << "\n";
+  return refused.empty() ? 0 : kExitBadInput;
 }
 
 }  // namespace

@@ -5,7 +5,14 @@
 #include <set>
 #include <sstream>
 
+#include <cerrno>
+#include <cstring>
+
 #include <dlfcn.h>
+#include <elf.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -34,7 +41,54 @@ struct OpenedLibrary {
   const PluginDescriptor* descriptor;
 };
 
+#if defined(__x86_64__)
+constexpr Elf64_Half kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+constexpr Elf64_Half kMachine = EM_AARCH64;
+#else
+#error "a plugin's ELF machine for this architecture"
+#endif
+
+// Refuses, naming the file, what the dynamic loader must not map: anything but a complete
+// 64-bit little-endian ELF shared object for this machine, each of whose segments lies
+// inside the file (a truncated library maps pages past its end, and touching them raises
+// SIGBUS in the middle of loading).
+void check_library_file(const fs::path& file) {
+  const auto refuse = [&](const std::string& why) {
+    throw InputError("plugin library " + file.string() + ": refused: " + why);
+  };
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) refuse(std::string("cannot be opened: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat status {};
+  if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode)) refuse("not a regular file");
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  const auto read_at = [&](void* into, std::size_t bytes, std::uint64_t offset) {
+    return offset + bytes <= size && ::pread(fd, into, bytes, static_cast<off_t>(offset)) == static_cast<ssize_t>(bytes);
+  };
+  Elf64_Ehdr header{};
+  if (!read_at(&header, sizeof header, 0) || std::memcmp(header.e_ident, ELFMAG, SELFMAG) != 0)
+    refuse("not an ELF file");
+  if (header.e_ident[EI_CLASS] != ELFCLASS64 || header.e_ident[EI_DATA] != ELFDATA2LSB || header.e_machine != kMachine)
+    refuse("an ELF file for another machine");
+  if (header.e_type != ET_DYN) refuse("not a shared library");
+  if (header.e_phentsize != sizeof(Elf64_Phdr) || header.e_phnum == 0) refuse("no program headers");
+  if (header.e_shoff > size || std::uint64_t{header.e_shnum} * header.e_shentsize > size - header.e_shoff)
+    refuse("truncated (its section headers end past the end of the file, " + std::to_string(size) + " bytes)");
+  for (Elf64_Half k = 0; k < header.e_phnum; ++k) {
+    Elf64_Phdr segment{};
+    if (!read_at(&segment, sizeof segment, header.e_phoff + std::uint64_t{k} * sizeof segment))
+      refuse("truncated (its program headers end past the end of the file)");
+    if (segment.p_offset > size || segment.p_filesz > size - segment.p_offset)
+      refuse("truncated (a segment ends past the end of the file, " + std::to_string(size) + " bytes)");
+  }
+}
+
 OpenedLibrary open_library(const fs::path& file) {
+  check_library_file(file);
   auto library = std::make_shared<boost::dll::shared_library>();
   std::error_code error;
   // RTLD_NODELETE: the code of a plugin stays mapped after its last object is gone.
@@ -43,7 +97,13 @@ OpenedLibrary open_library(const fs::path& file) {
   const auto mode = boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now |
                     static_cast<boost::dll::load_mode::type>(RTLD_NODELETE);
   library->load(file, error, mode);
-  if (error) throw InputError("plugin library " + file.string() + ": cannot be loaded: " + error.message());
+  if (error) {
+    // Boost.DLL keeps only an error code; the dynamic loader's own words say why.
+    std::string why = error.message();
+    if (void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL); handle != nullptr) ::dlclose(handle);
+    else if (const char* text = ::dlerror(); text != nullptr) why = text;
+    throw InputError("plugin library " + file.string() + ": cannot be loaded: " + why);
+  }
   if (!library->has("reachgrasp_plugin_descriptor"))
     throw InputError("plugin library " + file.string() +
                      ": refused: no symbol 'reachgrasp_plugin_descriptor' (not a reachgrasp plugin?)");
@@ -75,7 +135,12 @@ bool parse_file_name(const std::string& file_name, std::string& kind, std::strin
 
 }  // namespace
 
-PluginLoader::PluginLoader(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {}
+PluginLoader::PluginLoader(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {
+  for (const fs::path& dir : search_path_)
+    if (dir.empty())
+      throw InputError("plugin search path: an empty directory name (--plugin-path '') would be the current "
+                       "directory, from which nothing is loaded; name the directory");
+}
 
 std::vector<fs::path> PluginLoader::default_search_path(const std::vector<fs::path>& extra) {
   std::vector<fs::path> path = extra;
@@ -130,7 +195,7 @@ std::vector<std::string> PluginLoader::available(const std::string& kind) const 
   return {names.begin(), names.end()};
 }
 
-std::vector<PluginInfo> PluginLoader::discover() const {
+std::vector<PluginInfo> PluginLoader::discover(std::vector<std::string>* refused) const {
   std::vector<PluginInfo> found;
   std::set<std::pair<std::string, std::string>> seen;
   for (const std::string& kind : kKinds)
@@ -140,8 +205,13 @@ std::vector<PluginInfo> PluginLoader::discover() const {
         const fs::path file = dir / library_file_name(kind, name);
         std::error_code error;
         if (!fs::is_regular_file(file, error)) continue;
-        const OpenedLibrary opened = open_library(file);
-        found.push_back({file, opened.descriptor->kind, opened.descriptor->name, opened.descriptor->summary});
+        try {
+          const OpenedLibrary opened = open_library(file);
+          found.push_back({file, opened.descriptor->kind, opened.descriptor->name, opened.descriptor->summary});
+        } catch (const InputError& error) {
+          if (!refused) throw;
+          refused->push_back(error.what());
+        }
         break;
       }
     }

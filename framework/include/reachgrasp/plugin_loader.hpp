@@ -31,13 +31,16 @@ struct PluginInfo {
 
 // Loads plugins by kind and name. The plugin NAME of kind KIND is the library
 // `libreachgrasp_KIND_NAME.so`, looked up in the search path in order (first found
-// wins). Nothing is loaded from the current directory implicitly.
+// wins). Nothing is loaded from the current directory implicitly: an empty directory name
+// in the search path is refused (InputError). A library file is checked before the
+// dynamic loader sees it (a complete ELF shared object for this machine), so a truncated
+// or foreign file is refused with a message, never a crash.
 class PluginLoader {
  public:
   explicit PluginLoader(std::vector<std::filesystem::path> search_path);
 
   // The search path of the command: `extra` directories (from --plugin-path), then
-  // those of REACHGRASP_PLUGIN_PATH (':'-separated), then the plugins installed next to
+  // those of REACHGRASP_PLUGIN_PATH (':'-separated, empty entries skipped), then the plugins installed next to
   // the running program (<bindir>/../<libdir>/reachgrasp/plugins).
   static std::vector<std::filesystem::path> default_search_path(
       const std::vector<std::filesystem::path>& extra = {});
@@ -61,9 +64,10 @@ class PluginLoader {
   // Loads plugin `name` of `kind` as its base class (same checks as load).
   PluginPtr<Plugin> load_plugin(const std::string& kind, const std::string& name) const;
 
-  // Every plugin library in the search path, in path order, kinds sorted; a library
-  // that is refused throws InputError naming the file.
-  std::vector<PluginInfo> discover() const;
+  // Every plugin library in the search path, in path order, kinds sorted. A library that
+  // is refused throws InputError naming the file, or with `refused`, adds that message
+  // there and the search goes on.
+  std::vector<PluginInfo> discover(std::vector<std::string>* refused = nullptr) const;
 
   // The names of the plugins of one kind found in the search path, sorted.
   std::vector<std::string> available(const std::string& kind) const;
