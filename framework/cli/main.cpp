@@ -161,12 +161,13 @@ int run(const CommandLine& line) {
 
 int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
-  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  experiment.search.interrupt = &g_interrupt;  // ends a long IK early
   const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
   check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
   std::cout << check_json(experiment, check_grasp(experiment, grasp)) << std::flush;
   if (!std::cout) throw InputError("standard output: cannot write the result (" + std::string(std::strerror(errno)) + ")");
-  return 0;
+  return g_interrupt.load() ? interrupted_exit_code() : 0;
 }
 
 int bench(const CommandLine& line, const std::string& command_line) {

@@ -85,6 +85,7 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
   // Solves from starts [first, starts.size()) in turn; true once one is reachable.
   const auto solve_starts = [&](std::size_t first) {
     for (std::size_t s = first; s < starts.size(); ++s) {
+      if (request.stop_requested() && tried > 0) return false;  // keep the best so far
       ++tried;
       LocalResult local = solve_from(hand, request, starts[s], bounds);
       result.iterations += local.iterations;
@@ -100,7 +101,7 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
     }
     return false;
   };
-  if (!solve_starts(0)) {
+  if (!solve_starts(0) && !(request.stop_requested() && tried > 0)) {
     const std::size_t first_posture = starts.size();
     add_postures();
     solve_starts(first_posture);

@@ -203,7 +203,8 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   std::string why;
   check.contacts_compatible = reachability.contacts_compatible(targets, &why);
   check.contacts_message = why;
-  check.ik = experiment.ik->solve(*experiment.hand, {targets, nullptr, &reachability});
+  const StopToken stop(experiment.search.interrupt, StopToken::Clock::time_point::max());
+  check.ik = experiment.ik->solve(*experiment.hand, {targets, nullptr, &reachability, &stop});
   if (check.ik.status != IkStatus::failed) check.hand = describe_configuration(*experiment.hand, check.ik.variables);
   return check;
 }

@@ -161,6 +161,8 @@ class Search {
       : wrenches_(wrenches), object_(wrenches.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
         ik_(ik), options_(options), reachability_(hand, solid, options.reach), random_(options.seed),
         assignments_(hand.distinct_assignments()), began_(Clock::now()),
+        stop_(options.interrupt, began_ + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(std::min(options.max_seconds, 1e9)))),
         boxes_(hand.finger_count(), wrenches.object().size()) {
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
@@ -208,8 +210,8 @@ class Search {
   // result (never reachable, never a warm start) with the reason.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
-    if (options_.interrupt && options_.interrupt->load()) check_time();
-    IkRequest request{contact_targets(object_, grasp), warm_start, &reachability_};
+    check_time();
+    IkRequest request{contact_targets(object_, grasp), warm_start, &reachability_, &stop_};
     std::string why;
     if (!reachability_.contacts_compatible(request.targets, &why)) {
       ++result_.incompatible;
@@ -233,6 +235,7 @@ class Search {
       best_ = grasp;
       best_assignment_ = current_assignment_;
     }
+    if (!reachable(ik)) check_time();  // an IK that was stopped early ends the search here
     return ik;
   }
 
@@ -447,6 +450,7 @@ class Search {
   std::vector<std::vector<std::size_t>> assignments_;
   std::vector<std::vector<std::size_t>> all_permutations_;
   Clock::time_point began_;
+  StopToken stop_;  // what every IK call polls: the interrupt and max_seconds
 
   SearchResult result_;
   std::unordered_map<Grasp, IkResult, GraspHash> costs_;

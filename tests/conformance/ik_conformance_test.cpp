@@ -278,6 +278,27 @@ TEST_P(IkConformance, StopsOnlyWhenEveryFingerIsWithinItsTolerance) {
   EXPECT_GE(solved, kTrials - 1) << solved << " of " << kTrials << " solved";
 }
 
+// A stop token that has already asked to stop (a time limit passed, an interrupt): the
+// solver ends after its first start's first step at most, with the configuration it has,
+// on targets it would otherwise work on for all its starts.
+TEST_P(IkConformance, AStopRequestEndsTheSolveAtOnce) {
+  std::mt19937_64 random(31);
+  const StopToken stopped(nullptr, StopToken::Clock::now());
+  for (int trial = 0; trial < 5; ++trial) {
+    IkRequest request;
+    request.targets = targets_of(random_configuration(random));
+    request.targets.points(0, 0) += 1000.0;  // far out of reach: every start would run
+    request.reachability = &*reach_;
+    const IkResult full = solver_->solve(*hand_, request);
+    request.stop = &stopped;
+    const IkResult result = solver_->solve(*hand_, request);
+    ASSERT_NE(result.status, IkStatus::solved) << result.message;
+    EXPECT_EQ(result.starts, 1) << result.message;
+    EXPECT_LE(result.iterations, 2) << result.message;
+    EXPECT_GT(full.iterations, result.iterations) << "the request without the token works longer";
+  }
+}
+
 // The closest configuration over the starts: on unreachable targets (no early stop),
 // trying more of the hand's starting postures never gives a larger merit (R plus the
 // violation of the other checks), and takes at least as many iterations.

@@ -78,6 +78,45 @@ TEST_P(InterruptRun, WritesAnInterruptedResultAndExitsWith128PlusTheSignal) {
 INSTANTIATE_TEST_SUITE_P(Signals, InterruptRun, ::testing::Values(SIGINT, SIGTERM),
                          [](const auto& info) { return info.param == SIGINT ? "SIGINT" : "SIGTERM"; });
 
+// One IK call that would run for minutes (NLopt's COBYLA with no tolerance and no
+// evaluation limit on the SAH): before the stop token, max_seconds and signals were
+// checked only between IK calls, so max_seconds = 1 ran 9 s to minutes and SIGTERM was
+// ignored. Now the solver polls the search's stop token.
+const std::vector<std::string> kEndlessIk = {"--set", "ik.plugin=nlopt",         "--set", "ik.algorithm=LN_COBYLA",
+                                             "--set", "ik.max_iterations=100000000", "--set", "ik.xtol_rel=0",
+                                             "--set", "ik.ftol_rel=0"};
+
+TEST(InterruptIk, TheTimeLimitEndsAnIkCallInProgress) {
+  const fs::path dir = scratch_directory("interrupt_ik_time");
+  std::vector<std::string> args = {"run", paper_experiment("ex3_sah_rectangle"), "--out", (dir / "out").string(),
+                                   "--set", "search.max_seconds=1"};
+  args.insert(args.end(), kEndlessIk.begin(), kEndlessIk.end());
+  const pid_t pid = spawn(args, dir / "stdout");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << read_file(dir / "stdout.err");
+  const nlohmann::json result = nlohmann::json::parse(read_file(dir / "out/result.json"));
+  EXPECT_EQ(result["search"]["termination"], "time_limit");
+  // Within the time limit and its last poll, not after a minute-long solve: a bound loose
+  // enough for any machine.
+  EXPECT_LT(result["timing"]["search"].get<double>(), 20.0);
+  EXPECT_NE(result["grasp"]["ik"]["message"].get<std::string>().find("FORCED_STOP: stopped"), std::string::npos)
+      << result["grasp"]["ik"]["message"];
+  fs::remove_all(dir);
+}
+
+TEST(InterruptIk, SigtermEndsAnIkCallInProgress) {
+  const fs::path dir = scratch_directory("interrupt_ik_signal");
+  std::vector<std::string> args = {"run", paper_experiment("ex3_sah_rectangle"), "--out", (dir / "out").string(),
+                                   "--set", "search.max_seconds=3600"};
+  args.insert(args.end(), kEndlessIk.begin(), kEndlessIk.end());
+  const pid_t pid = spawn(args, dir / "stdout");
+  EXPECT_EQ(interrupt_and_wait(pid, SIGTERM, std::chrono::milliseconds(700)), 128 + SIGTERM);
+  const nlohmann::json result = nlohmann::json::parse(read_file(dir / "out/result.json"));
+  EXPECT_EQ(result["status"], "interrupted");
+  fs::remove_all(dir);
+}
+
 TEST(InterruptBench, KeepsEveryFinishedRowAndExits143) {
   const fs::path dir = scratch_directory("interrupt_bench");
   // Three quick ex1a cells, then three endless ones.

@@ -9,6 +9,7 @@
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/plugin.hpp"
 #include "reachgrasp/reachability.hpp"
+#include "reachgrasp/stop_token.hpp"
 
 namespace reachgrasp {
 
@@ -25,6 +26,11 @@ struct IkRequest {
   // The criterion the result is graded with and the residuals a least-squares solver
   // minimises (required; built once per hand and object).
   const Reachability* reachability = nullptr;
+  // If set, the solve ends early once it asks to stop (a time limit or an interrupt),
+  // returning the best configuration so far.
+  const StopToken* stop = nullptr;
+
+  bool stop_requested() const { return stop != nullptr && stop->stop_requested(); }
 };
 
 struct IkResult {

@@ -14,7 +14,8 @@ namespace reachgrasp {
 // Bumped whenever an interface of a plugin kind changes its layout or meaning. A
 // library built against another version is refused by the loader.
 // 2: Hand collision bodies; IkRequest carries a Reachability; IkResult a ReachReport.
-inline constexpr std::uint32_t kPluginAbiVersion = 2;
+// 3: IkRequest carries a StopToken.
+inline constexpr std::uint32_t kPluginAbiVersion = 3;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {

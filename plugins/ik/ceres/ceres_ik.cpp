@@ -120,8 +120,8 @@ class ReachResiduals final : public ceres::CostFunction {
 class StopCallback final : public ceres::IterationCallback {
  public:
   StopCallback(double cost_goal, const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
-               const Eigen::VectorXd& upper)
-      : cost_goal_(cost_goal), x_(x), lower_(lower), upper_(upper) {}
+               const Eigen::VectorXd& upper, const reachgrasp::IkRequest& request)
+      : cost_goal_(cost_goal), x_(x), lower_(lower), upper_(upper), request_(request) {}
 
   // Before each solve, with the held set of that solve.
   void arm(const std::vector<bool>& held) {
@@ -135,7 +135,13 @@ class StopCallback final : public ceres::IterationCallback {
   // -1 on the lower bound, +1 on the upper, 0 off both (Ceres projects onto them exactly).
   int on_bound(Eigen::Index k) const { return x_[k] <= lower_[k] ? -1 : x_[k] >= upper_[k] ? 1 : 0; }
 
+  bool stopped() const { return stopped_; }
+
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (request_.stop_requested()) {  // ends with the last successful step's x
+      stopped_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     if (summary.cost <= cost_goal_) {
       reached_goal_ = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
@@ -154,9 +160,11 @@ class StopCallback final : public ceres::IterationCallback {
   const Eigen::VectorXd& x_;  // the parameter block (updated every iteration)
   const Eigen::VectorXd& lower_;
   const Eigen::VectorXd& upper_;
+  const reachgrasp::IkRequest& request_;
   std::vector<bool> held_;
   bool reached_goal_ = false;
   bool free_set_changed_ = false;
+  bool stopped_ = false;
 };
 
 // The variables to hold on their bounds at x: those with equal bounds, those whose
@@ -225,7 +233,7 @@ class CeresIk final : public reachgrasp::MultiStartIkSolver {
       if (std::isfinite(lower[k])) problem.SetParameterLowerBound(x.data(), static_cast<int>(k), lower[k]);
       if (std::isfinite(upper[k])) problem.SetParameterUpperBound(x.data(), static_cast<int>(k), upper[k]);
     }
-    StopCallback stop(0.5 * goal, x, lower, upper);
+    StopCallback stop(0.5 * goal, x, lower, upper, request);
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_QR;
     options.function_tolerance = 1e-14;
@@ -267,6 +275,10 @@ class CeresIk final : public reachgrasp::MultiStartIkSolver {
       termination = ceres::TerminationTypeToString(summary.termination_type);
       if (residuals.jacobian_failed()) {
         termination = "stopped: the hand's Jacobian failed";
+        break;
+      }
+      if (stop.stopped()) {
+        termination = "stopped";
         break;
       }
       if (stop.reached_goal() || summary.termination_type == ceres::FAILURE) break;

@@ -163,6 +163,7 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         rebuild = false;
       }
       if (local.iterations >= max_iterations()) return finish("NO_CONVERGENCE");
+      if (request.stop_requested()) return finish("stopped");
       if (local.iterations >= kWindow &&
           stalled(history[local.iterations % kWindow], current.cost, goal, max_iterations() - local.iterations))
         return finish("stalled");

@@ -71,6 +71,7 @@ std::string algorithm_list() {
 // The objective of one start, and what it has seen (not shared between calls).
 struct Objective {
   const Reachability& reachability;
+  const reachgrasp::IkRequest& request;
   const ContactTargets& targets;
   const Eigen::VectorXd& lower;
   const Eigen::VectorXd& upper;
@@ -87,6 +88,7 @@ struct Objective {
 
   // f(x) = ‖r‖² and, when gradient != nullptr, 2 Jᵀ r.
   double evaluate(const double* x, double* gradient) {
+    if (request.stop_requested()) throw std::runtime_error("stopped");
     ++evaluations;
     for (Eigen::Index k = 0; k < variables; ++k) q[k] = std::clamp(x[k], lower[k], upper[k]);
     reachability.residuals(targets, q, residuals, gradient != nullptr ? &jacobian : nullptr, workspace);
@@ -164,7 +166,7 @@ class NloptIk final : public reachgrasp::MultiStartIkSolver {
     const Eigen::VectorXd& upper = bounds.upper;
     const Reachability& reachability = *request.reachability;
     const Eigen::Index residual_count = reachability.residual_count();
-    Objective objective{reachability, targets, lower, upper, variables};
+    Objective objective{reachability, request, targets, lower, upper, variables};
     objective.q.resize(variables);
     objective.residuals.resize(residual_count);
     objective.jacobian.resize(residual_count, variables);
