@@ -262,8 +262,7 @@ void write_summary(Database& db, std::ostream& out) {
 }  // namespace
 
 BenchSpec read_bench_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the benchmark file");
+  std::istringstream in(text::read_text_file(file, "benchmark file", 1 << 20));
   BenchSpec spec;
   spec.file = file;
   std::set<std::string> axis_keys;

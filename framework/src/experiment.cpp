@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -49,8 +48,7 @@ struct RawEntry {
 // The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
 // as text; Boost.Program_options gives them their types per section below.
 std::vector<RawEntry> read_entries(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the experiment file");
+  std::istringstream in(text::read_text_file(file, "experiment file", 1 << 20));
   std::vector<RawEntry> entries;
   std::string section;
   std::string line;

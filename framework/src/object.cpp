@@ -8,7 +8,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <numbers>
 #include <numeric>
@@ -20,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "reachgrasp/error.hpp"
+#include "text.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -181,13 +181,7 @@ std::optional<double> parse_number(std::string_view token) {
 std::vector<std::pair<int, std::vector<double>>> read_rows(const std::filesystem::path& file,
                                                            std::string_view layout) {
   const std::string name = file.string();
-  std::error_code ignored;
-  if (!std::filesystem::exists(file, ignored))
-    throw InputError(name + ": no such file");
-  if (!std::filesystem::is_regular_file(file, ignored))
-    throw InputError(name + ": is not a regular file (a directory, device or pipe), expected a data file");
-  std::ifstream in(file);
-  if (!in) throw InputError(name + ": cannot open the file for reading");
+  std::istringstream in(text::read_text_file(file, "object data file", std::uintmax_t{1} << 30));
 
   const auto columns = static_cast<std::size_t>(std::count(layout.begin(), layout.end(), ' ') + 1);
 

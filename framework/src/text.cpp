@@ -1,0 +1,45 @@
+#include "text.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "reachgrasp/error.hpp"
+
+namespace reachgrasp::text {
+
+std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes) {
+  const std::string name = file.string();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT) throw InputError(name + ": no such file; expected the " + what);
+    throw InputError(name + ": cannot read the " + what + ": " + std::strerror(errno));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat status {};
+  if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode))
+    throw InputError(name + ": is not a regular file (a directory, device or pipe); expected the " + what);
+  if (static_cast<std::uintmax_t>(status.st_size) > max_bytes)
+    throw InputError(name + ": " + std::to_string(status.st_size) + " bytes, more than the " + std::to_string(max_bytes) +
+                     " allowed for the " + what);
+  std::string content(static_cast<std::size_t>(status.st_size), '\0');
+  std::size_t read_so_far = 0;
+  while (read_so_far < content.size()) {
+    const ssize_t got = ::read(fd, content.data() + read_so_far, content.size() - read_so_far);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InputError(name + ": cannot read the " + what + ": " + std::strerror(errno));
+    if (got == 0) break;  // shrank while being read
+    read_so_far += static_cast<std::size_t>(got);
+  }
+  content.resize(read_so_far);
+  return content;
+}
+
+}  // namespace reachgrasp::text
