@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Cli, MissingExperimentFileIsBadInput) {
   const CommandResult result = run_command({"run", "/nonexistent/nowhere.ini", "--out", "/tmp/reachgrasp_never"});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("nowhere.ini: cannot read"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("nowhere.ini: no such file; expected the experiment file"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists("/tmp/reachgrasp_never"));
 }
 
