@@ -238,6 +238,9 @@ SearchResult run_search(const Experiment& experiment) {
 
 Grasp parse_contacts(const std::string& text, const std::string& where) {
   Grasp grasp;
+  if (const std::string whole = trim(text); !whole.empty() && whole.back() == ',')  // getline drops the empty last item
+    throw InputError(where + ": expected contact indices 'i,j,...' (non-negative integers), got '" + text +
+                     "' (a trailing comma)");
   std::stringstream items(text);
   for (std::string item; std::getline(items, item, ',');) {
     item = trim(item);

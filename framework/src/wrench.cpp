@@ -1,5 +1,6 @@
 #include "reachgrasp/wrench.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +10,10 @@ WrenchModel::WrenchModel(const Object& object, double friction)
     : object_(&object), friction_(friction) {
   if (!std::isfinite(friction) || friction < 0.0)
     throw std::invalid_argument("WrenchModel: friction must be finite and >= 0");
+  // Beyond kMaxFriction the cone is within 0.006° of a half-plane, and its edges' normal
+  // parts (1 / sqrt(1 + μ²)) would fall below what the FC tests can tell from zero: such a
+  // μ acts as kMaxFriction, so that a huge μ gives the verdicts of a large one.
+  const double mu = std::min(friction, kMaxFriction);
   const double rho = object.torque_scale();
   wrenches_.resize(object.size());
   for (std::size_t k = 0; k < object.size(); ++k) {
@@ -16,7 +21,7 @@ WrenchModel::WrenchModel(const Object& object, double friction)
     const Eigen::Vector2d& n = object.normal(k);
     const Eigen::Vector2d t(n.y(), -n.x());
     for (int edge = 0; edge < 2; ++edge) {
-      const Eigen::Vector2d f = (n + (edge == 0 ? friction : -friction) * t).normalized();
+      const Eigen::Vector2d f = (n + (edge == 0 ? mu : -mu) * t).normalized();
       wrenches_[k].col(edge) << f.x(), f.y(), (p.x() * f.y() - p.y() * f.x()) / rho;
     }
   }

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "command.hpp"
@@ -119,6 +121,13 @@ TEST(Cli, CheckRejectsContactsOfTheWrongCountOrOutOfRange) {
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_NE(range.err.find("contact 200 is out of range"), std::string::npos) << range.err;
   // 2^32 + 33 must not wrap around to contact 33.
+  const CommandResult trailing = run_command({"check", paper_experiment(kEx1a), "--contacts", "33,125,"});
+  EXPECT_EQ(trailing.exit_code, 2);
+  EXPECT_NE(trailing.err.find("a trailing comma"), std::string::npos) << trailing.err;
+  const CommandResult trailing_start =
+      run_command({"run", paper_experiment(kEx1a), "--set", "search.start=33,125,", "--out", "/tmp/reachgrasp_never"});
+  EXPECT_EQ(trailing_start.exit_code, 2);
+  EXPECT_NE(trailing_start.err.find("a trailing comma"), std::string::npos) << trailing_start.err;
   const CommandResult huge = run_command({"check", paper_experiment(kEx1a), "--contacts", "4294967329,125"});
   EXPECT_EQ(huge.exit_code, 2);
   EXPECT_NE(huge.err.find("out of range"), std::string::npos) << huge.err;
@@ -126,6 +135,25 @@ TEST(Cli, CheckRejectsContactsOfTheWrongCountOrOutOfRange) {
   EXPECT_EQ(text.exit_code, 2);
   EXPECT_NE(text.err.find("non-negative integers"), std::string::npos) << text.err;
   EXPECT_TRUE(count.out.empty() && range.out.empty() && text.out.empty());
+}
+
+// μ → ∞ is the limit of large μ: a grasp straight across two parallel faces stays FC
+// for every FC test (at μ = 1e10 all four said not FC or degenerate: the cone edges'
+// normal parts, 1e-10, fell below their tolerance).
+TEST(Cli, AHugeFrictionGivesTheVerdictOfALargeOne) {
+  for (const char* plugin : {"qhull", "lp", "facet_enumeration", "two_finger_antipodal"}) {
+    std::optional<double> epsilon;
+    for (const char* friction : {"1e4", "1e10", "1e300"}) {
+      const CommandResult r = run_command({"check", paper_experiment(kEx1a), "--contacts", "33,125", "--set",
+                                           std::string("contact.friction=") + friction, "--set",
+                                           std::string("fc_test.plugin=") + plugin});
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const nlohmann::json report = nlohmann::json::parse(r.out);
+      EXPECT_EQ(report["fc_status"], "force_closure") << plugin << " at mu = " << friction;
+      if (epsilon) EXPECT_EQ(report["epsilon"].get<double>(), *epsilon) << plugin << " at mu = " << friction;
+      epsilon = report["epsilon"].get<double>();
+    }
+  }
 }
 
 TEST(Cli, PluginsListsTheFourPluginsEachFromItsOwnLibrary) {

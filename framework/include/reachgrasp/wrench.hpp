@@ -27,9 +27,12 @@ using GraspWrenches = Eigen::Matrix<double, kPlanarWrenchDimension, Eigen::Dynam
 // At point k with inward normal n and tangent t (n rotated by -90°), the friction cone
 // edges are f± = (n ± μ t)/‖n ± μ t‖ and the wrench of f is (f_x, f_y, (p_x f_y − p_y f_x)/ρ),
 // ρ = object.torque_scale(). Column 0 is f+, column 1 is f−. With μ = 0 both columns are
-// the normal wrench.
+// the normal wrench. A μ above kMaxFriction acts as kMaxFriction (the limit of large μ:
+// a cone within 0.006° of a half-plane, ε of order 1/μ).
 class WrenchModel {
  public:
+  static constexpr double kMaxFriction = 1e4;
+
   // friction: Coulomb coefficient μ, finite and >= 0 (throws std::invalid_argument otherwise).
   WrenchModel(const Object& object, double friction);
 
