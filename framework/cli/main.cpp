@@ -3,6 +3,7 @@
 // Exit status: 0 found (run) or done; 1 searched and not found (run); 2 bad input or
 // configuration (nothing written); 3 an internal error (a bug: please report it).
 #include <atomic>
+#include <charconv>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <boost/program_options.hpp>
@@ -178,10 +180,16 @@ int bench(const CommandLine& line, const std::string& command_line) {
   options.command_line = command_line;
   options.interrupt = &g_interrupt;
   if (!line.shard.empty()) {
-    unsigned k = 0, n = 0;
-    char slash = 0, rest = 0;
-    if (std::sscanf(line.shard.c_str(), "%u%c%u%c", &k, &slash, &n, &rest) != 3 || slash != '/')
-      throw InputError("--shard " + line.shard + ": expected K/N, e.g. --shard 2/4");
+    const auto slash = line.shard.find('/');
+    const auto number = [&](std::string_view digits, std::size_t& value) {
+      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+      return !digits.empty() && error == std::errc() && end == digits.data() + digits.size();
+    };
+    std::size_t k = 0, n = 0;
+    const std::string_view text(line.shard);
+    if (slash == std::string::npos || !number(text.substr(0, slash), k) || !number(text.substr(slash + 1), n) || k < 1 ||
+        k > n)
+      throw InputError("--shard " + line.shard + ": expected K/N with 1 <= K <= N, e.g. --shard 2/4");
     options.shard = k;
     options.shards = n;
   }
@@ -230,6 +238,14 @@ int main(int argc, char** argv) {
     }
     if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary")) {
       const std::vector<std::string> files(args.begin() + 2, args.end());
+      for (const std::string& file : files) {
+        if (file == "--help" || file == "-h") {
+          std::cout << kUsage;
+          return 0;
+        }
+        if (file.rfind('-', 0) == 0)  // an option, not a database: never a file named so
+          throw InputError("reachgrasp bench " + args[1] + ": unknown option '" + file + "'\n" + kUsage);
+      }
       if (args[1] == "summary") {
         if (files.size() != 1) throw InputError(std::string("reachgrasp bench summary: expected one BENCH.db\n") + kUsage);
         summarise_bench_database(files[0], std::cout);

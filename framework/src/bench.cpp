@@ -223,7 +223,9 @@ std::vector<CombinationSummary> summarise(Database& db) {
   return out;
 }
 
-void write_summary(Database& db, std::ostream& out) {
+// The summary table on `out` and, with write_files, summary.txt and bench.svg beside the
+// database.
+void write_summary(Database& db, std::ostream& out, bool write_files) {
   std::map<std::string, double> references;
   for (const Row& row : db.query("SELECT value FROM header WHERE key = 'reference'")) {
     const std::string text = as_text(row[0]);
@@ -254,9 +256,14 @@ void write_summary(Database& db, std::ostream& out) {
       table << "  " << as_text(row[0]) << " " << as_text(row[1]) << ": " << as_text(row[2]) << "\n";
   }
   out << table.str();
+  if (!write_files) return;
   const fs::path dir = db.file().parent_path();
-  std::ofstream(dir / "summary.txt") << table.str();
-  std::ofstream(dir / "bench.svg") << render_bench_svg(rows);
+  for (const auto& [name, content] : {std::pair{"summary.txt", table.str()}, std::pair{"bench.svg", render_bench_svg(rows)}}) {
+    std::ofstream file(dir / name);
+    file << content;
+    file.close();
+    if (!file) throw InputError((dir / name).string() + ": cannot write it");
+  }
 }
 
 }  // namespace
@@ -314,6 +321,13 @@ BenchSpec read_bench_file(const fs::path& file) {
     }
   }
   if (spec.experiments.empty()) throw InputError(file.string() + ": no 'experiment = PATH' line");
+  // Every cell is loaded before anything runs: a product beyond this is a typing slip.
+  constexpr std::size_t kMaxCells = 1000000;
+  std::size_t cells = spec.experiments.size();
+  for (const auto& [key, values] : spec.axes)
+    if (cells > kMaxCells / values.size() + 1 || (cells *= values.size()) > kMaxCells)
+      throw InputError(file.string() + ": the experiments and the alternatives of its keys make more than " +
+                       std::to_string(kMaxCells) + " cells (at " + key + ")");
   return spec;
 }
 
@@ -439,7 +453,7 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
   for (std::size_t t = 1; t < std::min(options.jobs, jobs.size()); ++t) threads.emplace_back(worker);
   worker();
   for (std::thread& thread : threads) thread.join();
-  write_summary(db, summary);
+  write_summary(db, summary, true);
   return failures;
 }
 
@@ -472,7 +486,7 @@ void merge_bench_databases(const fs::path& out, const std::vector<fs::path>& inp
 void summarise_bench_database(const fs::path& database, std::ostream& summary) {
   if (!fs::is_regular_file(database)) throw InputError(database.string() + ": no such database");
   Database db(database, false);
-  write_summary(db, summary);
+  write_summary(db, summary, false);
 }
 
 }  // namespace reachgrasp

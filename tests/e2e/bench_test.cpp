@@ -1,6 +1,7 @@
 // `reachgrasp bench`: shards merged hold the same runs as one unsharded benchmark
 // (timings aside), refused combinations are skipped with their reason, bad benchmark
 // files are bad input.
+#include <cstdlib>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -85,6 +86,7 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
            {ex1a + "runs = 0\n", "bench.ini:2: runs = 0: expected an integer >= 1"},
            {ex1a + "search.seed = 5..2\n", "expected a range FIRST..LAST"},
            {ex1a + "hand.max_openin = 3\n", "unknown key 'max_openin'"},
+           {ex1a + "search.seed = 1..100000\nsampler.samples = 1..100\n", "make more than 1000000 cells"},
            {"runs = 2\n", "no 'experiment = PATH' line"},
            {"experiment = missing.ini\n", "no such experiment file"}}) {
     const fs::path bench = write_bench_file(dir, text);
@@ -93,6 +95,35 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
     EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << text;
   }
+  fs::remove_all(dir);
+}
+
+// Arguments as a slip of the hand gives them (issue 11): `bench merge --help a.db` created
+// a database named --help, --shard -1/-1 ran nothing, `bench summary` overwrote the
+// summary.txt and bench.svg beside the database.
+TEST(Bench, OptionsAndShardsAreCheckedAndSummaryWritesOnlyToStandardOutput) {
+  const fs::path dir = scratch_directory("bench_arguments");
+  const std::string here = "cd " + quote(dir.string()) + " && " + quote(REACHGRASP_COMMAND);
+  EXPECT_EQ(WEXITSTATUS(std::system((here + " bench merge --help a.db >/dev/null").c_str())), 0);
+  EXPECT_EQ(WEXITSTATUS(std::system((here + " bench merge a.db --frobnicate 2>/dev/null").c_str())), 2);
+  EXPECT_TRUE(fs::is_empty(dir)) << "no file named after an option";
+
+  const fs::path bench =
+      write_bench_file(dir, "experiment = " + paper_experiment("ex1a_rectangle_open6.1") + "\nsearch.seed = 1..2\n");
+  for (const char* shard : {"-1/-1", "0/2", "3/2", "1/", "x/2", "1/2/3"}) {
+    const CommandResult r = run_command({"bench", bench.string(), "--out", (dir / "out").string(), "--shard", shard});
+    EXPECT_EQ(r.exit_code, 2) << shard;
+    EXPECT_NE(r.err.find("expected K/N with 1 <= K <= N"), std::string::npos) << shard << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << shard;
+  }
+  ASSERT_EQ(run_command({"bench", bench.string(), "--out", (dir / "out").string()}).exit_code, 0);
+  fs::remove(dir / "out" / "summary.txt");
+  fs::remove(dir / "out" / "bench.svg");
+  const CommandResult summary = run_command({"bench", "summary", (dir / "out" / "bench.db").string()});
+  EXPECT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_NE(summary.out.find("ex1a_rectangle_open6.1"), std::string::npos) << summary.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.txt"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "bench.svg"));
   fs::remove_all(dir);
 }
 
