@@ -55,3 +55,9 @@ gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME out_of_tree_plugin
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
 set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+
+# Hostile input (issue 11): crashes, hangs, wrong statuses and stray files, judged from
+# outside the real command; prints "misbehaved M of N".
+add_test(NAME hostile_inputs
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.sh" "$<TARGET_FILE:reachgrasp_cli>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
