@@ -26,11 +26,9 @@ namespace {
 // The contacts "i,j,..." as the documentation defines them: comma-separated
 // non-negative decimal integers, blanks around each allowed, at most kMaxFingers. An
 // index of 2^32 or more can index no object (a Grasp holds 32-bit indices) and must be
-// refused like any other bad value. Nothing when the text is not such a list.
-// One leniency of the framework is mirrored: a last ',' ends the list ("33,125," reads
-// as "33,125"; std::getline does not return an empty last item).
+// refused like any other bad value. Nothing when the text is not such a list (a trailing
+// ',' makes an empty last item: refused).
 std::optional<std::vector<std::uint64_t>> read_contacts(std::string_view text, bool& huge) {
-  if (!text.empty() && text.back() == ',') text.remove_suffix(1);
   std::vector<std::uint64_t> values;
   std::size_t begin = 0;
   bool valid = true;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds everything (framework, plugins, command, tests, benchmarks) with AddressSanitizer
-# and UndefinedBehaviorSanitizer into build-sanitize/ and runs the whole test suite under
-# them. Any sanitizer report fails the run (-fno-sanitize-recover=all, halt_on_error).
+# Builds the framework, plugins, command and tests with AddressSanitizer and
+# UndefinedBehaviorSanitizer into build-sanitize/ (the benchmarks are built by the test
+# stage) and runs the test suite under them. Any sanitizer report fails the run (-fno-sanitize-recover=all, halt_on_error).
 # Usage: scripts/sanitize.sh          (build directory: $SANITIZE_BUILD_DIR, default ./build-sanitize)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +18,7 @@ cat >"$flags_file" <<'FLAGS'
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1" CACHE STRING "scripts/sanitize.sh: -O1, line tables, asserts on" FORCE)
 FLAGS
 BUILD_DIR="$build_dir" BUILD_TYPE=RelWithDebInfo \
-  CMAKE_EXTRA_ARGS="-DREACHGRASP_SANITIZE=ON -C $flags_file ${CMAKE_EXTRA_ARGS:-}" scripts/bootstrap.sh
+  CMAKE_EXTRA_ARGS="-DREACHGRASP_SANITIZE=ON -DREACHGRASP_BUILD_BENCHMARKS=OFF -C $flags_file ${CMAKE_EXTRA_ARGS:-}" scripts/bootstrap.sh
 
 # Leak checking is on (the default on Linux x86_64, made explicit); the options reach
 # every process the tests spawn (the e2e tests run build-sanitize/bin/reachgrasp).
@@ -37,5 +37,6 @@ echo "== ctest under ASan+UBSan ($build_dir)"
 # SAH runs of the determinism test: walks of 10-90 s each in Release, several times that
 # under ASan): the code they run, the reachability criterion, the SAH's bodies and the
 # IK with its hinges, is exercised under the sanitizers by the conformance suites
-# (SahReachability, SahHandTest, Ik/*).
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah'
+# (SahReachability, SahHandTest, Ik/*). And hostile_inputs, 142 runs of the command judged
+# by their exit status: its paths are the e2e tests', which run here.
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs'

@@ -82,16 +82,16 @@ INSTANTIATE_TEST_SUITE_P(Signals, InterruptRun, ::testing::Values(SIGINT, SIGTER
 // evaluation limit on the SAH): before the stop token, max_seconds and signals were
 // checked only between IK calls, so max_seconds = 1 ran 9 s to minutes and SIGTERM was
 // ignored. Now the solver polls the search's stop token.
-const std::vector<std::string> kEndlessIk = {"--set", "ik.plugin=nlopt",         "--set", "ik.algorithm=LN_COBYLA",
-                                             "--set", "ik.max_iterations=100000000", "--set", "ik.xtol_rel=0",
-                                             "--set", "ik.ftol_rel=0"};
+std::vector<std::string> endless_ik_run(const fs::path& dir, const std::string& max_seconds) {
+  return {"run",   paper_experiment("ex3_sah_rectangle"), "--out", (dir / "out").string(),
+          "--set", "search.max_seconds=" + max_seconds,   "--set", "ik.plugin=nlopt",
+          "--set", "ik.algorithm=LN_COBYLA",               "--set", "ik.max_iterations=100000000",
+          "--set", "ik.xtol_rel=0",                        "--set", "ik.ftol_rel=0"};
+}
 
 TEST(InterruptIk, TheTimeLimitEndsAnIkCallInProgress) {
   const fs::path dir = scratch_directory("interrupt_ik_time");
-  std::vector<std::string> args = {"run", paper_experiment("ex3_sah_rectangle"), "--out", (dir / "out").string(),
-                                   "--set", "search.max_seconds=1"};
-  args.insert(args.end(), kEndlessIk.begin(), kEndlessIk.end());
-  const pid_t pid = spawn(args, dir / "stdout");
+  const pid_t pid = spawn(endless_ik_run(dir, "1"), dir / "stdout");
   int status = 0;
   waitpid(pid, &status, 0);
   EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << read_file(dir / "stdout.err");
@@ -107,10 +107,7 @@ TEST(InterruptIk, TheTimeLimitEndsAnIkCallInProgress) {
 
 TEST(InterruptIk, SigtermEndsAnIkCallInProgress) {
   const fs::path dir = scratch_directory("interrupt_ik_signal");
-  std::vector<std::string> args = {"run", paper_experiment("ex3_sah_rectangle"), "--out", (dir / "out").string(),
-                                   "--set", "search.max_seconds=3600"};
-  args.insert(args.end(), kEndlessIk.begin(), kEndlessIk.end());
-  const pid_t pid = spawn(args, dir / "stdout");
+  const pid_t pid = spawn(endless_ik_run(dir, "3600"), dir / "stdout");
   EXPECT_EQ(interrupt_and_wait(pid, SIGTERM, std::chrono::milliseconds(700)), 128 + SIGTERM);
   const nlohmann::json result = nlohmann::json::parse(read_file(dir / "out/result.json"));
   EXPECT_EQ(result["status"], "interrupted");
