@@ -287,6 +287,12 @@ BenchSpec read_bench_file(const fs::path& file) {
     if (key == "experiment") {
       const fs::path path = fs::path(value).is_absolute() ? fs::path(value) : file.parent_path() / value;
       if (!fs::is_regular_file(path)) throw InputError(at + ": no such experiment file " + path.string());
+      // Runs and summary rows name an experiment by its file stem: two with one stem would
+      // be counted as one.
+      for (const fs::path& earlier : spec.experiments)
+        if (earlier.stem() == path.stem())
+          throw InputError(at + ": another experiment file is also named '" + path.stem().string() + "' (" +
+                           earlier.string() + "); runs are recorded by that name, so rename one");
       spec.experiments.push_back(path);
     } else if (key == "runs") {
       std::size_t used = 0;

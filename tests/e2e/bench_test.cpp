@@ -81,12 +81,15 @@ TEST(Bench, TwoShardsMergedHoldTheSameRunsAsOneUnshardedBenchmark) {
 TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
   const fs::path dir = scratch_directory("bench_bad");
   const std::string ex1a = "experiment = " + paper_experiment("ex1a_rectangle_open6.1") + "\n";
+  fs::create_directories(dir / "other");  // a second experiment of the same name
+  fs::copy_file(paper_experiment("ex1a_rectangle_open6.1"), dir / "other" / "ex1a_rectangle_open6.1.ini");
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
            {ex1a + "colour = red\n", "bench.ini:2: colour = red: unknown key 'colour'"},
            {ex1a + "runs = 0\n", "bench.ini:2: runs = 0: expected an integer >= 1"},
            {ex1a + "search.seed = 5..2\n", "expected a range FIRST..LAST"},
            {ex1a + "hand.max_openin = 3\n", "unknown key 'max_openin'"},
            {ex1a + "search.seed = 1..100000\nsampler.samples = 1..100\n", "make more than 1000000 cells"},
+           {ex1a + "experiment = other/ex1a_rectangle_open6.1.ini\n", "another experiment file is also named 'ex1a_rectangle_open6.1'"},
            {"runs = 2\n", "no 'experiment = PATH' line"},
            {"experiment = missing.ini\n", "no such experiment file"}}) {
     const fs::path bench = write_bench_file(dir, text);
