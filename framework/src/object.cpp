@@ -35,6 +35,12 @@ std::string format(double value) {
 
 std::string format(const Vector2d& v) { return "(" + format(v.x()) + ", " + format(v.y()) + ")"; }
 
+// Lengths and coordinates are kept within [1e-100, 1e100] in magnitude: squared distances
+// then neither overflow nor underflow (1e300 made every vertex a "repeat").
+constexpr double kLargestLength = 1e100, kSmallestLength = 1e-100;
+constexpr const char* kRescale = " (rescale the object's units)";
+
+
 double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // The direction rotated by +90°: for a counter-clockwise contour, the inward side.
@@ -307,9 +313,14 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
 FileContour read_contour(const std::filesystem::path& file, std::string_view layout) {
   const std::string name = file.string();
   FileContour contour;
+  Eigen::AlignedBox2d bounds;
   for (auto& [line, values] : read_rows(file, layout)) {
+    if (std::max(std::abs(values[0]), std::abs(values[1])) > kLargestLength)
+      throw InputError(name + ":" + std::to_string(line) + ": vertex " + format(Vector2d(values[0], values[1])) +
+                       " is beyond 1e100 in magnitude" + kRescale);
     contour.lines.push_back(line);
     contour.points.emplace_back(values[0], values[1]);
+    bounds.extend(contour.points.back());
     if (values.size() == 4) {
       const Vector2d normal(values[2], values[3]);
       if (normal.norm() == 0)
@@ -318,6 +329,8 @@ FileContour read_contour(const std::filesystem::path& file, std::string_view lay
       contour.normals.push_back(normal.normalized());
     }
   }
+  if (!contour.points.empty() && bounds.sizes().maxCoeff() < kSmallestLength)
+    throw InputError(name + ": the contour spans only " + format(bounds.sizes()) + ", less than 1e-100" + kRescale);
   if (contour.points.size() > 1 && contour.points.back() == contour.points.front()) {
     contour.points.pop_back();
     contour.lines.pop_back();
@@ -365,6 +378,9 @@ void require_length(const ObjectSpec& spec, std::string_view key, double value) 
   if (!(std::isfinite(value) && value > 0))
     throw InputError(section(spec) + std::string(key) + " = " + format(value) +
                      ": expected a finite length > 0");
+  if (value > kLargestLength || value < kSmallestLength)
+    throw InputError(section(spec) + std::string(key) + " = " + format(value) +
+                     ": expected a length within [1e-100, 1e100]" + kRescale);
 }
 
 // Throws unless the spec names a shape, gives only keys it reads, and valid values.

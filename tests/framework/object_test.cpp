@@ -436,6 +436,10 @@ TEST_F(ObjectFileTest, PolygonErrors) {
   EXPECT_TRUE(
       contains(error_of(polygon(directory_ / "missing.txt")), "missing.txt: no such file"));
   expect_error("empty.txt", "# nothing\n\n", {"no vertices"});
+  // Beyond the range of squared distances: the key or line and the remedy, not a
+  // "repeated vertex" (issue 11).
+  expect_error("huge.txt", "0 0\n1e300 0\n1e300 1e300\n0 1e300\n", {"huge.txt:2:", "beyond 1e100", "rescale"});
+  expect_error("tiny.txt", "0 0\n1e-300 0\n1e-300 1e-300\n0 1e-300\n", {"spans only", "less than 1e-100", "rescale"});
   expect_error("three.txt", "0 0\n1 0\n# c\n1 1 1\n", {"three.txt:4:", "\"1 1 1\""});
   expect_error("text.txt", "0 0\n1 x\n1 1\n", {"text.txt:2:", "\"1 x\""});
   expect_error("one.txt", "0 0\n1\n1 1\n", {"one.txt:2:"});
@@ -542,6 +546,13 @@ TEST(ObjectSpecTest, Errors) {
   bad.width = -1;
   EXPECT_EQ(error_of(bad),
             "experiments/x.ini: [object] width = -1: expected a finite length > 0");
+
+  bad = spec;
+  bad.width = 1e300;  // squared, it overflows: every normal had length 0
+  EXPECT_EQ(error_of(bad), "experiments/x.ini: [object] width = 1e+300: expected a length within [1e-100, 1e100] "
+                           "(rescale the object's units)");
+  bad.width = 1e-300;
+  EXPECT_TRUE(contains(error_of(bad), "[object] width = 1e-300: expected a length within [1e-100, 1e100]"));
 
   bad = spec;
   bad.height = std::numeric_limits<double>::quiet_NaN();

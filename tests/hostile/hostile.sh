@@ -78,7 +78,15 @@ done
 printf '[object]\nshape = polygon\nfile = /dev/zero\n[hand]\nplugin = two_finger_opening\n' > object_device.ini
 printf '[object]\nshape = polygon\nfile = fifo.ini\n[hand]\nplugin = two_finger_opening\n' > object_fifo.ini
 printf '[object]\nshape = polygon\nfile = .\n[hand]\nplugin = two_finger_opening\n' > object_dir.ini
-for f in object_device.ini object_fifo.ini object_dir.ini; do run 2 "object data $f" "$f" --out out; done
+printf '0 0\n1e300 0\n1e300 1e300\n0 1e300\n' > huge_coordinates.txt
+printf '0 0\n1e-300 0\n1e-300 1e-300\n0 1e-300\n' > tiny_coordinates.txt
+printf '0 0\nnan 0\n1 1\n' > nan_coordinates.txt
+for c in huge tiny nan; do
+  printf '[object]\nshape = polygon\nfile = %s_coordinates.txt\n[hand]\nplugin = two_finger_opening\n' "$c" > "object_$c.ini"
+done
+for f in object_device.ini object_fifo.ini object_dir.ini object_huge.ini object_tiny.ini object_nan.ini; do
+  run 2 "object data $f" "$f" --out out
+done
 
 # --- plugin libraries ---------------------------------------------------------------------
 mkdir -p bad_plugins
@@ -103,6 +111,7 @@ done
 
 # --- numbers -----------------------------------------------------------------------------
 for s in contact.friction=-1 contact.friction=nan contact.friction=inf object.points=2 object.points=-5 \
+         object.width=1e300 object.width=1e-300 object.height=1e200 \
          object.points=abc object.width=0 object.width=-1 object.width=nan object.thickness=0 \
          object.thickness=inf search.quality_ratio=0 search.quality_ratio=2 search.quality_ratio=nan \
          search.max_seconds=0 search.max_seconds=-1 search.max_seconds=nan search.max_iterations=-3 \
