@@ -329,6 +329,16 @@ double Reachability::squared_residual_goal(std::size_t fingers) const {
                   0.25 * criterion_.finger_tolerance * criterion_.finger_tolerance);
 }
 
+bool Reachability::residuals_meet_distances(const Eigen::VectorXd& residuals) const {
+  double cost = 0.0, largest = 0.0;
+  for (Index i = 0; i < static_cast<Index>(hand_.finger_count()); ++i) {
+    const double distance = residuals.segment<3>(3 * i).norm();
+    cost += distance;
+    largest = std::max(largest, distance);
+  }
+  return cost <= criterion_.reach_tolerance && largest <= criterion_.finger_tolerance;
+}
+
 void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorXd& q,
                              Eigen::Ref<Eigen::VectorXd> residuals, Eigen::MatrixXd* jacobian,
                              ReachWorkspace& workspace) const {

@@ -194,15 +194,15 @@ class Search {
            std::to_string(options_.restart_after) + " ICRS without a lower merit)";
   }
 
+  // Ends the search once its stop token (the one the IK polls) asks to.
   void check_time() {
+    if (!stop_.stop_requested()) return;
     if (options_.interrupt && options_.interrupt->load()) {
       result_.message = "interrupted";
       throw StopSearch{SearchStatus::interrupted};
     }
-    if (seconds_since_begin() > options_.max_seconds) {
-      result_.message = "stopped after max_seconds = " + std::to_string(options_.max_seconds) + " s";
-      throw StopSearch{SearchStatus::time_limit};
-    }
+    result_.message = "stopped after max_seconds = " + std::to_string(options_.max_seconds) + " s";
+    throw StopSearch{SearchStatus::time_limit};
   }
 
   // The IK of a grasp (finger order), evaluated once per grasp: its cost R, its checks
@@ -210,7 +210,6 @@ class Search {
   // result (never reachable, never a warm start) with the reason.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
-    check_time();
     IkRequest request{contact_targets(object_, grasp), warm_start, &reachability_, &stop_};
     std::string why;
     if (!reachability_.contacts_compatible(request.targets, &why)) {
@@ -235,7 +234,7 @@ class Search {
       best_ = grasp;
       best_assignment_ = current_assignment_;
     }
-    if (!reachable(ik)) check_time();  // an IK that was stopped early ends the search here
+    if (!reachable(ik)) check_time();  // after each IK (one stopped early ends the search here)
     return ik;
   }
 

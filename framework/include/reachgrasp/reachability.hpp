@@ -146,6 +146,9 @@ class Reachability {
   // finger_tolerance / 2 (R <= sqrt(n) ‖r‖, each distance <= ‖r‖), and every hinge is
   // below constraint_weight times a negligible excess.
   double squared_residual_goal(std::size_t fingers) const;
+  // Check 1 (R <= reach_tolerance, each finger distance <= finger_tolerance) read from
+  // residuals already computed: their leading 3 per finger are the position errors.
+  bool residuals_meet_distances(const Eigen::VectorXd& residuals) const;
 
   static constexpr double kConstraintWeight = 10.0;  // per object unit (angles: per unit of arc)
 

@@ -99,18 +99,6 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       return true;
     };
 
-    // The distance check from the objective rows (the position errors come first): only
-    // then is the full criterion worth evaluating.
-    const reachgrasp::ReachCriterion& criterion = reach.criterion();
-    const auto meets_distances = [&](const VectorXd& r) {
-      double sum = 0.0;
-      for (Index i = 0; i < static_cast<Index>(hand.finger_count()); ++i) {
-        const double distance = r.segment<3>(3 * i).norm();
-        if (distance > criterion.finger_tolerance) return false;
-        sum += distance;
-      }
-      return sum <= criterion.reach_tolerance;
-    };
     LocalResult local;
     Point current{start, VectorXd(m), MatrixXd(), 0.0}, trial{start, VectorXd(m), MatrixXd(), 0.0};
     if (!evaluate(current)) {
@@ -137,7 +125,10 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     for (;;) {
       if (2.0 * current.cost <= goal) return finish("goal");
       if (rebuild) {  // the current point is new: is it already a solution? Then its normal equations.
-        if (meets_distances(current.r) && reach.evaluate(request.targets, current.x, workspace).reachable())
+        // The distance check from the residuals first: only then is the whole criterion
+        // worth evaluating.
+        if (reach.residuals_meet_distances(current.r) &&
+            reach.evaluate(request.targets, current.x, workspace).reachable())
           return finish("reachable");
         live.clear();
         for (Index row = 0; row < m; ++row)
