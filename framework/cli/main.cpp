@@ -8,13 +8,19 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <boost/program_options.hpp>
 
@@ -48,12 +54,45 @@ extern "C" void on_signal(int signal) {
   g_interrupt.store(true);
 }
 
+// Exhausted memory (`ulimit -v`, or the machine's) ends the command at once with a
+// message and exit 2: unwinding from a failed allocation is not safe in every library
+// (Eigen 3.4 frees a resized matrix's storage twice; see framework/CMakeLists.txt).
+// Output files are only ever renamed into place whole; a temporary one left behind is
+// removed by the next command on that directory.
+[[noreturn]] void on_out_of_memory() {
+  static constexpr char kMessage[] =
+      "error: out of memory (the address-space limit, ulimit -v, or the machine's memory)\n";
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  std::_Exit(kExitBadInput);
+}
+
 void install_signal_handlers() {
   struct sigaction action {};
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // A file-size limit (`ulimit -f`) is then a write error (EFBIG) with its message, not
+  // a death by SIGXFSZ.
+  action.sa_handler = SIG_IGN;
+  sigaction(SIGXFSZ, &action, nullptr);
+  std::set_new_handler(on_out_of_memory);
+}
+
+// Below this address-space limit (`ulimit -v`) the libraries barely load, and allocations
+// fail inside Eigen, which throws past its handler (see on_out_of_memory): refused at once.
+constexpr rlim_t kLeastAddressSpace = rlim_t{32} << 20;
+
+void check_address_space() {
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return;
+  if (limit.rlim_cur < kLeastAddressSpace)
+    throw InputError("the address-space limit (ulimit -v) is " + std::to_string(limit.rlim_cur >> 10) +
+                     " KiB; reachgrasp needs at least " + std::to_string(kLeastAddressSpace >> 10) + " KiB");
+  // Each thread's own malloc arena reserves 64 MiB of address space; when the limit
+  // refuses one, glibc 2.36 crashes in free() (`bench --jobs 16` under 100 MB). One arena
+  // for all threads instead.
+  ::mallopt(M_ARENA_MAX, 1);
 }
 
 int interrupted_exit_code() { return 128 + static_cast<int>(g_signal); }
@@ -63,7 +102,7 @@ const char* kUsage =
     "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
     "       reachgrasp plugins [--plugin-path DIR]...\n"
     "       reachgrasp bench BENCH.ini [--out DIR] [--shard K/N] [--jobs J] [--plugin-path DIR]...\n"
-    "       reachgrasp bench merge OUT.db IN.db...\n"
+    "       reachgrasp bench merge [--allow-missing] OUT.db IN.db...\n"
     "       reachgrasp bench summary BENCH.db\n"
     "       reachgrasp --help | --version\n";
 
@@ -174,7 +213,7 @@ int check(const CommandLine& line) {
 
 int bench(const CommandLine& line, const std::string& command_line) {
   BenchOptions options;
-  options.out = line.out.empty() ? fs::path("bench") / fs::path(line.experiment).stem() : fs::path(line.out);
+  options.out = line.out.empty() ? default_output_directory("bench", line.experiment) : fs::path(line.out);
   options.jobs = line.jobs;
   options.plugin_path = {line.plugin_paths.begin(), line.plugin_paths.end()};
   options.command_line = command_line;
@@ -226,6 +265,7 @@ int main(int argc, char** argv) {
   install_signal_handlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
+    check_address_space();
     if (args.empty()) throw InputError(std::string("reachgrasp: missing command\n") + kUsage);
     const std::string command = args.front();
     if (command == "--help" || command == "-h" || command == "help") {
@@ -237,14 +277,17 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary")) {
-      const std::vector<std::string> files(args.begin() + 2, args.end());
-      for (const std::string& file : files) {
-        if (file == "--help" || file == "-h") {
+      std::vector<std::string> files;
+      bool allow_missing = false;
+      for (auto arg = args.begin() + 2; arg != args.end(); ++arg) {
+        if (*arg == "--help" || *arg == "-h") {
           std::cout << kUsage;
           return 0;
         }
-        if (file.rfind('-', 0) == 0)  // an option, not a database: never a file named so
-          throw InputError("reachgrasp bench " + args[1] + ": unknown option '" + file + "'\n" + kUsage);
+        if (*arg == "--allow-missing" && args[1] == "merge") allow_missing = true;
+        else if (arg->rfind('-', 0) == 0)  // an option, not a database: never a file named so
+          throw InputError("reachgrasp bench " + args[1] + ": unknown option '" + *arg + "'\n" + kUsage);
+        else files.push_back(*arg);
       }
       if (args[1] == "summary") {
         if (files.size() != 1) throw InputError(std::string("reachgrasp bench summary: expected one BENCH.db\n") + kUsage);
@@ -252,8 +295,10 @@ int main(int argc, char** argv) {
         return 0;
       }
       if (files.size() < 2) throw InputError(std::string("reachgrasp bench merge: expected OUT.db IN.db...\n") + kUsage);
-      merge_bench_databases(files[0], {files.begin() + 1, files.end()});
-      std::cout << "Merged " << files.size() - 1 << " database(s) into " << files[0] << ".\n";
+      const std::vector<std::size_t> missing = merge_bench_databases(files[0], {files.begin() + 1, files.end()}, allow_missing);
+      std::cout << "Merged " << files.size() - 1 << " database(s) into " << files[0] << ".";
+      if (!missing.empty()) std::cout << " " << missing.size() << " cell(s) lack runs (--allow-missing).";
+      std::cout << "\n";
       return 0;
     }
     if (command != "run" && command != "check" && command != "plugins" && command != "bench")
@@ -273,6 +318,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {  // thrown by Eigen, which does not call the new-handler
+    on_out_of_memory();
   } catch (const std::exception& error) {
     std::cerr << "internal error: " << error.what() << "\n";
     return kExitInternal;

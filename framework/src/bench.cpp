@@ -8,9 +8,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <unistd.h>
@@ -20,6 +23,7 @@
 #include "text.hpp"
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/options.hpp"
+#include "reachgrasp/output_directory.hpp"
 #include "reachgrasp/result.hpp"
 
 namespace fs = std::filesystem;
@@ -223,9 +227,8 @@ std::vector<CombinationSummary> summarise(Database& db) {
   return out;
 }
 
-// The summary table on `out` and, with write_files, summary.txt and bench.svg beside the
-// database.
-void write_summary(Database& db, std::ostream& out, bool write_files) {
+// The summary table on `out` and, given `output`, summary.txt and bench.svg there.
+void write_summary(Database& db, std::ostream& out, OutputDirectory* output) {
   std::map<std::string, double> references;
   for (const Row& row : db.query("SELECT value FROM header WHERE key = 'reference'")) {
     const std::string text = as_text(row[0]);
@@ -256,22 +259,22 @@ void write_summary(Database& db, std::ostream& out, bool write_files) {
       table << "  " << as_text(row[0]) << " " << as_text(row[1]) << ": " << as_text(row[2]) << "\n";
   }
   out << table.str();
-  if (!write_files) return;
-  const fs::path dir = db.file().parent_path();
-  for (const auto& [name, content] : {std::pair{"summary.txt", table.str()}, std::pair{"bench.svg", render_bench_svg(rows)}}) {
-    std::ofstream file(dir / name);
-    file << content;
-    file.close();
-    if (!file) throw InputError((dir / name).string() + ": cannot write it");
-  }
+  if (output) output->commit({{"summary.txt", table.str()}, {"bench.svg", render_bench_svg(rows)}});
 }
 
 }  // namespace
 
 BenchSpec read_bench_file(const fs::path& file) {
-  std::istringstream in(text::read_text_file(file, "benchmark file", 1 << 20));
+  const std::string content = text::read_text_file(file, "benchmark file", 1 << 20);
+  std::istringstream in(content);
   BenchSpec spec;
   spec.file = file;
+  // FNV-1a, 64 bits: identifies the file's content (not a cryptographic digest).
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : content) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  std::ostringstream hex;
+  hex << std::hex << std::setw(16) << std::setfill('0') << hash;
+  spec.hash = hex.str();
   std::set<std::string> axis_keys;
   std::string line;
   bool runs_given = false;
@@ -359,32 +362,11 @@ std::vector<BenchCell> expand_cells(const BenchSpec& spec) {
   return cells;
 }
 
-std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress, std::ostream& summary) {
-  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
-    throw InputError("--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
-                     ": expected K/N with 1 <= K <= N");
-  if (options.jobs < 1 || options.jobs > 256) throw InputError("--jobs: expected 1..256");
-  const fs::path database_file = options.out / "bench.db";
-  if (fs::exists(database_file))
-    throw InputError(database_file.string() + ": exists already; choose another --out or remove it");
-
-  // Every cell of this shard is loaded first: bad input fails here, before anything is
-  // written; combinations a plugin refuses are skipped with the reason.
-  const PluginLoader loader(PluginLoader::default_search_path(options.plugin_path));
-  std::vector<BenchCell> cells;
-  std::vector<std::pair<BenchCell, std::string>> skipped;
-  for (BenchCell& cell : expand_cells(spec)) {
-    if (cell.index % options.shards != options.shard - 1) continue;
-    try {
-      load_experiment(cell.experiment, cell.overrides, loader);
-      cells.push_back(std::move(cell));
-    } catch (const UnsupportedCombination& refusal) {
-      skipped.emplace_back(std::move(cell), refusal.what());
-    }
-  }
-
-  fs::create_directories(options.out);
-  Database db(database_file, true);
+// Runs the loaded cells of a shard into `db`, then writes the summary.
+std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::size_t cell_count,
+                      const std::vector<BenchCell>& cells, const std::vector<std::pair<BenchCell, std::string>>& skipped,
+                      const PluginLoader& loader, Database& db, std::atomic<bool>& any_run, std::ostream& progress,
+                      std::ostream& summary, OutputDirectory& output) {
   db.execute(bench::kSchema);
   const std::string shard = std::to_string(options.shard) + "/" + std::to_string(options.shards);
   const std::vector<std::pair<std::string, std::string>> header = {
@@ -397,8 +379,9 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
       {"start_time", utc_now()},
       {"bench_file", spec.file.string()},
       {"command_line", options.command_line},
-      {"runs_per_cell", std::to_string(spec.runs)},
-      {"jobs", std::to_string(options.jobs)}};
+      {"bench_file_hash", spec.hash},
+      {"cells", std::to_string(cell_count)},
+      {"runs_per_cell", std::to_string(spec.runs)}};
   for (const auto& [key, value] : header) db.query(insert_sql("header", 3), {shard, key, value});
   for (const auto& [name, seconds] : spec.reference_seconds)
     db.query(insert_sql("header", 3), {shard, std::string("reference"), name + ":" + format_number(seconds)});
@@ -415,11 +398,26 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
     for (std::size_t run = 1; run <= spec.runs; ++run) jobs.push_back({&cell, run});
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> failures{0};
-  std::mutex write;
+  std::mutex write;             // guards db, bar and write_error
+  std::exception_ptr write_error;  // the first run that could not be recorded: ends the benchmark
+  std::atomic<bool> write_failed{false};
   Progress bar(progress, jobs.size(), ::isatty(STDERR_FILENO) && &progress == &std::cerr);
-  const auto interrupted = [&] { return options.interrupt && options.interrupt->load(); };
+  const auto stopped = [&] { return write_failed.load() || (options.interrupt && options.interrupt->load()); };
+  // Writes one row, with `write` held; false (and the error kept) when it cannot. The
+  // threads' work must not throw: the first error is rethrown once they are joined.
+  const auto record = [&](const char* table, const Row& row) {
+    if (write_failed) return false;
+    try {
+      db.query(insert_sql(table, row.size()), row);
+      return true;
+    } catch (...) {
+      write_error = std::current_exception();
+      write_failed = true;
+      return false;
+    }
+  };
   const auto worker = [&] {
-    for (std::size_t j; !interrupted() && (j = next++) < jobs.size();) {
+    for (std::size_t j; !stopped() && (j = next++) < jobs.size();) {
       const BenchCell& cell = *jobs[j].cell;
       Row row = {static_cast<std::int64_t>(cell.index), static_cast<std::int64_t>(jobs[j].run),
                  cell.experiment.stem().string(), cell.combination};
@@ -449,26 +447,139 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
       }
       failures += failed;
       const std::lock_guard<std::mutex> lock(write);
-      db.query(insert_sql("runs", bench::kRunColumns.size()), row);
+      if (!record("runs", row)) return;
+      any_run = true;
       bar.finished(cell.experiment.stem().string() + " " + cell.combination + " run " + std::to_string(jobs[j].run) +
                        ": " + as_text(row[5]),
                    failed);
     }
   };
+  // Threads the system cannot give (a memory limit) leave fewer in parallel: the runs and
+  // their results do not depend on it, and the header records how many ran.
   std::vector<std::thread> threads;
-  for (std::size_t t = 1; t < std::min(options.jobs, jobs.size()); ++t) threads.emplace_back(worker);
+  for (std::size_t t = 1; t < std::min(options.jobs, jobs.size()); ++t) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error& error) {
+      const std::lock_guard<std::mutex> lock(write);
+      progress << "warning: --jobs " << options.jobs << ": thread " << t + 1 << " cannot be started ("
+               << error.what() << "); running " << t << " in parallel\n";
+      break;
+    }
+  }
+  {
+    const std::lock_guard<std::mutex> lock(write);
+    record("header", {shard, std::string("jobs"), std::to_string(threads.size() + 1)});
+  }
   worker();
   for (std::thread& thread : threads) thread.join();
-  write_summary(db, summary, true);
+  if (write_error) std::rethrow_exception(write_error);
+  write_summary(db, summary, &output);
   return failures;
 }
 
-void merge_bench_databases(const fs::path& out, const std::vector<fs::path>& inputs) {
+
+std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress, std::ostream& summary) {
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
+    throw InputError("--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
+                     ": expected K/N with 1 <= K <= N");
+  if (options.jobs < 1 || options.jobs > 256) throw InputError("--jobs: expected 1..256");
+  // Every cell of this shard is loaded first: bad input fails here, before anything is
+  // written; combinations a plugin refuses are skipped with the reason.
+  const PluginLoader loader(PluginLoader::default_search_path(options.plugin_path));
+  const std::vector<BenchCell> all_cells = expand_cells(spec);
+  std::vector<BenchCell> cells;
+  std::vector<std::pair<BenchCell, std::string>> skipped;
+  for (const BenchCell& cell : all_cells) {
+    if (cell.index % options.shards != options.shard - 1) continue;
+    try {
+      load_experiment(cell.experiment, cell.overrides, loader);
+      cells.push_back(cell);
+    } catch (const UnsupportedCombination& refusal) {
+      skipped.emplace_back(cell, refusal.what());
+    }
+  }
+
+  // The directory is claimed before any run (created, locked against another command,
+  // summary.txt and bench.svg replaceable); bench.db never replaces an earlier one.
+  OutputDirectory output(options.out, {"summary.txt", "bench.svg"});
+  const fs::path database_file = output.path() / "bench.db";
+  if (fs::exists(database_file))
+    throw InputError(database_file.string() + ": exists already; choose another --out or remove it");
+  // A database that holds no finished run is removed when the benchmark fails (a write
+  // error, a lock held too long): nothing is left that a rerun would refuse as existing.
+  std::atomic<bool> any_run{false};
+  std::optional<Database> db;
+  try {
+    db.emplace(database_file, true);
+    return run_cells(spec, options, all_cells.size(), cells, skipped, loader, *db, any_run, progress, summary,
+                     output);
+  } catch (...) {
+    db.reset();
+    if (!any_run) {
+      std::error_code ignored;
+      fs::remove(database_file, ignored);
+      fs::remove(database_file.string() + "-journal", ignored);
+    }
+    throw;
+  }
+}
+
+std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::vector<fs::path>& inputs,
+                                               bool allow_missing) {
   if (inputs.empty()) throw InputError("reachgrasp bench merge: no input databases");
   if (fs::exists(out)) throw InputError(out.string() + ": exists already; merge writes a new database");
   for (const fs::path& input : inputs)
     if (!fs::is_regular_file(input)) throw InputError(input.string() + ": no such database");
+
+  // The shards must be of one benchmark: the same file content (its hash), the same
+  // count N in every K/N, each K once.
+  struct Origin {
+    std::string hash, cells, runs;
+    std::size_t shards = 0;
+    fs::path input;
+  };
+  std::optional<Origin> first;
+  std::map<std::size_t, fs::path> shard_of;
+  for (const fs::path& input : inputs) {
+    Database db(input, false);
+    std::map<std::string, std::map<std::string, std::string>> header;  // shard -> key -> value
+    for (const Row& row : db.query("SELECT shard, key, value FROM header"))
+      header[as_text(row[0])][as_text(row[1])] = as_text(row[2]);
+    if (header.empty()) throw InputError(input.string() + ": no header: not a benchmark database");
+    for (auto& [shard, keys] : header) {
+      const auto slash = shard.find('/');
+      std::size_t k = 0, n = 0;
+      try {
+        k = std::stoul(shard.substr(0, slash));
+        n = std::stoul(shard.substr(slash + 1));
+      } catch (const std::exception&) {
+      }
+      if (slash == std::string::npos || k < 1 || k > n)
+        throw InputError(input.string() + ": header shard '" + shard + "' is not K/N");
+      if (!keys.count("bench_file_hash") || !keys.count("cells"))
+        throw InputError(input.string() + ": shard " + shard +
+                         " records no bench_file_hash (an older reachgrasp wrote it): rerun that shard");
+      const Origin origin{keys["bench_file_hash"], keys["cells"], keys["runs_per_cell"], n, input};
+      if (!first) first = origin;
+      const auto differs = [&](const char* what, const std::string& mine, const std::string& theirs) {
+        if (mine != theirs)
+          throw InputError(input.string() + ": shard " + shard + " is of another benchmark than " +
+                           first->input.string() + " (" + what + " " + mine + ", there " + theirs + ")");
+      };
+      differs("bench file hash", origin.hash, first->hash);
+      differs("shard count", std::to_string(n), std::to_string(first->shards));
+      differs("cells", origin.cells, first->cells);
+      differs("runs per cell", origin.runs, first->runs);
+      if (const auto [at, fresh] = shard_of.emplace(k, input); !fresh)
+        throw InputError(input.string() + ": shard " + shard + " is also in " + at->second.string());
+    }
+  }
+
   const fs::path temporary = out.string() + ".tmp" + std::to_string(::getpid());
+  if (fs::symlink_status(temporary).type() != fs::file_type::not_found)
+    throw InputError(temporary.string() + ": exists (left by a killed merge?); remove it");
+  std::vector<std::size_t> missing;
   {
     if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
     Database db(temporary, true);
@@ -481,18 +592,41 @@ void merge_bench_databases(const fs::path& out, const std::vector<fs::path>& inp
       } catch (const std::exception& error) {
         db.execute("ROLLBACK");
         fs::remove(temporary);
-        throw InputError(input.string() + ": cannot be merged (overlapping shards?): " + error.what());
+        throw InputError(input.string() + ": cannot be merged (overlapping rows): " + error.what());
       }
       db.execute("DETACH DATABASE input");
     }
+    // A cell is complete with all its runs, or skipped.
+    std::set<std::size_t> complete;
+    for (const Row& row : db.query("SELECT cell FROM runs GROUP BY cell HAVING COUNT(*) = ?1 "
+                                   "UNION SELECT cell FROM skipped",
+                                   {static_cast<std::int64_t>(std::stoll(first->runs))}))
+      complete.insert(static_cast<std::size_t>(std::get<std::int64_t>(row[0])));
+    const std::size_t cells = std::stoul(first->cells);
+    for (std::size_t cell = 0; cell < cells; ++cell)
+      if (!complete.count(cell)) missing.push_back(cell);
+  }
+  if (!missing.empty() && !allow_missing) {
+    fs::remove(temporary);
+    std::string absent;
+    for (std::size_t k = 1; k <= first->shards; ++k)
+      if (!shard_of.count(k)) absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first->shards);
+    std::string list;
+    for (std::size_t i = 0; i < std::min<std::size_t>(missing.size(), 10); ++i)
+      list += (i ? ", " : "") + std::to_string(missing[i]);
+    throw InputError("reachgrasp bench merge: " + std::to_string(missing.size()) + " of " + first->cells +
+                     " cells have not all their runs (cells " + list + (missing.size() > 10 ? ", ..." : "") + ")" +
+                     (absent.empty() ? "" : "; shards absent: " + absent) +
+                     "; give --allow-missing to merge what there is");
   }
   fs::rename(temporary, out);
+  return missing;
 }
 
 void summarise_bench_database(const fs::path& database, std::ostream& summary) {
   if (!fs::is_regular_file(database)) throw InputError(database.string() + ": no such database");
   Database db(database, false);
-  write_summary(db, summary, false);
+  write_summary(db, summary, nullptr);
 }
 
 }  // namespace reachgrasp

@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
-#include <stdexcept>
+#include <cstring>
+
+#include "reachgrasp/error.hpp"
 
 namespace reachgrasp::bench {
 
@@ -34,14 +36,35 @@ const std::vector<std::string> kRunColumns = {
     "ik_solves", "fc_calls", "cost", "epsilon", "seconds_total", "seconds_setup", "seconds_search",
     "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost"};
 
+namespace {
+
+constexpr int kBusyMilliseconds = 5000;
+
+// "FILE: SQLite's message (the system's reason)", e.g. "bench.db: disk I/O error (File too
+// large)", "bench.db: database is locked (held by another process for more than 5 s)".
+std::string describe(sqlite3* db, const std::filesystem::path& file, const char* message) {
+  std::string text = file.string() + ": " + (message ? message : db ? sqlite3_errmsg(db) : "out of memory");
+  if (db && (sqlite3_errcode(db) & 0xff) == SQLITE_BUSY)
+    text += " (held by another process for more than " + std::to_string(kBusyMilliseconds / 1000) + " s)";
+  else if (const int error = db ? sqlite3_system_errno(db) : 0; error != 0)
+    text += std::string(" (") + std::strerror(error) + ")";
+  else if (db && (sqlite3_errcode(db) & 0xff) == SQLITE_IOERR)  // the reason is lost when SQLite rolls back
+    text += " (the disk is full or a file-size limit, ulimit -f, is reached?)";
+  return text;
+}
+
+}  // namespace
+
 Database::Database(const std::filesystem::path& file, bool create) : file_(file) {
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX;
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX | SQLITE_OPEN_NOFOLLOW;
   if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const std::string message = describe(db_, file, nullptr);
     sqlite3_close(db_);
-    throw std::runtime_error(file.string() + ": " + message);
+    throw InputError(message);
   }
-  sqlite3_busy_timeout(db_, 5000);
+  // A reader holding the file (an analysis script, `bench summary`) delays a write by at
+  // most this long; SQLite retries meanwhile.
+  sqlite3_busy_timeout(db_, kBusyMilliseconds);
 }
 
 Database::~Database() { sqlite3_close(db_); }
@@ -49,16 +72,16 @@ Database::~Database() { sqlite3_close(db_); }
 void Database::execute(const std::string& sql) {
   char* error = nullptr;
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error ? error : "unknown error";
+    const std::string message = describe(db_, file_, error);
     sqlite3_free(error);
-    throw std::runtime_error(file_.string() + ": " + message);
+    throw InputError(message);
   }
 }
 
 std::vector<Row> Database::query(const std::string& sql, const Row& values) {
   sqlite3_stmt* statement = nullptr;
   if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK)
-    throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
+    throw InputError(describe(db_, file_, nullptr));
   struct Finalize {
     sqlite3_stmt* s;
     ~Finalize() { sqlite3_finalize(s); }
@@ -75,7 +98,7 @@ std::vector<Row> Database::query(const std::string& sql, const Row& values) {
   for (;;) {
     const int step = sqlite3_step(statement);
     if (step == SQLITE_DONE) break;
-    if (step != SQLITE_ROW) throw std::runtime_error(file_.string() + ": " + sqlite3_errmsg(db_));
+    if (step != SQLITE_ROW) throw InputError(describe(db_, file_, nullptr));
     Row row;
     for (int c = 0; c < sqlite3_column_count(statement); ++c) {
       switch (sqlite3_column_type(statement, c)) {

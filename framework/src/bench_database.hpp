@@ -14,8 +14,9 @@ namespace reachgrasp::bench {
 using Value = std::variant<std::nullptr_t, std::int64_t, double, std::string>;
 using Row = std::vector<Value>;
 
-// One open database; statements run with bound values. Throws std::runtime_error naming
-// the file on any SQLite error.
+// One open database; statements run with bound values. Throws InputError naming the file,
+// SQLite's message and the system's reason on any SQLite error (a damaged file, a full
+// disk, a lock held longer than the busy timeout).
 class Database {
  public:
   Database(const std::filesystem::path& file, bool create);

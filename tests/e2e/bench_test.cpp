@@ -1,8 +1,11 @@
 // `reachgrasp bench`: shards merged hold the same runs as one unsharded benchmark
 // (timings aside), refused combinations are skipped with their reason, bad benchmark
 // files are bad input.
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <future>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -75,6 +78,79 @@ TEST(Bench, TwoShardsMergedHoldTheSameRunsAsOneUnshardedBenchmark) {
                                            (dir / "shard1/bench.db").string()});
   EXPECT_EQ(twice.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "twice.db"));
+  fs::remove_all(dir);
+}
+
+// Issue 11: merge accepted shards of different benchmark files, or 1/2 with 2/4, and
+// never said that a cell was missing.
+TEST(Bench, MergeRefusesShardsOfAnotherBenchmarkAndReportsMissingCells) {
+  const fs::path dir = scratch_directory("bench_merge_checks");
+  const std::string ex1a = "experiment = " + paper_experiment("ex1a_rectangle_open6.1") + "\n";
+  const auto shard = [&](const std::string& text, const std::string& name, const std::string& k_of_n) {
+    fs::create_directories(dir / name);
+    std::ofstream(dir / name / "b.ini") << text;
+    const CommandResult r = run_command({"bench", (dir / name / "b.ini").string(), "--out", (dir / name).string(), "--shard", k_of_n});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return (dir / name / "bench.db").string();
+  };
+  const std::string four = ex1a + "search.seed = 1..4\n";
+  const std::string a12 = shard(four, "a12", "1/2"), a22 = shard(four, "a22", "2/2"), a24 = shard(four, "a24", "2/4");
+  const std::string b22 = shard(ex1a + "search.seed = 5..8\n", "b22", "2/2");
+  const auto merge = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"bench", "merge"});
+    return run_command(args);
+  };
+  const auto refused = [&](const CommandResult& r, const std::string& message) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "m.db"));
+  };
+  const std::string m = (dir / "m.db").string();
+  refused(merge({m, a12, b22}), "is of another benchmark than " + a12 + " (bench file hash");
+  refused(merge({m, a12, a24}), "(shard count 4, there 2)");
+  // One shard of two: cells 1 and 3 (seeds 2 and 4) are missing.
+  refused(merge({m, a12}), "2 of 4 cells have not all their runs (cells 1, 3); shards absent: 2/2; give --allow-missing");
+  const CommandResult partial = merge({"--allow-missing", m, a12});
+  EXPECT_EQ(partial.exit_code, 0) << partial.err;
+  EXPECT_NE(partial.out.find("2 cell(s) lack runs"), std::string::npos) << partial.out;
+  EXPECT_EQ(runs_without_timings(m).size(), 2u);
+  fs::remove(m);
+  const CommandResult whole = merge({m, a12, a22});
+  EXPECT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_EQ(whole.out.find("lack runs"), std::string::npos) << whole.out;
+  EXPECT_EQ(runs_without_timings(m).size(), 4u);
+  fs::remove_all(dir);
+}
+
+// Issue 11: a benchmark whose bench.db a reader held aborted (exit 134: an exception in a
+// worker thread). A lock held briefly now only delays a write; one held past SQLite's
+// busy timeout (5 s) ends the benchmark with exit 2 and the reason.
+TEST(Bench, ALockOnTheDatabaseDelaysTheBenchOrEndsItWithTheReason) {
+  const fs::path dir = scratch_directory("bench_locked");
+  const fs::path bench = write_bench_file(dir, "experiment = " + paper_experiment("ex3_sah_rectangle") + "\nsearch.seed = 1..3\n");
+  for (const int hold_ms : {1000, 7000}) {
+    const fs::path out = dir / ("out" + std::to_string(hold_ms));
+    auto command = std::async(std::launch::async, [&] { return run_command({"bench", bench.string(), "--out", out.string(), "--jobs", "2"}); });
+    sqlite3* db = nullptr;
+    // As soon as the database exists, lock it as a writer would (readers then wait too).
+    for (int waited = 0; !fs::exists(out / "bench.db") && waited < 30000; waited += 5)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(sqlite3_open((out / "bench.db").c_str(), &db), SQLITE_OK);
+    sqlite3_busy_timeout(db, 30000);
+    ASSERT_EQ(sqlite3_exec(db, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    std::this_thread::sleep_for(std::chrono::milliseconds(hold_ms));
+    sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    const CommandResult result = command.get();
+    if (hold_ms == 1000) {
+      EXPECT_EQ(result.exit_code, 0) << result.err;
+      EXPECT_EQ(runs_without_timings(out / "bench.db").size(), 3u);
+    } else {
+      EXPECT_EQ(result.exit_code, 2) << result.err;
+      EXPECT_NE(result.err.find("bench.db: database is locked (held by another process for more than 5 s)"), std::string::npos)
+          << result.err;
+    }
+  }
   fs::remove_all(dir);
 }
 

@@ -19,8 +19,11 @@ ex3=$src/experiments/paper/ex3_sah_rectangle.ini
 plugins=$(dirname "$bin")/../lib/reachgrasp/plugins
 
 total=0
+keeps=
 bad=0
 # expect STATUS NAME COMMAND...: runs COMMAND with --out (when given) in a fresh directory.
+# STATUS may list alternatives: "0|2". On exit 2 only files matching $keeps (a grep
+# pattern, when set) may be left.
 expect() {
   local want=$1 name=$2
   shift 2
@@ -30,11 +33,13 @@ expect() {
   timeout -s KILL 60 "$@" >work/stdout 2>work/stderr
   status=$?
   local why=""
+  local wanted=no
+  case "|$want|" in *"|$status|"*) wanted=yes ;; esac
   if [ "$status" -eq 137 ]; then why="hung (killed at the 60 s bound)"
-  elif [ "$status" -gt 128 ] && [ "$status" != "$want" ]; then why="died by signal $((status - 128))"
-  elif [ "$status" != "$want" ]; then why="exit $status, expected $want"
+  elif [ "$status" -gt 128 ] && [ $wanted = no ]; then why="died by signal $((status - 128))"
+  elif [ $wanted = no ]; then why="exit $status, expected $want"
   elif [ "$status" -eq 2 ] && [ ! -s work/stderr ]; then why="exit 2 without a message"
-  elif [ "$status" -eq 2 ] && [ -d out ] && [ -n "$(ls -A out | grep -v '^\.reachgrasp\.lock$')" ]; then
+  elif [ "$status" -eq 2 ] && [ -d out ] && [ -n "$(ls -A out | grep -v "^\.reachgrasp\.lock\$${keeps:+\|$keeps}")" ]; then
     why="exit 2 but wrote $(ls -A out | tr '\n' ' ')"
   elif [ -d out ] && ls -A out | grep -q 'reachgrasp-\|\.tmp'; then why="left temporary files"
   fi
@@ -137,6 +142,26 @@ printf 'experiment = %s\nsearch.seed = 1..100000\nsampler.samples = 1..100\n' "$
 expect 2 "bench with 10^7 cells" "$bin" bench product.ini --out out
 printf 'experiment = %s\nsearch.seed = 1..10000000000\n' "$ex1a" > range.ini
 expect 2 "bench with a range of 10^10" "$bin" bench range.ini --out out
+
+# --- resource limits ------------------------------------------------------------------------
+# Under a file-size limit a write fails with its message (not SIGXFSZ), and a benchmark
+# that recorded no run leaves no bench.db. Under an address-space limit a command either
+# runs or says it is out of memory (Eigen's failed resize frees twice if unwound: see
+# cli/main.cpp); below 32 MiB it is refused at once.
+limited=(bash -c 'ulimit $0 && exec "$@"')  # "${limited[@]}" "-f 8" COMMAND...
+printf 'experiment = %s\nsearch.seed = 1..3\n' "$ex3" > three.ini
+for f in 1 8 16; do
+  expect 2 "bench under ulimit -f $f" "${limited[@]}" "-f $f" "$bin" bench two.ini --out out
+  expect 2 "run under ulimit -f $f" "${limited[@]}" "-f $f" "$bin" run "$ex1a" --out out
+done
+for v in 20000 32768 36000 40000 48000 64000 100000; do
+  expect "0|2" "run ex3 under ulimit -v $v" "${limited[@]}" "-v $v" "$bin" run "$ex3" --out out
+  expect "0|2" "run ex1a with 10^6 points under ulimit -v $v" "${limited[@]}" "-v $v" "$bin" run "$ex1a" \
+    --set object.points=1000000 --out out
+  keeps='bench\.db'  # the runs finished before memory ran out
+  expect "0|2" "bench --jobs 16 under ulimit -v $v" "${limited[@]}" "-v $v" "$bin" bench three.ini --jobs 16 --out out
+  keeps=
+done
 
 # --- limits inside long work ------------------------------------------------------------------
 run 1 "max_seconds inside a long IK (COBYLA)" "$ex3" --set ik.plugin=nlopt --set ik.algorithm=LN_COBYLA \

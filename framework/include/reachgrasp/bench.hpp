@@ -21,6 +21,7 @@ namespace reachgrasp {
 //   reference = NAME:SECONDS   a reported time for experiment NAME (file stem), repeatable
 struct BenchSpec {
   std::filesystem::path file;
+  std::string hash;  // of the file's content (16 hex digits), recorded so that merge can check shards
   std::vector<std::filesystem::path> experiments;
   std::size_t runs = 1;
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;  // in file order
@@ -60,8 +61,12 @@ struct BenchOptions {
 std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress,
                       std::ostream& summary);
 
-// Merges shard databases into a new database `out`; refuses overlapping rows.
-void merge_bench_databases(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs);
+// Merges shard databases into a new database `out`. Refuses (InputError, nothing written)
+// shards of different benchmarks (file content, shard count N, cells, runs per cell), a
+// shard given twice or overlapping rows, and, unless `allow_missing`, a merge in which a
+// cell lacks runs (a shard absent or interrupted). Returns the cells lacking runs.
+std::vector<std::size_t> merge_bench_databases(const std::filesystem::path& out,
+                                               const std::vector<std::filesystem::path>& inputs, bool allow_missing);
 
 // Prints the summary of a database and writes its plots beside it.
 void summarise_bench_database(const std::filesystem::path& database, std::ostream& summary);
