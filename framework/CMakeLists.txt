@@ -24,12 +24,8 @@ target_link_libraries(reachgrasp
   PRIVATE Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3
           Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_features(reachgrasp PUBLIC cxx_std_20)
-# EIGEN_NO_EXCEPTIONS: a failed Eigen allocation goes through operator new, hence the
-# command's new-handler (cli/main.cpp), instead of throwing bad_alloc. Eigen 3.4 frees a
-# matrix's storage before allocating the new one, so a resize that throws leaves a
-# dangling pointer that the destructor then frees again (an abort under `ulimit -v`).
 target_compile_definitions(reachgrasp
-  PUBLIC BOOST_DLL_USE_STD_FS EIGEN_NO_EXCEPTIONS
+  PUBLIC BOOST_DLL_USE_STD_FS
   PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
           REACHGRASP_GIT_COMMIT="${REACHGRASP_GIT_COMMIT}"
           REACHGRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

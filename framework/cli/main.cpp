@@ -55,10 +55,13 @@ extern "C" void on_signal(int signal) {
 }
 
 // Exhausted memory (`ulimit -v`, or the machine's) ends the command at once with a
-// message and exit 2: unwinding from a failed allocation is not safe in every library
-// (Eigen 3.4 frees a resized matrix's storage twice; see framework/CMakeLists.txt).
-// Output files are only ever renamed into place whole; a temporary one left behind is
-// removed by the next command on that directory.
+// message and exit 2, from operator new's handler, without unwinding: unwinding from a
+// failed allocation is not safe in every library. Eigen 3.4 allocates with malloc and
+// throws bad_alloc itself (caught in main), and its DenseStorage::resize frees the old
+// storage before allocating the new, so a resize that throws leaves a pointer that the
+// matrix's destructor frees again; kLeastAddressSpace keeps the limit above the window
+// where that happens in practice. Output files are only ever renamed into place whole;
+// a temporary one left behind is removed by the next command on that directory.
 [[noreturn]] void on_out_of_memory() {
   static constexpr char kMessage[] =
       "error: out of memory (the address-space limit, ulimit -v, or the machine's memory)\n";
