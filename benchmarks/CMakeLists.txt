@@ -6,7 +6,9 @@ find_package(benchmark REQUIRED)
 #   build/bin/search_benchmark   one full search per paper example (the search alone)
 #   build/bin/prism_benchmark    point, segment and box distances to a planar object's solid, ours vs FCL
 #   build/bin/reach_cost_benchmark  the SAH reachability cost as the walk evaluates it (ex3)
-foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_benchmark reach_cost_benchmark)
+#   build/bin/object_benchmark   reading a polygon file of 2^10 .. 2^18 vertices (the simplicity sweep)
+foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_benchmark reach_cost_benchmark
+              object_benchmark)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE

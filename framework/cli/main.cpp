@@ -100,6 +100,9 @@ void check_address_space() {
 
 int interrupted_exit_code() { return 128 + static_cast<int>(g_signal); }
 
+// What loading polls: the signals, no deadline (max_seconds is the search's budget).
+StopToken interrupt_token() { return StopToken(&g_interrupt, StopToken::Clock::time_point::max()); }
+
 const char* kUsage =
     "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
@@ -168,7 +171,7 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
-  Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   experiment.search.interrupt = &g_interrupt;
   OutputDirectory output(line.out.empty() ? default_output_directory("out", line.experiment) : fs::path(line.out),
                          {"result.json", "figure.svg"});
@@ -205,7 +208,7 @@ int run(const CommandLine& line) {
 
 int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
-  Experiment experiment = load_experiment(line.experiment, line.overrides, loader);
+  Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   experiment.search.interrupt = &g_interrupt;  // ends a long IK early
   const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
   check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
@@ -321,6 +324,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
+  } catch (const Interrupted& stopped) {
+    std::cerr << "interrupted: " << stopped.what() << "\n";
+    return interrupted_exit_code();
   } catch (const std::bad_alloc&) {  // thrown by Eigen, which does not call the new-handler
     on_out_of_memory();
   } catch (const std::exception& error) {

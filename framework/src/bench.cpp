@@ -362,6 +362,9 @@ std::vector<BenchCell> expand_cells(const BenchSpec& spec) {
   return cells;
 }
 
+// What loading a cell polls: the interrupt, no deadline.
+StopToken loading_stop(const BenchOptions& options) { return StopToken(options.interrupt, StopToken::Clock::time_point::max()); }
+
 // Runs the loaded cells of a shard into `db`, then writes the summary.
 std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::size_t cell_count,
                       const std::vector<BenchCell>& cells, const std::vector<std::pair<BenchCell, std::string>>& skipped,
@@ -424,7 +427,7 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       bool failed = false;
       try {
         const auto begin = std::chrono::steady_clock::now();
-        Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader);
+        Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader, loading_stop(options));
         experiment.search.interrupt = options.interrupt;
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         const SearchResult result = run_search(experiment);
@@ -439,6 +442,8 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
                     result.has_grasp ? finite_or_null(result.quality.epsilon) : Value(nullptr), total, setup,
                     timing(result, "search"), timing(result, "start_selection"), timing(result, "icrs"),
                     timing(result, "sampling"), timing(result, "cost")});
+      } catch (const Interrupted&) {
+        return;  // not a finished run
       } catch (const std::exception& error) {
         failed = true;
         row.resize(4);
@@ -487,13 +492,14 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
   // Every cell of this shard is loaded first: bad input fails here, before anything is
   // written; combinations a plugin refuses are skipped with the reason.
   const PluginLoader loader(PluginLoader::default_search_path(options.plugin_path));
+  const StopToken stop = loading_stop(options);
   const std::vector<BenchCell> all_cells = expand_cells(spec);
   std::vector<BenchCell> cells;
   std::vector<std::pair<BenchCell, std::string>> skipped;
   for (const BenchCell& cell : all_cells) {
     if (cell.index % options.shards != options.shard - 1) continue;
     try {
-      load_experiment(cell.experiment, cell.overrides, loader);
+      load_experiment(cell.experiment, cell.overrides, loader, stop);
       cells.push_back(cell);
     } catch (const UnsupportedCombination& refusal) {
       skipped.emplace_back(cell, refusal.what());

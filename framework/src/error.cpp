@@ -8,4 +8,8 @@ InputError::~InputError() = default;
 
 UnsupportedCombination::~UnsupportedCombination() = default;
 
+Interrupted::Interrupted(const std::string& message) : std::runtime_error(message) {}
+
+Interrupted::~Interrupted() = default;
+
 }  // namespace reachgrasp

@@ -269,7 +269,7 @@ void check_contacts(const Grasp& grasp, std::size_t fingers, std::size_t points,
 }
 
 Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides,
-                           const PluginLoader& loader) {
+                           const PluginLoader& loader, const StopToken& stop) {
   std::vector<RawEntry> entries = read_entries(file);
   for (const std::string& text : overrides) apply_override(text, entries);
   const std::string name = file.string();
@@ -360,7 +360,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
 
   // The object, then what depends on it and on the plugins together.
-  experiment.object = std::make_shared<const Object>(make_object(spec));
+  experiment.object = std::make_shared<const Object>(make_object(spec, stop));
   experiment.solid = std::make_shared<const Prism>(experiment.object->points(), spec.thickness);
   if (!start.empty() && start != "random") {
     const std::string where = location_of(config, name, "search", "start");

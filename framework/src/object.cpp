@@ -12,6 +12,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -19,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "reachgrasp/error.hpp"
+#include "reachgrasp/stop_token.hpp"
 #include "text.hpp"
 
 namespace reachgrasp {
@@ -185,15 +187,16 @@ std::optional<double> parse_number(std::string_view token) {
 // Reads the numeric rows of a data file, each exactly as many numbers as `layout` has
 // words ("x y"), every one finite. Comments and blank lines are skipped.
 std::vector<std::pair<int, std::vector<double>>> read_rows(const std::filesystem::path& file,
-                                                           std::string_view layout) {
+                                                           std::string_view layout, const StopToken& stop) {
   const std::string name = file.string();
-  std::istringstream in(text::read_text_file(file, "object data file", std::uintmax_t{1} << 30));
+  std::istringstream in(text::read_text_file(file, "object data file", std::uintmax_t{1} << 30, stop));
 
   const auto columns = static_cast<std::size_t>(std::count(layout.begin(), layout.end(), ' ') + 1);
 
   std::vector<std::pair<int, std::vector<double>>> rows;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
+    if (line % 4096 == 0) text::stop_if_requested(stop, name);
     text = text.substr(0, text.find('#'));
     const auto first = text.find_first_not_of(" \t\r\f\v");
     if (first == std::string::npos) continue;
@@ -214,6 +217,8 @@ std::vector<std::pair<int, std::vector<double>>> read_rows(const std::filesystem
     if (values.size() != columns)
       throw InputError(where + "expected " + std::to_string(columns) + " numbers \"" +
                        std::string(layout) + "\", got \"" + text + "\"");
+    if (rows.size() == kMaxObjectPoints)
+      throw InputError(where + "more than " + std::to_string(kMaxObjectPoints) + " vertices");
     rows.emplace_back(line, std::move(values));
   }
   if (in.bad()) throw InputError(name + ": read error");
@@ -240,7 +245,7 @@ bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
 }
 
 // Throws unless the contour is a simple polygon of non-zero area (see object.hpp).
-void check_simple_polygon(const FileContour& contour, const std::string& name) {
+void check_simple_polygon(const FileContour& contour, const std::string& name, const StopToken& stop) {
   const std::vector<Vector2d>& v = contour.points;
   const std::size_t n = v.size();
   const auto line = [&](std::size_t k) { return std::to_string(contour.lines[k]); };
@@ -282,23 +287,70 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
                        line((k + n - 1) % n) + " to line " + line(k) + " and from line " +
                        line(k) + " to line " + line((k + 1) % n) + " overlap (it doubles back)");
   }
-  // Any other two edges must not touch. Sweep the edges by their smallest x so that
-  // only pairs overlapping in x are tested.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  const auto min_x = [&](std::size_t j) { return std::min(v[j].x(), v[(j + 1) % n].x()); };
-  const auto max_x = [&](std::size_t j) { return std::max(v[j].x(), v[(j + 1) % n].x()); };
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t i, std::size_t j) { return min_x(i) < min_x(j); });
-  for (std::size_t p = 0; p < n; ++p) {
-    for (std::size_t q = p + 1; q < n && min_x(order[q]) <= max_x(order[p]); ++q) {
-      const std::size_t i = std::min(order[p], order[q]);
-      const std::size_t j = std::max(order[p], order[q]);
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;
-      if (segments_intersect(v[i], v[i + 1], v[j], v[(j + 1) % n]))
-        throw InputError(at(i) + "the polygon self-intersects: the edge from line " + line(i) +
-                         " to line " + line(i + 1) + " intersects the edge from line " + line(j) +
-                         " to line " + line((j + 1) % n));
+  // Any other two edges must not touch (Shamos & Hoey's sweep, O(n log n)): the first
+  // pair of edges to touch is, at some moment of a sweep from left to right, a pair of
+  // neighbours in the order of the edges the sweep line crosses.
+  struct Edge {
+    Vector2d left, right;  // endpoints, lexicographically ordered by (x, y)
+  };
+  const auto before = [](const Vector2d& p, const Vector2d& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); };
+  std::vector<Edge> edges(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d& p = v[i];
+    const Vector2d& q = v[(i + 1) % n];
+    edges[i] = before(q, p) ? Edge{q, p} : Edge{p, q};
+  }
+  // Whether edge a lies below edge b where the sweep line crosses both: the later-starting
+  // one's left endpoint against the other's line (its right endpoint where they share it).
+  const auto below = [&](std::size_t a, std::size_t b) {
+    if (a == b) return false;
+    const bool a_later = !before(edges[a].left, edges[b].left);
+    const Edge& early = edges[a_later ? b : a];
+    const Edge& late = edges[a_later ? a : b];
+    double side = cross(early.right - early.left, late.left - early.left);
+    if (side == 0) side = cross(early.right - early.left, late.right - early.left);
+    if (side == 0) return a < b;  // collinear: they overlap, which the neighbours' test finds
+    return a_later ? side < 0 : side > 0;
+  };
+  const auto touch = [&](std::size_t a, std::size_t b) {
+    const std::size_t i = std::min(a, b), j = std::max(a, b);
+    if (j == i + 1 || (i == 0 && j == n - 1)) return;  // neighbours share a vertex
+    if (segments_intersect(v[i], v[i + 1], v[j], v[(j + 1) % n]))
+      throw InputError(at(i) + "the polygon self-intersects: the edge from line " + line(i) + " to line " +
+                       line(i + 1) + " intersects the edge from line " + line(j) + " to line " + line((j + 1) % n));
+  };
+  // Events: each edge enters at its left endpoint and leaves at its right one; at one
+  // point, entries come first, so that edges meeting there are compared.
+  struct Event {
+    std::size_t edge;
+    bool enters;
+  };
+  std::vector<Event> events;
+  events.reserve(2 * n);
+  for (std::size_t i = 0; i < n; ++i) events.push_back({i, true}), events.push_back({i, false});
+  const auto point = [&](const Event& e) { return e.enters ? edges[e.edge].left : edges[e.edge].right; };
+  std::sort(events.begin(), events.end(), [&](const Event& x, const Event& y) {
+    const Vector2d p = point(x), q = point(y);
+    if (before(p, q) || before(q, p)) return before(p, q);
+    return x.enters > y.enters;
+  });
+  // The edges the sweep line crosses, bottom to top. Each is erased by the iterator kept
+  // at its entry: with floating point the order is not guaranteed transitive, and a
+  // lookup by comparison could then miss.
+  std::set<std::size_t, decltype(below)> crossing(below);
+  std::vector<std::set<std::size_t, decltype(below)>::iterator> position(n, crossing.end());
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    if (k % 4096 == 0) text::stop_if_requested(stop, name);
+    const Event& e = events[k];
+    if (e.enters) {
+      const auto it = crossing.insert(e.edge).first;
+      position[e.edge] = it;
+      if (it != crossing.begin()) touch(*std::prev(it), e.edge);
+      if (std::next(it) != crossing.end()) touch(e.edge, *std::next(it));
+    } else {
+      const auto it = position[e.edge];
+      if (it != crossing.begin() && std::next(it) != crossing.end()) touch(*std::prev(it), *std::next(it));
+      crossing.erase(it);
     }
   }
 
@@ -310,11 +362,11 @@ void check_simple_polygon(const FileContour& contour, const std::string& name) {
 
 // Reads a polygon or point file into a simple, counter-clockwise contour whose area
 // centroid is the origin. `layout` is "x y" or "x y nx ny".
-FileContour read_contour(const std::filesystem::path& file, std::string_view layout) {
+FileContour read_contour(const std::filesystem::path& file, std::string_view layout, const StopToken& stop) {
   const std::string name = file.string();
   FileContour contour;
   Eigen::AlignedBox2d bounds;
-  for (auto& [line, values] : read_rows(file, layout)) {
+  for (auto& [line, values] : read_rows(file, layout, stop)) {
     if (std::max(std::abs(values[0]), std::abs(values[1])) > kLargestLength)
       throw InputError(name + ":" + std::to_string(line) + ": vertex " + format(Vector2d(values[0], values[1])) +
                        " is beyond 1e100 in magnitude" + kRescale);
@@ -336,7 +388,7 @@ FileContour read_contour(const std::filesystem::path& file, std::string_view lay
     contour.lines.pop_back();
     if (!contour.normals.empty()) contour.normals.pop_back();
   }
-  check_simple_polygon(contour, name);
+  check_simple_polygon(contour, name, stop);
 
   if (signed_area(contour.points) < 0) {
     std::reverse(contour.points.begin() + 1, contour.points.end());
@@ -456,7 +508,7 @@ Object::Object(std::vector<Eigen::Vector2d> points, std::vector<Eigen::Vector2d>
     throw InputError(where + "every point is at the origin: expected a contour around it");
 }
 
-Object make_object(const ObjectSpec& spec) {
+Object make_object(const ObjectSpec& spec, const StopToken& stop) {
   validate(spec);
   const std::string n_points = ", " + std::to_string(spec.points) + " points";
 
@@ -510,13 +562,13 @@ Object make_object(const ObjectSpec& spec) {
                                format(spec.eps) + ", m " + std::to_string(spec.m) + n_points);
   }
   if (spec.shape == "polygon") {
-    const FileContour contour = read_contour(spec.file, "x y");
+    const FileContour contour = read_contour(spec.file, "x y", stop);
     return resample_polygon(contour.points, spec.points,
                             "polygon " + spec.file.string() + n_points);
   }
 
   // point_file: the contour as given; each normal must point into the object.
-  FileContour contour = read_contour(spec.file, "x y nx ny");
+  FileContour contour = read_contour(spec.file, "x y nx ny", stop);
   const std::size_t n = contour.points.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Vector2d chord = contour.points[(k + 1) % n] - contour.points[(k + n - 1) % n];

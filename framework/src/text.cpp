@@ -1,5 +1,6 @@
 #include "text.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -11,7 +12,8 @@
 
 namespace reachgrasp::text {
 
-std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes) {
+std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes,
+                           const StopToken& stop) {
   const std::string name = file.string();
   // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
@@ -31,8 +33,10 @@ std::string read_text_file(const std::filesystem::path& file, const std::string&
                      " allowed for the " + what);
   std::string content(static_cast<std::size_t>(status.st_size), '\0');
   std::size_t read_so_far = 0;
+  constexpr std::size_t kChunk = std::size_t{16} << 20;
   while (read_so_far < content.size()) {
-    const ssize_t got = ::read(fd, content.data() + read_so_far, content.size() - read_so_far);
+    stop_if_requested(stop, name);
+    const ssize_t got = ::read(fd, content.data() + read_so_far, std::min(kChunk, content.size() - read_so_far));
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) throw InputError(name + ": cannot read the " + what + ": " + std::strerror(errno));
     if (got == 0) break;  // shrank while being read

@@ -5,12 +5,23 @@
 #include <filesystem>
 #include <string>
 
+#include "reachgrasp/error.hpp"
+#include "reachgrasp/stop_token.hpp"
+
 namespace reachgrasp::text {
+
+// Throws Interrupted naming `input` when a stop is requested: what readers call in
+// their loops.
+inline void stop_if_requested(const StopToken& stop, const std::string& input) {
+  if (stop.stop_requested()) throw Interrupted(input + ": interrupted while reading it");
+}
 
 // The whole content of a text input: `file` must be a regular file (a directory, a device
 // such as /dev/zero or a pipe is refused without blocking) of at most `max_bytes`.
-// Throws InputError "FILE: why", `what` naming the input ("experiment file").
-std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes);
+// Throws InputError "FILE: why", `what` naming the input ("experiment file"), and
+// Interrupted when `stop` asks between chunks.
+std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes,
+                           const StopToken& stop = {});
 
 // `text` without leading and trailing blanks (spaces, tabs, carriage returns).
 inline std::string trim(const std::string& text) {

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -453,6 +456,73 @@ TEST_F(ObjectFileTest, PolygonErrors) {
   expect_error("spike.txt", "0 0\n2 0\n2 2\n2 1\n",
                {"self-intersect", "spike.txt:3:", "line 2 to line 3"});
   expect_error("touch.txt", "0 0\n4 0\n4 4\n2 0\n0 4\n", {"self-intersect"});
+}
+
+// The sweep's verdict against every pair of edges (the check was quadratic; issue 11 made
+// it O(n log n)): random polygons on a 4 x 4 integer grid, where edges cross, touch at a
+// vertex, run along each other and pass through vertices all the time. The oracle is
+// exact integer arithmetic over all pairs of non-neighbouring edges, plus neighbours that
+// double back; it shares no code with the framework.
+TEST_F(ObjectFileTest, SelfIntersectionAgreesWithEveryPairOnRandomGridPolygons) {
+  using Point = std::array<long, 2>;
+  const auto orient = [](const Point& a, const Point& b, const Point& c) {
+    const long v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (v > 0) - (v < 0);
+  };
+  const auto on = [](const Point& a, const Point& b, const Point& p) {
+    return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
+           p[1] <= std::max(a[1], b[1]);
+  };
+  const auto meet = [&](const Point& a, const Point& b, const Point& c, const Point& d) {
+    const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    return (o1 == 0 && on(a, b, c)) || (o2 == 0 && on(a, b, d)) || (o3 == 0 && on(c, d, a)) ||
+           (o4 == 0 && on(c, d, b));
+  };
+  std::mt19937 random(11);
+  int simple = 0, crossing = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = 3 + random() % 7;
+    std::vector<Point> v(n);
+    for (Point& p : v) p = {static_cast<long>(random() % 4), static_cast<long>(random() % 4)};
+    bool usable = v.back() != v.front();  // a closing vertex equal to the first is dropped
+    bool collinear = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      usable &= v[k] != v[(k + 1) % n];
+      collinear &= orient(v[0], v[1], v[k]) == 0;
+    }
+    if (!usable || collinear) continue;  // other errors than self-intersection
+    bool intersects = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point &a = v[(i + n - 1) % n], &b = v[i], &c = v[(i + 1) % n];
+      const long dot = (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]);
+      intersects |= orient(a, b, c) == 0 && dot < 0;  // doubles back
+      for (std::size_t j = i + 2; j < n; ++j)
+        if (!(i == 0 && j == n - 1)) intersects |= meet(v[i], v[i + 1], v[j], v[(j + 1) % n]);
+    }
+    std::string text;
+    for (const Point& p : v) text += std::to_string(p[0]) + " " + std::to_string(p[1]) + "\n";
+    std::string message;
+    try {
+      make_object(polygon(write("grid.txt", text)));
+    } catch (const InputError& error) {
+      message = error.what();
+    }
+    EXPECT_EQ(contains(message, "self-intersect"), intersects) << text << message;
+    if (!intersects) EXPECT_EQ(message, "") << text;
+    (intersects ? crossing : simple) += 1;
+  }
+  EXPECT_GT(simple, 100);  // both verdicts are well represented
+  EXPECT_GT(crossing, 1000);
+}
+
+TEST_F(ObjectFileTest, AStopRequestEndsReadingWithInterrupted) {
+  std::string text;
+  for (int k = 0; k < 10000; ++k) text += std::to_string(std::cos(k * 2 * pi / 10000)) + " " + std::to_string(std::sin(k * 2 * pi / 10000)) + "\n";
+  const ObjectSpec spec = polygon(write("circle.txt", text));
+  EXPECT_NO_THROW(make_object(spec));
+  const std::atomic<bool> interrupt{true};
+  EXPECT_THROW(make_object(spec, StopToken(&interrupt, StopToken::Clock::time_point::max())), Interrupted);
 }
 
 // A regular 12-gon of radius 2 centred at (5, -3), with inward normals scaled by 3.

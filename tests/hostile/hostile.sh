@@ -93,6 +93,18 @@ for f in object_device.ini object_fifo.ini object_dir.ini object_huge.ini object
   run 2 "object data $f" "$f" --out out
 done
 
+# Large polygons: a zigzag whose 200 000 edges all overlap in x (the quadratic check
+# took hours), the same crossed by its closing edge, and more vertices than allowed.
+awk 'BEGIN { for (i = 0; i < 200000; i++) print (i % 2 ? 1000 : 0), i; print -1000, 199999; print -1000, 0 }' > zigzag.txt
+awk 'BEGIN { for (i = 0; i < 200000; i++) print (i % 2 ? 1000 : 0), i; print -1000, 199999; print 500, 0.3 }' > zigzag_cross.txt
+awk 'BEGIN { for (i = 0; i <= 1000000; i++) printf "%.9f %.9f\n", cos(i * 6.283185307 / 1000001), sin(i * 6.283185307 / 1000001) }' > million.txt
+for c in zigzag zigzag_cross million; do
+  printf '[object]\nshape = polygon\nfile = %s.txt\n[hand]\nplugin = two_finger_opening\nmax_opening = 3000\n' "$c" > "object_$c.ini"
+done
+run "0|1" "a 200 000-vertex zigzag polygon" object_zigzag.ini --out out
+run 2 "a 200 000-vertex zigzag polygon crossed by its closing edge" object_zigzag_cross.ini --out out
+run 2 "a polygon of more than 10^6 vertices" object_million.ini --out out
+
 # --- plugin libraries ---------------------------------------------------------------------
 mkdir -p bad_plugins
 grid=$plugins/libreachgrasp_sampler_grid.so
@@ -176,6 +188,24 @@ kill -TERM "$pid"
 wait "$pid"
 status=$?
 if [ "$status" != 143 ]; then bad=$((bad + 1)); echo "MISBEHAVED SIGTERM inside a long IK: exit $status, expected 143"; fi
+
+# SIGTERM while a large object file is read (it took 2 s): exit 143 within 1 s, nothing written.
+total=$((total + 1))
+head -n 1000000 million.txt > circle.txt
+printf '[object]\nshape = polygon\nfile = circle.txt\n[hand]\nplugin = two_finger_opening\n' > object_circle.ini
+rm -rf sigterm_load
+"$bin" run object_circle.ini --out sigterm_load >/dev/null 2>&1 &
+pid=$!
+sleep 0.3
+kill -TERM "$pid"
+sent=$(date +%s%N)
+( sleep 10; kill -KILL "$pid" 2>/dev/null ) &
+wait "$pid"
+status=$?
+took=$((($(date +%s%N) - sent) / 1000000))
+if [ "$status" != 143 ] || [ "$took" -gt 1000 ] || [ -e sigterm_load/result.json ]; then
+  bad=$((bad + 1)); echo "MISBEHAVED SIGTERM while reading an object: exit $status after $took ms"
+fi
 
 echo "misbehaved $bad of $total"
 [ "$bad" -eq 0 ]

@@ -1,5 +1,6 @@
 #pragma once
-// The one exception type of the framework: bad user input or configuration.
+// The framework's exceptions: bad user input or configuration, and a stop request during
+// loading.
 //
 // Numerical trouble (a flat hull, an IK that does not converge) is never an exception:
 // it is a status in a result. InputError is for what the user wrote: an experiment
@@ -23,6 +24,15 @@ class UnsupportedCombination : public InputError {
  public:
   using InputError::InputError;
   ~UnsupportedCombination() override;
+};
+
+// Work that was asked to stop (SIGINT, SIGTERM) before it produced anything, such as
+// reading a large object file: the command writes nothing and exits with 128 + signal.
+// (A search that is asked to stop is not an exception: it ends with status interrupted.)
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(const std::string& message);
+  ~Interrupted() override;
 };
 
 }  // namespace reachgrasp

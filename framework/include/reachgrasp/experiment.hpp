@@ -54,9 +54,10 @@ struct Experiment {
 // Reads an experiment file, applies `overrides` ("section.key=value", from --set),
 // loads the plugins, validates every value and builds the object. Unknown sections or
 // keys, values of the wrong type or out of range, plugin combinations a plugin declares
-// it cannot handle: InputError naming the file, line, key and what was expected.
+// it cannot handle: InputError naming the file, line, key and what was expected. Reading
+// the object polls `stop` (Interrupted when it asks).
 Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
-                           const PluginLoader& loader);
+                           const PluginLoader& loader, const StopToken& stop = {});
 
 // Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
 SearchResult run_search(const Experiment& experiment);

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/stop_token.hpp"
+
 namespace reachgrasp {
 
 // An immutable planar object: N boundary points ordered counter-clockwise around a
@@ -102,8 +104,9 @@ struct ObjectSpec {
 // duplicates, non-zero area, no two edges intersecting other than neighbours at
 // their shared vertex. point_file normals are normalised; each must point into the
 // object (positive dot product with the left normal of the chord p_{k-1} -> p_{k+1}
-// of the counter-clockwise contour). The self-intersection check is O(V log V) for
-// typical contours, O(V^2) at worst.
-Object make_object(const ObjectSpec& spec);
+// of the counter-clockwise contour). At most kMaxObjectPoints vertices; the
+// self-intersection check is a sweep, O(V log V). Reading polls `stop` and throws
+// Interrupted when it asks.
+Object make_object(const ObjectSpec& spec, const StopToken& stop = {});
 
 }  // namespace reachgrasp
