@@ -56,7 +56,8 @@ run() { expect "$1" "$2" "$bin" run "${@:3}"; }
 : > a_file
 mkdir -p dir_result/result.json dir_figure/figure.svg
 for e in "$ex1a" "$src/experiments/paper/ex1b_rectangle_open2.ini" "$src/experiments/paper/ex2_trapezium_open6.1.ini"; do
-  for o in /dev/null a_file a_file/below "$(printf 'n%.0s' {1..300})" dir_result dir_figure /proc/version; do
+  # /sys/kernel: a directory even root cannot write in (EACCES)
+  for o in /dev/null a_file a_file/below "$(printf 'n%.0s' {1..300})" dir_result dir_figure /proc/version /sys/kernel; do
     run 2 "out $o for $(basename "$e")" "$e" --out "$o"
   done
 done
@@ -150,6 +151,13 @@ expect 0 "bench merge --help" "$bin" bench merge --help a.db
 [ -e ./--help ] && { bad=$((bad + 1)); echo "MISBEHAVED bench merge --help: created a file named --help"; }
 expect 2 "bench merge with an unknown option" "$bin" bench merge a.db --frobnicate
 expect 2 "bench summary of a missing database" "$bin" bench summary missing.db
+head -c 8192 /dev/urandom > damaged.db
+expect 2 "bench summary of a damaged database" "$bin" bench summary damaged.db
+expect 2 "bench merge of a damaged database" "$bin" bench merge merged.db damaged.db
+[ -e merged.db ] && { bad=$((bad + 1)); echo "MISBEHAVED bench merge of a damaged database: wrote merged.db"; }
+mkdir -p summary_dir/summary.txt
+expect 2 "bench whose --out holds a directory named summary.txt" "$bin" bench two.ini --out summary_dir
+[ -e summary_dir/bench.db ] && { bad=$((bad + 1)); echo "MISBEHAVED bench with summary.txt a directory: ran"; }
 printf 'experiment = %s\nsearch.seed = 1..100000\nsampler.samples = 1..100\n' "$ex1a" > product.ini
 expect 2 "bench with 10^7 cells" "$bin" bench product.ini --out out
 printf 'experiment = %s\nsearch.seed = 1..10000000000\n' "$ex1a" > range.ini
