@@ -340,11 +340,13 @@ BenchSpec read_bench_file(const fs::path& file) {
   return spec;
 }
 
-std::vector<BenchCell> expand_cells(const BenchSpec& spec) {
+std::vector<BenchCell> expand_cells(const BenchSpec& spec, const StopToken& stop) {
   std::vector<BenchCell> cells;
   for (const fs::path& experiment : spec.experiments) {
     std::vector<std::size_t> choice(spec.axes.size(), 0);
     for (;;) {
+      if (cells.size() % 4096 == 0 && stop.stop_requested())
+        throw Interrupted(spec.file.string() + ": interrupted while expanding its cells");
       BenchCell cell;
       cell.index = cells.size();
       cell.experiment = experiment;
@@ -493,11 +495,12 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
   // written; combinations a plugin refuses are skipped with the reason.
   const PluginLoader loader(PluginLoader::default_search_path(options.plugin_path));
   const StopToken stop = loading_stop(options);
-  const std::vector<BenchCell> all_cells = expand_cells(spec);
+  const std::vector<BenchCell> all_cells = expand_cells(spec, stop);
   std::vector<BenchCell> cells;
   std::vector<std::pair<BenchCell, std::string>> skipped;
   for (const BenchCell& cell : all_cells) {
     if (cell.index % options.shards != options.shard - 1) continue;
+    if (stop.stop_requested()) throw Interrupted(spec.file.string() + ": interrupted while loading its cells");
     try {
       load_experiment(cell.experiment, cell.overrides, loader, stop);
       cells.push_back(cell);

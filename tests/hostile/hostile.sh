@@ -186,34 +186,39 @@ done
 # --- limits inside long work ------------------------------------------------------------------
 run 1 "max_seconds inside a long IK (COBYLA)" "$ex3" --set ik.plugin=nlopt --set ik.algorithm=LN_COBYLA \
   --set ik.max_iterations=100000000 --set ik.xtol_rel=0 --set ik.ftol_rel=0 --set search.max_seconds=1 --out out
-total=$((total + 1))
-"$bin" run "$ex3" --set ik.plugin=nlopt --set ik.algorithm=LN_COBYLA --set ik.max_iterations=100000000 \
-  --set ik.xtol_rel=0 --set ik.ftol_rel=0 --set search.max_seconds=3600 --out sigterm_out >/dev/null 2>&1 &
-pid=$!
-sleep 1
-kill -TERM "$pid"
-( sleep 10; kill -KILL "$pid" 2>/dev/null ) &
-wait "$pid"
-status=$?
-if [ "$status" != 143 ]; then bad=$((bad + 1)); echo "MISBEHAVED SIGTERM inside a long IK: exit $status, expected 143"; fi
-
-# SIGTERM while a large object file is read (it took 2 s): exit 143 within 1 s, nothing written.
-total=$((total + 1))
+# sigterm NAME DELAY COMMAND...: SIGTERM DELAY seconds after the start must end COMMAND
+# with exit 143 within 1 s.
+sigterm() {
+  local name=$1 delay=$2
+  shift 2
+  total=$((total + 1))
+  "$@" >/dev/null 2>&1 &
+  local pid=$!
+  sleep "$delay"
+  kill -TERM "$pid"
+  local sent
+  sent=$(date +%s%N)
+  ( sleep 10; kill -KILL "$pid" 2>/dev/null ) &
+  wait "$pid"
+  local status=$?
+  local took=$((($(date +%s%N) - sent) / 1000000))
+  if [ "$status" != 143 ] || [ "$took" -gt 1000 ]; then
+    bad=$((bad + 1)); echo "MISBEHAVED SIGTERM $name: exit $status after $took ms"
+  fi
+}
+sigterm "inside a long IK" 1 "$bin" run "$ex3" --set ik.plugin=nlopt --set ik.algorithm=LN_COBYLA \
+  --set ik.max_iterations=100000000 --set ik.xtol_rel=0 --set ik.ftol_rel=0 --set search.max_seconds=3600 --out sigterm_ik
+# While a large object file is read (2 s) and a benchmark's 900 000 cells are expanded
+# (2 s): nothing is written.
 head -n 1000000 million.txt > circle.txt
 printf '[object]\nshape = polygon\nfile = circle.txt\n[hand]\nplugin = two_finger_opening\n' > object_circle.ini
-rm -rf sigterm_load
-"$bin" run object_circle.ini --out sigterm_load >/dev/null 2>&1 &
-pid=$!
-sleep 0.3
-kill -TERM "$pid"
-sent=$(date +%s%N)
-( sleep 10; kill -KILL "$pid" 2>/dev/null ) &
-wait "$pid"
-status=$?
-took=$((($(date +%s%N) - sent) / 1000000))
-if [ "$status" != 143 ] || [ "$took" -gt 1000 ] || [ -e sigterm_load/result.json ]; then
-  bad=$((bad + 1)); echo "MISBEHAVED SIGTERM while reading an object: exit $status after $took ms"
-fi
+sigterm "while reading an object" 0.3 "$bin" run object_circle.ini --out sigterm_load
+printf 'experiment = %s\nsearch.seed = 1..90000\nsampler.samples = 10 11 12 13 14 15 16 17 18 19\n' "$ex1a" > cells.ini
+for delay in 0.3 1.5; do
+  sigterm "while a benchmark's cells are loaded ($delay s)" "$delay" "$bin" bench cells.ini --out sigterm_bench
+done
+total=$((total + 1))
+if [ -e sigterm_load ] || [ -e sigterm_bench ]; then bad=$((bad + 1)); echo "MISBEHAVED SIGTERM while loading: wrote output"; fi
 
 echo "misbehaved $bad of $total"
 [ "$bad" -eq 0 ]

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "reachgrasp/stop_token.hpp"
+
 namespace reachgrasp {
 
 // A benchmark file: INI-like `key = value` lines, `#` comments, no sections.
@@ -40,8 +42,8 @@ struct BenchCell {
 };
 
 // The Cartesian product, experiments outermost, then the axes in file order (the last
-// axis varies fastest).
-std::vector<BenchCell> expand_cells(const BenchSpec& spec);
+// axis varies fastest). Throws Interrupted when `stop` asks.
+std::vector<BenchCell> expand_cells(const BenchSpec& spec, const StopToken& stop = {});
 
 struct BenchOptions {
   std::filesystem::path out = "bench";     // directory of bench.db, summary.txt, plots
