@@ -9,6 +9,7 @@
 
 #include <boost/program_options/options_description.hpp>
 
+#include "reachgrasp/error.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
@@ -95,15 +96,25 @@ std::optional<OptionProblem> BoxSampler::validate() const {
 void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const {
   out.clear();
   if (samples_ == 0 || box.finger_count() == 0) return;
-  do_sample(box, random, out);
+  const std::string who = std::string("sampler '") + name() + "': sample: ";
+  try {
+    do_sample(box, random, out);
+  } catch (const std::exception& error) {
+    throw PluginError(who + error.what());
+  } catch (...) {
+    throw PluginError(who + "unknown exception");
+  }
   const auto wanted = static_cast<std::size_t>(std::min<double>(static_cast<double>(samples_), box.grasp_count()));
   if (out.size() > wanted) out.resize(wanted);
   // A sampler outside its box would break the search's guarantee (samples are FC
   // because they are in the box): refuse it loudly rather than test a wrong grasp.
-  for (const Grasp& grasp : out)
-    if (!box.contains(grasp))
-      throw std::logic_error(std::string("sampler '") + name() + "' returned " + grasp.to_string() +
-                             ", outside its box");
+  for (const Grasp& grasp : out) {
+    if (box.contains(grasp)) continue;
+    std::string regions;
+    for (const CircularInterval& region : box.regions())
+      regions += (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
+    throw PluginError(who + "returned " + grasp.to_string() + ", outside its box " + regions);
+  }
 }
 
 // --- IkSolver ---------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "reachgrasp/error.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/planar_hull.hpp"
 #include "reachgrasp/reachability.hpp"
@@ -26,6 +27,7 @@ const char* to_string(SearchStatus status) {
     case SearchStatus::time_limit: return "time_limit";
     case SearchStatus::no_start: return "no_start";
     case SearchStatus::interrupted: return "interrupted";
+    case SearchStatus::plugin_error: return "plugin_error";
   }
   return "unknown";
 }
@@ -178,6 +180,9 @@ class Search {
                         " start(s) without finding a reachable grasp" + abandoned_note();
     } catch (const StopSearch& stop) {
       result_.status = stop.status;
+    } catch (const PluginError& error) {
+      result_.status = SearchStatus::plugin_error;
+      result_.message = error.what();
     }
     if (result_.status != SearchStatus::found && best_.has_value()) report_grasp(*best_, best_assignment_);
     result_.timing = {{"start_selection", start_seconds_}, {"icrs", icrs_seconds_}, {"sampling", sampling_seconds_},

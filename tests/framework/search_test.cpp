@@ -3,10 +3,13 @@
 #include "reachgrasp/search.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "reachgrasp/experiment.hpp"
+#include "reachgrasp/sampler.hpp"
+#include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -19,6 +22,41 @@ SearchResult search(const std::string& example, const std::vector<std::string>& 
 }
 
 const std::string kUnreachable = "ex1b_rectangle_open2";
+
+// A sampler that throws, or returns a grasp just past its box's first region.
+class BrokenSampler final : public BoxSampler {
+ public:
+  explicit BrokenSampler(bool outside) : outside_(outside) {}
+
+ protected:
+  void do_sample(const GraspBox& box, RandomEngine&, std::vector<Grasp>& out) const override {
+    if (!outside_) throw std::runtime_error("out of ideas");
+    Grasp grasp;
+    grasp.push_back((box.region(0).hi() + 1) % box.region(0).ring_size());  // one past the region's end
+    for (std::size_t i = 1; i < box.finger_count(); ++i) grasp.push_back(box.region(i).lo());
+    out.push_back(grasp);
+  }
+
+ private:
+  bool outside_;
+};
+
+// Issue 12: a sampler that threw escaped the search (an internal error, exit 3), and
+// one outside its box was a logic_error; both are now the search's status.
+TEST(Search, ASamplerThatThrowsOrLeavesItsBoxEndsTheSearchWithPluginError) {
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const Experiment e =
+      load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + kUnreachable + ".ini", {}, loader);
+  const WrenchModel wrenches(*e.object, e.friction);
+  for (const bool outside : {false, true}) {
+    const BrokenSampler sampler(outside);
+    const SearchResult r = search_reachable_grasp(wrenches, e.solid.get(), *e.hand, *e.fc_test, sampler, *e.ik, e.search);
+    EXPECT_EQ(r.status, SearchStatus::plugin_error);
+    EXPECT_EQ(r.message.rfind("sampler 'unnamed': sample: ", 0), 0u) << r.message;
+    EXPECT_NE(r.message.find(outside ? ", outside its box [" : "out of ideas"), std::string::npos) << r.message;
+    EXPECT_EQ(r.icrs.size(), 1u);  // the first box's sampling ended it
+  }
+}
 
 TEST(Search, StopsAtTheIterationLimit) {
   const SearchResult r = search(kUnreachable, {"search.max_iterations=5"});

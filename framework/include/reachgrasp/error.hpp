@@ -26,6 +26,15 @@ class UnsupportedCombination : public InputError {
   ~UnsupportedCombination() override;
 };
 
+// A plugin that threw or broke its contract (an output of the wrong size, a grasp outside
+// the box it was asked for). The message names the plugin and the entry point: "sampler
+// 'grid': sample: why". The search ends with status plugin_error and this message.
+class PluginError : public std::runtime_error {
+ public:
+  explicit PluginError(const std::string& message);
+  ~PluginError() override;
+};
+
 // Work that was asked to stop (SIGINT, SIGTERM) before it produced anything, such as
 // reading a large object file: the command writes nothing and exits with 128 + signal.
 // (A search that is asked to stop is not an exception: it ends with status interrupted.)

@@ -53,6 +53,7 @@ enum class SearchStatus {
   time_limit,        // max_seconds elapsed
   no_start,          // no force-closure grasp to start from was found
   interrupted,       // SearchOptions::interrupt was set
+  plugin_error,      // a plugin threw or broke its contract outside the IK (the message names it)
 };
 const char* to_string(SearchStatus status);
 
