@@ -43,19 +43,19 @@ class ParallelJawHand final : public reachgrasp::Hand {
     return std::nullopt;
   }
 
-  std::size_t finger_count() const override { return 2; }
-  std::vector<std::string> finger_names() const override { return {"left_jaw", "right_jaw"}; }
+  std::size_t do_finger_count() const override { return 2; }
+  std::vector<std::string> do_finger_names() const override { return {"left_jaw", "right_jaw"}; }
   // Swapping the jaws is θ → θ + π: the cost is the same, one assignment is enough.
-  std::vector<std::vector<std::size_t>> distinct_assignments() const override { return {{0, 1}}; }
+  std::vector<std::vector<std::size_t>> do_distinct_assignments() const override { return {{0, 1}}; }
 
-  std::size_t variable_count() const override { return 4; }
-  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+  std::size_t do_variable_count() const override { return 4; }
+  void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
     const double inf = std::numeric_limits<double>::infinity();
     lower = Eigen::Vector4d(-inf, -inf, -inf, 0.0);
     upper = Eigen::Vector4d(inf, inf, inf, max_width_);
   }
 
-  std::vector<Eigen::VectorXd> starting_postures(const reachgrasp::ContactTargets& targets) const override {
+  std::vector<Eigen::VectorXd> do_starting_postures(const reachgrasp::ContactTargets& targets) const override {
     // Centred between the contacts, closing along p1 → p2, half open; and the same
     // turned a quarter, for solvers that get stuck on an aligned start.
     const Eigen::Vector3d mid = 0.5 * (targets.points.col(0) + targets.points.col(1));
@@ -65,7 +65,7 @@ class ParallelJawHand final : public reachgrasp::Hand {
             Eigen::Vector4d(mid.x(), mid.y(), theta + 0.5 * std::numbers::pi, 0.5 * max_width_)};
   }
 
-  void forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
+  void do_forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
                           bool with_jacobian) const override {
     const double c = std::cos(q[2]), s = std::sin(q[2]), half = 0.5 * q[3];
     out.positions.resize(3, 2);
@@ -87,8 +87,8 @@ class ParallelJawHand final : public reachgrasp::Hand {
     J(4, 3) = 0.5 * s;
   }
 
-  bool has_closed_form() const override { return true; }
-  Eigen::VectorXd closed_form_ik(const reachgrasp::ContactTargets& targets) const override {
+  bool do_has_closed_form() const override { return true; }
+  Eigen::VectorXd do_closed_form_ik(const reachgrasp::ContactTargets& targets) const override {
     const Eigen::Vector3d mid = 0.5 * (targets.points.col(0) + targets.points.col(1));
     const Eigen::Vector3d d = targets.points.col(1) - targets.points.col(0);
     const double distance = d.head<2>().norm();
@@ -96,7 +96,7 @@ class ParallelJawHand final : public reachgrasp::Hand {
                            std::min(distance, max_width_));
   }
 
-  reachgrasp::HandConfiguration describe(const Eigen::VectorXd& q) const override {
+  reachgrasp::HandConfiguration do_describe(const Eigen::VectorXd& q) const override {
     reachgrasp::HandConfiguration hand;
     hand.joint_names = {"centre_x", "centre_y", "closing_angle_rad", "width"};
     hand.joints.assign(q.data(), q.data() + q.size());

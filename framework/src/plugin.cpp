@@ -35,7 +35,65 @@ void set_plugin_descriptor(Plugin& plugin, const PluginDescriptor& descriptor) {
 // --- Hand --------------------------------------------------------------------
 Hand::~Hand() = default;
 
+namespace {
+
+std::string hand_entry(const Hand& hand, const char* entry) {
+  return std::string("hand '") + hand.name() + "': " + entry + ": ";
+}
+
+// Calls a hook of `hand`, turning what it throws into PluginError naming the hand and
+// the entry point (a PluginError of a nested entry point passes as it is).
+template <typename Hook>
+auto guarded(const Hand& hand, const char* entry, const Hook& hook) -> decltype(hook()) {
+  try {
+    return hook();
+  } catch (const PluginError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw PluginError(hand_entry(hand, entry) + error.what());
+  } catch (...) {
+    throw PluginError(hand_entry(hand, entry) + "unknown exception");
+  }
+}
+
+// An entry point's output that breaks the contract of hand.hpp.
+[[noreturn]] void broken(const Hand& hand, const char* entry, const std::string& why) {
+  throw PluginError(hand_entry(hand, entry) + why);
+}
+
+std::string count(Eigen::Index n) { return std::to_string(n); }
+
+}  // namespace
+
+std::size_t Hand::finger_count() const {
+  const std::size_t n = guarded(*this, "finger_count", [&] { return do_finger_count(); });
+  if (n < 1 || n > kMaxFingers)
+    broken(*this, "finger_count", "returned " + std::to_string(n) + ", expected 1.." + std::to_string(kMaxFingers));
+  return n;
+}
+
+std::vector<std::string> Hand::finger_names() const {
+  std::vector<std::string> names = guarded(*this, "finger_names", [&] { return do_finger_names(); });
+  if (names.size() != finger_count())
+    broken(*this, "finger_names", std::to_string(names.size()) + " names for " + std::to_string(finger_count()) + " fingers");
+  return names;
+}
+
 std::vector<std::vector<std::size_t>> Hand::distinct_assignments() const {
+  auto assignments = guarded(*this, "distinct_assignments", [&] { return do_distinct_assignments(); });
+  if (assignments.empty()) broken(*this, "distinct_assignments", "returned none");
+  const std::size_t n = finger_count();
+  for (const std::vector<std::size_t>& a : assignments) {
+    std::vector<std::size_t> sorted = a;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+      if (sorted[i] != i) sorted.clear();
+    if (sorted.size() != n) broken(*this, "distinct_assignments", "an assignment is not a permutation of the " + std::to_string(n) + " fingers");
+  }
+  return assignments;
+}
+
+std::vector<std::vector<std::size_t>> Hand::do_distinct_assignments() const {
   std::vector<std::size_t> permutation(finger_count());
   std::iota(permutation.begin(), permutation.end(), std::size_t{0});
   std::vector<std::vector<std::size_t>> all;
@@ -44,8 +102,101 @@ std::vector<std::vector<std::size_t>> Hand::distinct_assignments() const {
   return all;
 }
 
-void Hand::body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
-  throw std::logic_error(std::string("hand '") + name() + "' has no collision bodies");
+std::size_t Hand::variable_count() const {
+  const std::size_t n = guarded(*this, "variable_count", [&] { return do_variable_count(); });
+  if (n < 1) broken(*this, "variable_count", "returned 0");
+  return n;
+}
+
+void Hand::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  guarded(*this, "variable_bounds", [&] { do_variable_bounds(lower, upper); });
+  const auto n = static_cast<Eigen::Index>(variable_count());
+  if (lower.size() != n || upper.size() != n)
+    broken(*this, "variable_bounds", "bounds of sizes " + count(lower.size()) + " and " + count(upper.size()) + " for " + count(n) + " variables");
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!(lower[j] <= upper[j])) broken(*this, "variable_bounds", "variable " + count(j) + " has lower > upper or NaN");
+}
+
+std::vector<Eigen::VectorXd> Hand::starting_postures(const ContactTargets& targets) const {
+  std::vector<Eigen::VectorXd> postures = guarded(*this, "starting_postures", [&] { return do_starting_postures(targets); });
+  if (postures.empty()) broken(*this, "starting_postures", "returned none");
+  const auto n = static_cast<Eigen::Index>(variable_count());
+  for (const Eigen::VectorXd& q : postures)
+    if (q.size() != n || !q.allFinite())
+      broken(*this, "starting_postures", "a posture of size " + count(q.size()) + " (expected " + count(n) + ") or not finite");
+  return postures;
+}
+
+bool Hand::has_fingertip_normals() const {
+  return guarded(*this, "has_fingertip_normals", [&] { return do_has_fingertip_normals(); });
+}
+
+void Hand::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const {
+  guarded(*this, "forward_kinematics", [&] { do_forward_kinematics(q, out, with_jacobian); });
+  const auto n = static_cast<Eigen::Index>(finger_count());
+  const bool normals = has_fingertip_normals();
+  if (out.positions.cols() != n || (normals && out.normals.cols() != n))
+    broken(*this, "forward_kinematics", count(out.positions.cols()) + " fingertips" + (normals ? " and " + count(out.normals.cols()) + " normals" : "") +
+                                            " for " + count(n) + " fingers");
+  if (!with_jacobian) return;
+  const auto variables = static_cast<Eigen::Index>(variable_count());
+  const auto wrong = [&](const Eigen::MatrixXd& j) { return j.rows() != 3 * n || j.cols() != variables; };
+  if (wrong(out.position_jacobian) || (normals && wrong(out.normal_jacobian)))
+    broken(*this, "forward_kinematics", "a Jacobian is not " + count(3 * n) + " x " + count(variables));
+}
+
+bool Hand::has_closed_form() const {
+  return guarded(*this, "has_closed_form", [&] { return do_has_closed_form(); });
+}
+
+Eigen::VectorXd Hand::closed_form_ik(const ContactTargets& targets) const {
+  Eigen::VectorXd q = guarded(*this, "closed_form_ik", [&] { return do_closed_form_ik(targets); });
+  if (q.size() != static_cast<Eigen::Index>(variable_count()) || !q.allFinite())
+    broken(*this, "closed_form_ik", "a configuration of size " + count(q.size()) + " (expected " + std::to_string(variable_count()) + ") or not finite");
+  return q;
+}
+
+Eigen::VectorXd Hand::do_closed_form_ik(const ContactTargets&) const {
+  throw std::logic_error("the hand has no closed-form inverse kinematics");
+}
+
+HandConfiguration Hand::describe(const Eigen::VectorXd& q) const {
+  HandConfiguration configuration = guarded(*this, "describe", [&] { return do_describe(q); });
+  if (configuration.joint_names.size() != configuration.joints.size() || configuration.fingertips.size() != finger_count())
+    broken(*this, "describe", std::to_string(configuration.joint_names.size()) + " joint names for " + std::to_string(configuration.joints.size()) +
+                                  " joints, " + std::to_string(configuration.fingertips.size()) + " fingertips for " + std::to_string(finger_count()) + " fingers");
+  return configuration;
+}
+
+std::vector<CollisionBody> Hand::collision_bodies() const {
+  std::vector<CollisionBody> bodies = guarded(*this, "collision_bodies", [&] { return do_collision_bodies(); });
+  if (bodies.empty()) return bodies;
+  const auto fingers = static_cast<int>(finger_count());
+  std::vector<int> tips(static_cast<std::size_t>(fingers), 0);
+  const auto fail = [&](const CollisionBody& body, const std::string& why) { broken(*this, "collision_bodies", "body '" + body.name + "' " + why); };
+  for (const CollisionBody& body : bodies) {
+    if (body.finger >= fingers || body.finger < -1) fail(body, "belongs to no finger of the hand");
+    if (!(body.radius >= 0.0) || !std::isfinite(body.radius) ||
+        (body.shape == BodyShape::box && !(body.half_extents.minCoeff() > 0.0 && body.half_extents.allFinite())))
+      fail(body, "has a negative or non-finite radius, or an empty box");
+    if (body.fingertip && (body.finger < 0 || body.shape != BodyShape::sphere)) fail(body, "is a fingertip but not a sphere of a finger");
+    if (body.fingertip) ++tips[static_cast<std::size_t>(body.finger)];
+  }
+  for (int i = 0; i < fingers; ++i)
+    if (tips[static_cast<std::size_t>(i)] != 1)
+      broken(*this, "collision_bodies", "finger " + std::to_string(i) + " has " + std::to_string(tips[static_cast<std::size_t>(i)]) + " fingertip bodies, expected 1");
+  return bodies;
+}
+
+void Hand::body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const {
+  guarded(*this, "body_poses", [&] { do_body_poses(q, out, with_jacobian); });
+  if (with_jacobian && (out.jacobian.rows() != 6 * static_cast<Eigen::Index>(out.poses.size()) ||
+                        out.jacobian.cols() != static_cast<Eigen::Index>(variable_count())))
+    broken(*this, "body_poses", "the Jacobian is not " + count(6 * static_cast<Eigen::Index>(out.poses.size())) + " x " + std::to_string(variable_count()));
+}
+
+void Hand::do_body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
+  throw std::logic_error("the hand has no collision bodies");
 }
 
 const char* to_string(BodyShape shape) {
@@ -55,10 +206,6 @@ const char* to_string(BodyShape shape) {
     case BodyShape::box: return "box";
   }
   return "unknown";
-}
-
-Eigen::VectorXd Hand::closed_form_ik(const ContactTargets&) const {
-  throw std::logic_error(std::string("hand '") + name() + "' has no closed-form inverse kinematics");
 }
 
 // --- ForceClosureTest ----------------------------------------------------------
@@ -71,13 +218,18 @@ FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wre
   if (wrenches_per_contact == 0 || wrenches.cols() % static_cast<Eigen::Index>(wrenches_per_contact) != 0)
     return {FcStatus::degenerate, 0.0, "wrench count is not a multiple of the wrenches per contact"};
   if (!wrenches.allFinite()) return {FcStatus::degenerate, 0.0, "non-finite wrenches"};
+  const std::string who = std::string("fc_test '") + name() + "': evaluate: ";
+  FcResult result;
   try {
-    return do_evaluate(wrenches, wrenches_per_contact);
+    result = do_evaluate(wrenches, wrenches_per_contact);
   } catch (const std::exception& error) {
-    return {FcStatus::degenerate, 0.0, std::string(name()) + ": " + error.what()};
+    return {FcStatus::degenerate, 0.0, who + error.what()};
   } catch (...) {
-    return {FcStatus::degenerate, 0.0, std::string(name()) + ": unknown exception"};
+    return {FcStatus::degenerate, 0.0, who + "unknown exception"};
   }
+  if (result.status == FcStatus::force_closure && !(result.margin > 0.0 && std::isfinite(result.margin)))
+    return {FcStatus::degenerate, 0.0, who + "force closure with a margin that is not finite and > 0"};
+  return result;
 }
 
 // --- BoxSampler ------------------------------------------------------------------
@@ -132,33 +284,38 @@ IkSolver::~IkSolver() = default;
 Capability IkSolver::supports(const Hand&) const { return Capability::yes(); }
 
 IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
-  const auto fingers = static_cast<Eigen::Index>(hand.finger_count());
+  const std::string who = std::string("ik '") + name() + "': solve: ";
+  std::size_t fingers = 0;
   IkResult result;
   const auto fail = [&](std::string message) {
     result.status = IkStatus::failed;
     result.message = std::move(message);
     result.cost = std::numeric_limits<double>::infinity();
     result.reach = ReachReport{};
-    result.reach.finger_count = static_cast<std::size_t>(fingers);
+    result.reach.finger_count = fingers;
     result.reach.violation = std::numeric_limits<double>::infinity();
     return result;
   };
-  if (request.reachability == nullptr) return fail("no reachability criterion in the request");
-  if (&request.reachability->hand() != &hand) return fail("the request's reachability criterion is for another hand");
-  if (request.targets.points.cols() != fingers || request.targets.normals.cols() != fingers)
-    return fail("expected " + std::to_string(fingers) + " contact targets");
+  // Everything the hand or the solver does is inside: a PluginError of the hand names it.
   try {
+    fingers = hand.finger_count();
+    if (request.reachability == nullptr) return fail(who + "no reachability criterion in the request");
+    if (&request.reachability->hand() != &hand) return fail(who + "the request's reachability criterion is for another hand");
+    const auto n = static_cast<Eigen::Index>(fingers);
+    if (request.targets.points.cols() != n || request.targets.normals.cols() != n)
+      return fail(who + "expected " + std::to_string(fingers) + " contact targets");
     result = do_solve(hand, request);
     if (result.status == IkStatus::failed) return fail(result.message);
     if (result.variables.size() != static_cast<Eigen::Index>(hand.variable_count()) || !result.variables.allFinite())
-      return fail(std::string(name()) + ": returned no valid configuration");
+      return fail(who + "returned no valid configuration (of the wrong size or not finite)");
     result.reach = request.reachability->evaluate(request.targets, result.variables);
   } catch (const std::exception& error) {
-    return fail(std::string(name()) + ": " + error.what());
+    return fail(who + error.what());
   } catch (...) {
-    return fail(std::string(name()) + ": unknown exception");
+    return fail(who + "unknown exception");
   }
-  if (!std::isfinite(result.reach.cost)) return fail(std::string(name()) + ": the hand's kinematics is not finite there");
+  if (!std::isfinite(result.reach.cost))
+    return fail(who + "hand '" + hand.name() + "': forward_kinematics is not finite at the solution");
   result.cost = result.reach.cost;
   result.status = result.reach.reachable() ? IkStatus::solved : IkStatus::approximate;
   return result;

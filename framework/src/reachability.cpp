@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "reachgrasp/error.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/shape_distance.hpp"
 
@@ -146,24 +147,15 @@ void Reachability::validate_bodies() {
   const std::size_t fingers = hand_.finger_count();
   fingertip_body_.assign(fingers, -1);
   if (bodies_.empty()) return;
-  const std::string who = std::string("hand '") + hand_.name() + "': ";
+  // Hand::collision_bodies() has checked the hand's contract (one fingertip sphere a
+  // finger, sizes); what remains is this criterion's own limit.
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const CollisionBody& body = bodies_[k];
-    if (body.finger >= static_cast<int>(fingers) || body.finger < -1)
-      throw std::logic_error(who + "body '" + body.name + "' belongs to no finger of the hand");
-    if (!(body.radius >= 0.0) || (body.shape == BodyShape::box && !(body.half_extents.minCoeff() > 0.0)))
-      throw std::logic_error(who + "body '" + body.name + "' has a negative radius or an empty box");
     if (body.finger >= 0 && body.shape == BodyShape::box)
-      throw std::logic_error(who + "body '" + body.name + "': boxes are supported for the palm only");
-    if (!body.fingertip) continue;
-    if (body.finger < 0 || body.shape != BodyShape::sphere)
-      throw std::logic_error(who + "fingertip body '" + body.name + "' must be a sphere of a finger");
-    auto& tip = fingertip_body_[static_cast<std::size_t>(body.finger)];
-    if (tip >= 0) throw std::logic_error(who + "finger " + std::to_string(body.finger) + " has two fingertip bodies");
-    tip = static_cast<std::ptrdiff_t>(k);
+      throw PluginError(std::string("hand '") + hand_.name() + "': body '" + body.name +
+                        "': boxes are supported for the palm only");
+    if (body.fingertip) fingertip_body_[static_cast<std::size_t>(body.finger)] = static_cast<std::ptrdiff_t>(k);
   }
-  for (std::size_t i = 0; i < fingers; ++i)
-    if (fingertip_body_[i] < 0) throw std::logic_error(who + "finger " + std::to_string(i) + " has no fingertip body");
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     for (std::size_t l = k + 1; l < bodies_.size(); ++l) {
       const CollisionBody &a = bodies_[k], &b = bodies_[l];
@@ -195,7 +187,6 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   report.finger_count = static_cast<std::size_t>(n);
   FingertipKinematics& kinematics = workspace.kinematics;
   hand_.forward_kinematics(q, kinematics, false);
-  if (kinematics.positions.cols() != n) throw std::logic_error("the hand gave the wrong number of fingertips");
   bool finite = true;
   report.cost = 0.0;
   for (Index i = 0; i < n; ++i) {
@@ -226,8 +217,7 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   // p − r n.
   bool normal_ok = true;
   if (normals_) {
-    if (kinematics.normals.cols() != n || targets.normals.cols() != n)
-      throw std::logic_error("the hand or the targets gave no normal per finger");
+    if (targets.normals.cols() != n) throw std::logic_error("the targets give no normal per finger");
     for (Index i = 0; i < n; ++i) {
       FingerReach& finger = report.fingers[static_cast<std::size_t>(i)];
       const double cosine = std::clamp(kinematics.normals.col(i).dot(targets.normals.col(i)), -1.0, 1.0);
@@ -348,21 +338,15 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   const bool with_jacobian = jacobian != nullptr;
   if (residuals.size() != residual_count_) throw std::logic_error("residuals of the wrong size");
   FingertipKinematics& kinematics = workspace.kinematics;
-  hand_.forward_kinematics(q, kinematics, with_jacobian);
-  if (kinematics.positions.cols() != n) throw std::logic_error("the hand gave the wrong number of fingertips");
+  hand_.forward_kinematics(q, kinematics, with_jacobian);  // sizes checked there
   if (with_jacobian) {
-    if (kinematics.position_jacobian.rows() != 3 * n || kinematics.position_jacobian.cols() != variables)
-      throw std::logic_error("the hand's position Jacobian has the wrong size");
     jacobian->setZero(residual_count_, variables);
     jacobian->topRows(3 * n) = kinematics.position_jacobian;
   }
   Eigen::Map<Eigen::Matrix3Xd>(residuals.data(), 3, n) = kinematics.positions - targets.points;
   Index row = 3 * n;
   if (normals_) {
-    if (kinematics.normals.cols() != n || targets.normals.cols() != n)
-      throw std::logic_error("the hand or the targets gave no normal per finger");
-    if (with_jacobian && (kinematics.normal_jacobian.rows() != 3 * n || kinematics.normal_jacobian.cols() != variables))
-      throw std::logic_error("the hand's normal Jacobian has the wrong size");
+    if (targets.normals.cols() != n) throw std::logic_error("the targets give no normal per finger");
     // The second targets: (q_i − r ν_i) − (p_i − r n_i), the sphere centre's error.
     for (Index i = 0; i < n; ++i, row += 3) {
       const double lever = tip_lever(static_cast<std::size_t>(i));

@@ -481,7 +481,17 @@ class Search {
 SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Prism* solid, const Hand& hand,
                                     const ForceClosureTest& fc_test, const BoxSampler& sampler, const IkSolver& ik,
                                     const SearchOptions& options) {
-  return Search(wrenches, solid, hand, fc_test, sampler, ik, options).run();
+  try {
+    // Its members ask the hand for its assignments and collision bodies.
+    Search search(wrenches, solid, hand, fc_test, sampler, ik, options);
+    return search.run();  // which turns the plugins' errors during the walk into its status
+  } catch (const PluginError& error) {
+    SearchResult result;
+    result.status = SearchStatus::plugin_error;
+    result.message = error.what();
+    result.timing = {{"search", 0.0}};
+    return result;
+  }
 }
 
 }  // namespace reachgrasp

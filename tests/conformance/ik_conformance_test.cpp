@@ -438,23 +438,23 @@ class FaultyHand final : public Hand {
  public:
   enum class Fault { throws, nan };
   FaultyHand(const Hand& inner, Fault fault, int healthy_calls) : inner_(inner), fault_(fault), healthy_(healthy_calls) {}
-  std::size_t finger_count() const override { return inner_.finger_count(); }
-  std::vector<std::string> finger_names() const override { return inner_.finger_names(); }
-  std::size_t variable_count() const override { return inner_.variable_count(); }
-  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+  std::size_t do_finger_count() const override { return inner_.finger_count(); }
+  std::vector<std::string> do_finger_names() const override { return inner_.finger_names(); }
+  std::size_t do_variable_count() const override { return inner_.variable_count(); }
+  void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
     inner_.variable_bounds(lower, upper);
   }
-  std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const override {
+  std::vector<Eigen::VectorXd> do_starting_postures(const ContactTargets& targets) const override {
     return inner_.starting_postures(targets);
   }
-  bool has_fingertip_normals() const override { return inner_.has_fingertip_normals(); }
-  void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const override {
+  bool do_has_fingertip_normals() const override { return inner_.has_fingertip_normals(); }
+  void do_forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const override {
     inner_.forward_kinematics(q, out, with_jacobian);
     if (!with_jacobian || calls_++ < healthy_) return;  // the framework's grading call stays healthy
     if (fault_ == Fault::throws) throw std::runtime_error("faulty hand");
     out.positions(0, 0) = std::numeric_limits<double>::quiet_NaN();
   }
-  HandConfiguration describe(const Eigen::VectorXd& q) const override { return inner_.describe(q); }
+  HandConfiguration do_describe(const Eigen::VectorXd& q) const override { return inner_.describe(q); }
 
  private:
   const Hand& inner_;

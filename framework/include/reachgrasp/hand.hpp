@@ -83,45 +83,73 @@ struct HandConfiguration {
 // where the hand has one, the free wrist pose), and forward kinematics from q to the
 // fingertips. Generic IK solvers work on exactly this; a hand may also offer a closed-
 // form IK. Implementations are immutable after configuration and thread-safe.
+//
+// The public members are the framework's entry points; a plugin implements the
+// protected do_ hooks. Each entry point calls its hook and turns what the hook throws,
+// and an output of the wrong size or not finite, into PluginError naming the hand and
+// the entry point ("hand 'sah': forward_kinematics: ..."): inside an IK solve that is an
+// IK failure with that message, elsewhere in the search its status plugin_error.
 class Hand : public Plugin {
  public:
   static constexpr const char* kKind = "hand";
   ~Hand() override;
 
-  virtual std::size_t finger_count() const = 0;
-  virtual std::vector<std::string> finger_names() const = 0;
-
+  // 1..kMaxFingers.
+  std::size_t finger_count() const;
+  // finger_count() names.
+  std::vector<std::string> finger_names() const;
   // The finger-to-contact assignments worth trying, in the order to try them: each is a
-  // permutation a with finger i taking contact a[i] of a grasp. A hand whose cost is the
-  // same under some finger swaps lists one assignment per class of equivalent ones.
-  // Default: all n! permutations, in lexicographic order.
-  virtual std::vector<std::vector<std::size_t>> distinct_assignments() const;
-
-  virtual std::size_t variable_count() const = 0;
-  // Lower and upper bounds of q (may be ±infinity), each of size variable_count().
-  virtual void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
-  // Configurations to start a multi-start IK from (at least one), within the bounds.
-  virtual std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const = 0;
+  // permutation a with finger i taking contact a[i] of a grasp. At least one.
+  std::vector<std::vector<std::size_t>> distinct_assignments() const;
+  // >= 1.
+  std::size_t variable_count() const;
+  // Lower and upper bounds of q (may be ±infinity, never NaN, lower <= upper), each of
+  // size variable_count().
+  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  // Configurations to start a multi-start IK from: at least one, each of size
+  // variable_count() and finite.
+  std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const;
   // Whether the fingertips have a contact normal that must oppose the surface normal.
-  virtual bool has_fingertip_normals() const { return false; }
-  // Forward kinematics of q (size variable_count(), within bounds); with_jacobian also
-  // fills the Jacobians.
-  virtual void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out,
-                                  bool with_jacobian) const = 0;
+  bool has_fingertip_normals() const;
+  // Forward kinematics of q (size variable_count(), within bounds): finger_count()
+  // positions (and normals, with has_fingertip_normals()); with_jacobian also fills the
+  // Jacobians, (3 n) x variable_count(). Sizes are checked; values that are not finite
+  // at some q are numerical trouble there, not an error (the cost is then infinite).
+  void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const;
+  bool has_closed_form() const;
+  // Closed-form IK: the q closest to reaching the targets (size variable_count(),
+  // finite). Only when has_closed_form().
+  Eigen::VectorXd closed_form_ik(const ContactTargets& targets) const;
+  // The report of a configuration q (joints, wrist, fingertips, drawing): as many joint
+  // names as joints, finger_count() fingertips.
+  HandConfiguration describe(const Eigen::VectorXd& q) const;
+  // Collision geometry; none: abstract fingertip points. A hand with bodies gives each
+  // finger exactly one fingertip body (a sphere).
+  std::vector<CollisionBody> collision_bodies() const;
+  // The poses of collision_bodies() at q (size variable_count(), within bounds); with the
+  // Jacobian (6 rows a body) on request.
+  void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
 
-  // Closed-form IK: the q closest to reaching the targets. Only when has_closed_form().
-  virtual bool has_closed_form() const { return false; }
-  virtual Eigen::VectorXd closed_form_ik(const ContactTargets& targets) const;
-
-  // The report of a configuration q (joints, wrist, fingertips, drawing).
-  virtual HandConfiguration describe(const Eigen::VectorXd& q) const = 0;
-
-  // Collision geometry. Default: none (abstract fingertip points). A hand with bodies
-  // gives each finger exactly one fingertip body (a sphere) and overrides body_poses.
-  virtual std::vector<CollisionBody> collision_bodies() const { return {}; }
-  // The poses of collision_bodies() at q (size variable_count(), within bounds); with
-  // Jacobian on request. Default: throws std::logic_error (a hand without bodies).
-  virtual void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
+ protected:
+  virtual std::size_t do_finger_count() const = 0;
+  virtual std::vector<std::string> do_finger_names() const = 0;
+  // A hand whose cost is the same under some finger swaps lists one assignment per class
+  // of equivalent ones. Default: all n! permutations, in lexicographic order.
+  virtual std::vector<std::vector<std::size_t>> do_distinct_assignments() const;
+  virtual std::size_t do_variable_count() const = 0;
+  virtual void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual std::vector<Eigen::VectorXd> do_starting_postures(const ContactTargets& targets) const = 0;
+  virtual bool do_has_fingertip_normals() const { return false; }
+  virtual void do_forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out,
+                                     bool with_jacobian) const = 0;
+  virtual bool do_has_closed_form() const { return false; }
+  // Default: throws std::logic_error (no closed form).
+  virtual Eigen::VectorXd do_closed_form_ik(const ContactTargets& targets) const;
+  virtual HandConfiguration do_describe(const Eigen::VectorXd& q) const = 0;
+  // Default: none.
+  virtual std::vector<CollisionBody> do_collision_bodies() const { return {}; }
+  // Default: throws std::logic_error (a hand without bodies).
+  virtual void do_body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
 };
 
 }  // namespace reachgrasp

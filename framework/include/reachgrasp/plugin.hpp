@@ -15,7 +15,8 @@ namespace reachgrasp {
 // library built against another version is refused by the loader.
 // 2: Hand collision bodies; IkRequest carries a Reachability; IkResult a ReachReport.
 // 3: IkRequest carries a StopToken.
-inline constexpr std::uint32_t kPluginAbiVersion = 3;
+// 4: Hand's entry points are non-virtual, its hooks the protected do_ members.
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {

@@ -260,11 +260,11 @@ class SahHand final : public reachgrasp::Hand {
            "13 joints, 8 tip angles; no closed form";
   }
 
-  std::size_t finger_count() const override { return kFingers; }
-  std::vector<std::string> finger_names() const override { return {std::begin(kFingerNames), std::end(kFingerNames)}; }
+  std::size_t do_finger_count() const override { return kFingers; }
+  std::vector<std::string> do_finger_names() const override { return {std::begin(kFingerNames), std::end(kFingerNames)}; }
 
-  std::size_t variable_count() const override { return kVariables; }
-  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+  std::size_t do_variable_count() const override { return kVariables; }
+  void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
     const double inf = std::numeric_limits<double>::infinity();
     lower.setConstant(kVariables, -inf);
     upper.setConstant(kVariables, inf);
@@ -280,7 +280,7 @@ class SahHand final : public reachgrasp::Hand {
     }
   }
 
-  bool has_fingertip_normals() const override { return true; }
+  bool do_has_fingertip_normals() const override { return true; }
 
   // Each fixed joint posture (kPostures, tip angles 0) with the wrist that best maps its
   // palm-frame contact points and sphere centres onto the targets and the authors' second
@@ -288,7 +288,7 @@ class SahHand final : public reachgrasp::Hand {
   // without scaling, which turns the fingertip normals towards the surface normals as
   // far as the posture allows. Best fit first (smallest squared fit residual; ties in
   // kPostures' order), so that a solver trying only the first few tries the likeliest.
-  std::vector<Eigen::VectorXd> starting_postures(const reachgrasp::ContactTargets& targets) const override {
+  std::vector<Eigen::VectorXd> do_starting_postures(const reachgrasp::ContactTargets& targets) const override {
     if (targets.points.cols() != kFingers) throw std::invalid_argument("sah: expected 4 contact targets");
     Eigen::Matrix<double, 3, 2 * kFingers> goal;
     goal.leftCols<kFingers>() = targets.points;
@@ -319,7 +319,7 @@ class SahHand final : public reachgrasp::Hand {
     return postures;
   }
 
-  void forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
+  void do_forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
                           bool with_jacobian) const override {
     check_size(q);
     const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
@@ -363,7 +363,7 @@ class SahHand final : public reachgrasp::Hand {
 
   // Per finger: (thumb only) the base link, then proximal, middle and distal phalanx
   // capsules and the fingertip sphere; then the palm box.
-  std::vector<reachgrasp::CollisionBody> collision_bodies() const override {
+  std::vector<reachgrasp::CollisionBody> do_collision_bodies() const override {
     using reachgrasp::BodyShape;
     std::vector<reachgrasp::CollisionBody> bodies;
     for (int i = 0; i < static_cast<int>(kFingers); ++i) {
@@ -380,7 +380,7 @@ class SahHand final : public reachgrasp::Hand {
   // Poses of collision_bodies(). Jacobian: a body's reference point a moves with the
   // wrist and with the joints up to its link (revolute: u × (a − o) for axis u through o,
   // object frame); flexion 2 turns both the middle and the distal joint (1:1 coupling).
-  void body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
+  void do_body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
     check_size(q);
     const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
     const Vector3d t = q.head<3>();
@@ -444,7 +444,7 @@ class SahHand final : public reachgrasp::Hand {
     add(kPalmCentre, kPalmCentre, {});
   }
 
-  reachgrasp::HandConfiguration describe(const Eigen::VectorXd& q) const override {
+  reachgrasp::HandConfiguration do_describe(const Eigen::VectorXd& q) const override {
     check_size(q);
     reachgrasp::HandConfiguration hand;
     hand.joint_names.assign(std::begin(kJointNames), std::end(kJointNames));

@@ -29,24 +29,24 @@ class TwoFingerOpeningHand final : public reachgrasp::Hand {
     return std::nullopt;
   }
 
-  std::size_t finger_count() const override { return 2; }
-  std::vector<std::string> finger_names() const override { return {"thumb", "index"}; }
+  std::size_t do_finger_count() const override { return 2; }
+  std::vector<std::string> do_finger_names() const override { return {"thumb", "index"}; }
   // R is the same under swapping the fingers: one assignment is enough.
-  std::vector<std::vector<std::size_t>> distinct_assignments() const override { return {{0, 1}}; }
+  std::vector<std::vector<std::size_t>> do_distinct_assignments() const override { return {{0, 1}}; }
 
-  std::size_t variable_count() const override { return 4; }
-  void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+  std::size_t do_variable_count() const override { return 4; }
+  void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
     const double inf = std::numeric_limits<double>::infinity();
     lower = Eigen::Vector4d(-inf, -inf, 0.0, -inf);
     upper = Eigen::Vector4d(inf, inf, max_opening_, inf);
   }
-  std::vector<Eigen::VectorXd> starting_postures(const reachgrasp::ContactTargets& targets) const override {
+  std::vector<Eigen::VectorXd> do_starting_postures(const reachgrasp::ContactTargets& targets) const override {
     // Thumb on its contact, fingers half open towards the other contact.
     const Eigen::Vector3d d = targets.points.col(1) - targets.points.col(0);
     return {Eigen::Vector4d(targets.points(0, 0), targets.points(1, 0), 0.5 * max_opening_, std::atan2(d.y(), d.x()))};
   }
 
-  void forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
+  void do_forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
                           bool with_jacobian) const override {
     const double c = std::cos(q[3]), s = std::sin(q[3]);
     out.positions.resize(3, 2);
@@ -62,15 +62,15 @@ class TwoFingerOpeningHand final : public reachgrasp::Hand {
     out.position_jacobian(4, 3) = q[2] * c;
   }
 
-  bool has_closed_form() const override { return true; }
-  Eigen::VectorXd closed_form_ik(const reachgrasp::ContactTargets& targets) const override {
+  bool do_has_closed_form() const override { return true; }
+  Eigen::VectorXd do_closed_form_ik(const reachgrasp::ContactTargets& targets) const override {
     const Eigen::Vector3d d = targets.points.col(1) - targets.points.col(0);
     const double distance = d.head<2>().norm();
     return Eigen::Vector4d(targets.points(0, 0), targets.points(1, 0), std::min(distance, max_opening_),
                            distance > 0.0 ? std::atan2(d.y(), d.x()) : 0.0);
   }
 
-  reachgrasp::HandConfiguration describe(const Eigen::VectorXd& q) const override {
+  reachgrasp::HandConfiguration do_describe(const Eigen::VectorXd& q) const override {
     reachgrasp::HandConfiguration hand;
     hand.joint_names = {"thumb_x", "thumb_y", "opening", "opening_angle_rad"};
     hand.joints.assign(q.data(), q.data() + q.size());
