@@ -324,6 +324,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& error) {
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
+  } catch (const PluginError& error) {  // a plugin's own code, while loading or reporting
+    std::cerr << "error: " << error.what() << "\n";
+    return kExitBadInput;
   } catch (const Interrupted& stopped) {
     std::cerr << "interrupted: " << stopped.what() << "\n";
     return interrupted_exit_code();

@@ -212,9 +212,17 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   std::string plugin_name;
   po::options_description options("[" + section + "] " + name);
   options.add_options()("plugin", po::value(&plugin_name)->default_value(name), "the plugin of this section");
-  plugin->declare_options(options);
+  // What the plugin's own option code throws names it, as its other entry points do.
+  const auto guarded = [&](const char* entry, const auto& call) {
+    try {
+      return call();
+    } catch (const std::exception& error) {
+      throw PluginError(std::string(Interface::kKind) + " '" + name + "': " + entry + ": " + error.what());
+    }
+  };
+  guarded("declare_options", [&] { plugin->declare_options(options); });
   store_section(section, options, entries, config);
-  if (const auto problem = plugin->validate())
+  if (const auto problem = guarded("validate", [&] { return plugin->validate(); }))
     throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   return plugin;
 }
@@ -367,9 +375,6 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);
   }
-  if (experiment.hand->finger_count() > kMaxFingers)
-    throw InputError(location_of(config, name, "hand", "plugin") + ": hands of more than " +
-                     std::to_string(kMaxFingers) + " fingers are not supported");
   const Capability ik = experiment.ik->supports(*experiment.hand);
   if (!ik.supported)
     throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
