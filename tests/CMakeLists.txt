@@ -27,6 +27,7 @@ if(CONFORMANCE_TEST_SOURCES)
   target_link_libraries(conformance_tests PRIVATE reachgrasp GTest::gtest_main)
   target_compile_definitions(conformance_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
   gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
+  set(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS ON)  # the hand suite runs free_fingertips
 endif()
 
 # Test-only plugin libraries (never installed): two the loader must refuse, and a hand
@@ -61,3 +62,7 @@ set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
 add_test(NAME hostile_inputs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.sh" "$<TARGET_FILE:reachgrasp_cli>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
+
+if(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS)
+  add_dependencies(conformance_tests reachgrasp_hand_free_fingertips)
+endif()

@@ -31,6 +31,7 @@
 #include <boost/program_options/variables_map.hpp>
 #include <gtest/gtest.h>
 
+#include "conformance.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/plugin_loader.hpp"
@@ -63,24 +64,8 @@ void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name; }
 constexpr int kRoundTrips = 200;
 constexpr double kRequiredSuccess = 0.99;
 
-bool plugin_built(const std::string& kind, const std::string& name) {
-  return std::filesystem::exists(std::filesystem::path(REACHGRASP_PLUGIN_DIR) /
-                                 ("libreachgrasp_" + kind + "_" + name + ".so"));
-}
-
-// Sets a plugin's options as the experiment reader does: store the given keys, then the
-// defaults of the others, notify, validate. Returns the validation problem, if any.
-std::optional<OptionProblem> configure(Plugin& plugin, const std::map<std::string, std::string>& values) {
-  po::options_description options;
-  plugin.declare_options(options);
-  po::parsed_options parsed(&options);
-  for (const auto& [key, value] : values) parsed.options.emplace_back(key, std::vector<std::string>{value});
-  po::variables_map stored;
-  po::store(parsed, stored);
-  po::store(po::parsed_options(&options), stored);
-  po::notify(stored);
-  return plugin.validate();
-}
+using conformance::configure;
+using conformance::plugin_built;
 
 double median(std::vector<double> values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -141,19 +126,7 @@ class IkConformance : public ::testing::TestWithParam<Param> {
 
   // A random configuration within the bounds (see HandCase::free_span).
   Eigen::VectorXd random_configuration(std::mt19937_64& random) const {
-    Eigen::VectorXd q(lower_.size());
-    std::size_t free = 0;
-    for (Eigen::Index k = 0; k < q.size(); ++k) {
-      double lo = lower_[k], hi = upper_[k];
-      if (!std::isfinite(lo) || !std::isfinite(hi)) {
-        const auto& spans = hand_case().free_span;
-        const double span = spans[std::min(free++, spans.size() - 1)];
-        lo = std::isfinite(lo) ? lo : (std::isfinite(hi) ? hi - 2.0 * span : -span);
-        hi = std::isfinite(hi) ? hi : lo + (std::isfinite(lower_[k]) ? span : 2.0 * span);
-      }
-      q[k] = std::uniform_real_distribution<double>(lo, hi)(random);
-    }
-    return q;
+    return conformance::random_configuration(*hand_, hand_case().free_span, random);
   }
 
   // The targets a configuration reaches exactly: its fingertips and (if any) their normals.

@@ -14,6 +14,7 @@
 #include <boost/program_options/variables_map.hpp>
 #include <gtest/gtest.h>
 
+#include "conformance.hpp"
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/sampler.hpp"
@@ -39,18 +40,9 @@ const SamplerCase kSamplers[] = {
 
 const std::size_t kSampleCounts[] = {1, 7, 20, 100};
 
-// Sets a plugin's options as the experiment reader does: store the given keys, then the
-// defaults of the others, notify, validate.
+// Sets a plugin's options as the experiment reader does (conformance.hpp); no problem.
 void configure(Plugin& plugin, const std::map<std::string, std::string>& values) {
-  po::options_description options;
-  plugin.declare_options(options);
-  po::parsed_options parsed(&options);
-  for (const auto& [key, value] : values) parsed.options.emplace_back(key, std::vector<std::string>{value});
-  po::variables_map stored;
-  po::store(parsed, stored);
-  po::store(po::parsed_options(&options), stored);
-  po::notify(stored);
-  const auto problem = plugin.validate();
+  const auto problem = conformance::configure(plugin, values);
   ASSERT_FALSE(problem) << problem->key << ": " << problem->message;
 }
 
