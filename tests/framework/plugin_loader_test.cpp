@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -30,14 +31,24 @@ TEST(PluginLoader, LoadsByKindAndNameAndRefusesUnknownNames) {
   }
 }
 
-TEST(PluginLoader, ALibraryStaysLoadedWhileAnObjectItMadeLives) {
-  PluginPtr<Hand> hand;
+// Each object's deleter owns a handle on its library: the loader may go, and the handle
+// goes with the object (observed through the deleter, not through the code still
+// running, which RTLD_NODELETE keeps mapped anyway). A reset PluginPtr held its handle
+// until the pointer itself was destroyed.
+TEST(PluginLoader, EachObjectHoldsItsLibraryUntilItIsDeleted) {
+  std::weak_ptr<const void> library;
+  PluginPtr<Hand> hand, other;
   {
     const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
     hand = loader.load<Hand>("two_finger_opening");
-  }  // the loader is gone; the object keeps its library
+    other = loader.load<Hand>("two_finger_opening");
+    library = hand.get_deleter().library;
+  }
+  ASSERT_FALSE(library.expired()) << "released while its object lives";
   EXPECT_EQ(hand->finger_count(), 2u);
-  EXPECT_EQ(hand->finger_names().size(), 2u);
+  hand.reset();
+  EXPECT_TRUE(library.expired()) << "held after its object was deleted";
+  EXPECT_EQ(other->finger_count(), 2u);  // another object keeps a handle of its own
 }
 
 TEST(TwoFingerOpeningHand, JacobianMatchesFiniteDifferences) {

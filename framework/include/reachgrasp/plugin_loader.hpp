@@ -15,7 +15,12 @@ namespace reachgrasp {
 // loaded while any object it made is alive.
 struct PluginDeleter {
   std::shared_ptr<const void> library;
-  void operator()(Plugin* plugin) const { delete plugin; }
+  // Also lets go of the library: a PluginPtr that is reset (not destroyed) keeps its
+  // deleter, which held the library until then.
+  void operator()(Plugin* plugin) {
+    delete plugin;
+    library.reset();
+  }
 };
 
 template <class Interface>
