@@ -218,17 +218,22 @@ FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wre
   if (wrenches_per_contact == 0 || wrenches.cols() % static_cast<Eigen::Index>(wrenches_per_contact) != 0)
     return {FcStatus::degenerate, 0.0, "wrench count is not a multiple of the wrenches per contact"};
   if (!wrenches.allFinite()) return {FcStatus::degenerate, 0.0, "non-finite wrenches"};
-  const std::string who = std::string("fc_test '") + name() + "': evaluate: ";
+  // Built only for a message: evaluate is on the search's hot path.
+  const auto who = [&] { return std::string("fc_test '") + name() + "': evaluate: "; };
   FcResult result;
   try {
+    const auto contacts = static_cast<std::size_t>(wrenches.cols()) / wrenches_per_contact;
+    if (const Capability capability = supports(contacts, wrenches_per_contact, static_cast<std::size_t>(wrenches.rows()));
+        !capability.supported)
+      return {FcStatus::degenerate, 0.0, who() + capability.reason};
     result = do_evaluate(wrenches, wrenches_per_contact);
   } catch (const std::exception& error) {
-    return {FcStatus::degenerate, 0.0, who + error.what()};
+    return {FcStatus::degenerate, 0.0, who() + error.what()};
   } catch (...) {
-    return {FcStatus::degenerate, 0.0, who + "unknown exception"};
+    return {FcStatus::degenerate, 0.0, who() + "unknown exception"};
   }
   if (result.status == FcStatus::force_closure && !(result.margin > 0.0 && std::isfinite(result.margin)))
-    return {FcStatus::degenerate, 0.0, who + "force closure with a margin that is not finite and > 0"};
+    return {FcStatus::degenerate, 0.0, who() + "force closure with a margin that is not finite and > 0"};
   return result;
 }
 
@@ -248,13 +253,13 @@ std::optional<OptionProblem> BoxSampler::validate() const {
 void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const {
   out.clear();
   if (samples_ == 0 || box.finger_count() == 0) return;
-  const std::string who = std::string("sampler '") + name() + "': sample: ";
+  const auto who = [&] { return std::string("sampler '") + name() + "': sample: "; };
   try {
     do_sample(box, random, out);
   } catch (const std::exception& error) {
-    throw PluginError(who + error.what());
+    throw PluginError(who() + error.what());
   } catch (...) {
-    throw PluginError(who + "unknown exception");
+    throw PluginError(who() + "unknown exception");
   }
   const auto wanted = static_cast<std::size_t>(std::min<double>(static_cast<double>(samples_), box.grasp_count()));
   if (out.size() > wanted) out.resize(wanted);
@@ -265,7 +270,7 @@ void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<G
     std::string regions;
     for (const CircularInterval& region : box.regions())
       regions += (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
-    throw PluginError(who + "returned " + grasp.to_string() + ", outside its box " + regions);
+    throw PluginError(who() + "returned " + grasp.to_string() + ", outside its box " + regions);
   }
 }
 
@@ -284,7 +289,7 @@ IkSolver::~IkSolver() = default;
 Capability IkSolver::supports(const Hand&) const { return Capability::yes(); }
 
 IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
-  const std::string who = std::string("ik '") + name() + "': solve: ";
+  const auto who = [&] { return std::string("ik '") + name() + "': solve: "; };
   std::size_t fingers = 0;
   IkResult result;
   const auto fail = [&](std::string message) {
@@ -299,23 +304,23 @@ IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
   // Everything the hand or the solver does is inside: a PluginError of the hand names it.
   try {
     fingers = hand.finger_count();
-    if (request.reachability == nullptr) return fail(who + "no reachability criterion in the request");
-    if (&request.reachability->hand() != &hand) return fail(who + "the request's reachability criterion is for another hand");
+    if (request.reachability == nullptr) return fail(who() + "no reachability criterion in the request");
+    if (&request.reachability->hand() != &hand) return fail(who() + "the request's reachability criterion is for another hand");
     const auto n = static_cast<Eigen::Index>(fingers);
     if (request.targets.points.cols() != n || request.targets.normals.cols() != n)
-      return fail(who + "expected " + std::to_string(fingers) + " contact targets");
+      return fail(who() + "expected " + std::to_string(fingers) + " contact targets");
     result = do_solve(hand, request);
     if (result.status == IkStatus::failed) return fail(result.message);
     if (result.variables.size() != static_cast<Eigen::Index>(hand.variable_count()) || !result.variables.allFinite())
-      return fail(who + "returned no valid configuration (of the wrong size or not finite)");
+      return fail(who() + "returned no valid configuration (of the wrong size or not finite)");
     result.reach = request.reachability->evaluate(request.targets, result.variables);
   } catch (const std::exception& error) {
-    return fail(who + error.what());
+    return fail(who() + error.what());
   } catch (...) {
-    return fail(who + "unknown exception");
+    return fail(who() + "unknown exception");
   }
   if (!std::isfinite(result.reach.cost))
-    return fail(who + "hand '" + hand.name() + "': forward_kinematics is not finite at the solution");
+    return fail(who() + "hand '" + hand.name() + "': forward_kinematics is not finite at the solution");
   result.cost = result.reach.cost;
   result.status = result.reach.reachable() ? IkStatus::solved : IkStatus::approximate;
   return result;

@@ -164,13 +164,18 @@ TEST(HandContract, AnIkSolveOfABrokenHandFailsNamingTheHand) {
   }
 }
 
-// A FC test that throws, or says force closure with a margin that is not > 0 and finite.
+// A FC test that throws, or says force closure with a margin that is not > 0 and finite;
+// it supports two contacts only.
 class FaultyFcTest final : public ForceClosureTest {
  public:
   explicit FaultyFcTest(Fault fault) : fault_(fault) {}
+  Capability supports(std::size_t contacts, std::size_t, std::size_t) const override {
+    return contacts == 2 ? Capability::yes() : Capability::no("two contacts only");
+  }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>&, std::size_t) const override {
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+    if (wrenches.cols() != 4) throw std::logic_error("asked what it does not support");
     if (fault_ == Fault::throws) throw std::runtime_error("broken on purpose");
     return {FcStatus::force_closure, fault_ == Fault::nan ? kNaN : -1.0, ""};
   }
@@ -186,6 +191,10 @@ TEST(FcTestContract, AThrowOrAnInvalidMarginIsDegenerateNamingTheTest) {
     EXPECT_EQ(r.status, FcStatus::degenerate);
     EXPECT_EQ(r.message.rfind("fc_test 'unnamed': evaluate: ", 0), 0u) << r.message;
   }
+  // What the test does not support never reaches it (plugins re-checked it themselves).
+  const FcResult unsupported = FaultyFcTest(Fault::none).evaluate(Eigen::MatrixXd::Identity(3, 6), 2);
+  EXPECT_EQ(unsupported.status, FcStatus::degenerate);
+  EXPECT_EQ(unsupported.message, "fc_test 'unnamed': evaluate: two contacts only");
 }
 
 // A solver that throws, or returns a configuration of the wrong size or with NaN.

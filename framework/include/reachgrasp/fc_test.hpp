@@ -31,7 +31,9 @@ class ForceClosureTest : public Plugin {
                               std::size_t dimension) const;
 
   // wrenches: dimension x m, one primitive wrench per column, grouped by contact.
-  // Never throws: anything the plugin throws becomes a degenerate result with its message.
+  // Never throws: a set the test does not support (supports()), and anything the plugin
+  // throws, becomes a degenerate result with the reason; do_evaluate sees only what the
+  // test supports.
   FcResult evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
                     std::size_t wrenches_per_contact) const;
 

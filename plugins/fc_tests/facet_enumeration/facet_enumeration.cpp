@@ -40,12 +40,8 @@ class FacetEnumerationTest final : public reachgrasp::ForceClosureTest {
   std::string capabilities() const override { return "planar grasps of at most 16 primitive wrenches (8 fingers)"; }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t per_contact) const override {
-    const Eigen::Index m = wrenches.cols();
-    const reachgrasp::Capability capability =
-        supports(static_cast<std::size_t>(m) / per_contact, per_contact, static_cast<std::size_t>(wrenches.rows()));
-    if (!capability.supported) return {FcStatus::degenerate, 0.0, capability.reason};
-    const reachgrasp::PlanarHull::Points w = wrenches;  // fixed capacity: no allocation
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+    const reachgrasp::PlanarHull::Points w = wrenches;  // supported: at most 16, fixed capacity, no allocation
     const reachgrasp::GraspQuality quality = reachgrasp::hull_quality(reachgrasp::PlanarHull(w), tolerance_);
     return {quality.status, quality.epsilon, quality.message};
   }

@@ -33,11 +33,8 @@ class TwoFingerAntipodalTest final : public reachgrasp::ForceClosureTest {
   std::string capabilities() const override { return "2 planar contacts only (2 wrenches each in R^3)"; }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t per_contact) const override {
-    const reachgrasp::Capability capability =
-        supports(static_cast<std::size_t>(wrenches.cols()) / per_contact, per_contact, static_cast<std::size_t>(wrenches.rows()));
-    if (!capability.supported) return {FcStatus::degenerate, 0.0, capability.reason};
-    Eigen::Matrix<double, 4, 4> affine;
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+    Eigen::Matrix<double, 4, 4> affine;  // supported: 2 contacts, 2 wrenches each, in R^3
     affine << wrenches, Eigen::RowVector4d::Ones();
     if (Eigen::FullPivLU<Eigen::Matrix4d>(affine).setThreshold(1e-9).rank() < 4)
       return {FcStatus::degenerate, 0.0, "the wrenches lie on a plane: their hull is flat"};
