@@ -13,9 +13,10 @@
 #include <boost/program_options.hpp>
 
 #include "reachgrasp/error.hpp"
-#include "text.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
+#include "plugin_call.hpp"
+#include "text.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -213,16 +214,9 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   po::options_description options("[" + section + "] " + name);
   options.add_options()("plugin", po::value(&plugin_name)->default_value(name), "the plugin of this section");
   // What the plugin's own option code throws names it, as its other entry points do.
-  const auto guarded = [&](const char* entry, const auto& call) {
-    try {
-      return call();
-    } catch (const std::exception& error) {
-      throw PluginError(std::string(Interface::kKind) + " '" + name + "': " + entry + ": " + error.what());
-    }
-  };
-  guarded("declare_options", [&] { plugin->declare_options(options); });
+  detail::call_plugin(Interface::kKind, *plugin, "declare_options", [&] { plugin->declare_options(options); });
   store_section(section, options, entries, config);
-  if (const auto problem = guarded("validate", [&] { return plugin->validate(); }))
+  if (const auto problem = detail::call_plugin(Interface::kKind, *plugin, "validate", [&] { return plugin->validate(); }))
     throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   return plugin;
 }
@@ -375,12 +369,14 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);
   }
-  const Capability ik = experiment.ik->supports(*experiment.hand);
+  const Capability ik =
+      detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports", [&] { return experiment.ik->supports(*experiment.hand); });
   if (!ik.supported)
     throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
                      experiment.hand->name() + ": " + ik.reason);
-  const Capability fc = experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact,
-                                                     kPlanarWrenchDimension);
+  const Capability fc = detail::call_plugin(ForceClosureTest::kKind, *experiment.fc_test, "supports", [&] {
+    return experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact, kPlanarWrenchDimension);
+  });
   if (!fc.supported)
     throw UnsupportedCombination(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +
                      experiment.hand->name() + ": " + fc.reason);

@@ -16,6 +16,7 @@
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin.hpp"
 #include "reachgrasp/sampler.hpp"
+#include "plugin_call.hpp"
 
 namespace po = boost::program_options;
 
@@ -37,28 +38,15 @@ Hand::~Hand() = default;
 
 namespace {
 
-std::string hand_entry(const Hand& hand, const char* entry) {
-  return std::string("hand '") + hand.name() + "': " + entry + ": ";
-}
-
-// Calls a hook of `hand`, turning what it throws into PluginError naming the hand and
-// the entry point (a PluginError of a nested entry point passes as it is).
+// Calls a hook of `hand` (plugin_call.hpp).
 template <typename Hook>
 auto guarded(const Hand& hand, const char* entry, const Hook& hook) -> decltype(hook()) {
-  try {
-    return hook();
-  } catch (const PluginError&) {
-    throw;
-  } catch (const std::exception& error) {
-    throw PluginError(hand_entry(hand, entry) + error.what());
-  } catch (...) {
-    throw PluginError(hand_entry(hand, entry) + "unknown exception");
-  }
+  return detail::call_plugin(Hand::kKind, hand, entry, hook);
 }
 
 // An entry point's output that breaks the contract of hand.hpp.
 [[noreturn]] void broken(const Hand& hand, const char* entry, const std::string& why) {
-  throw PluginError(hand_entry(hand, entry) + why);
+  throw PluginError(detail::plugin_entry(Hand::kKind, hand, entry) + why);
 }
 
 std::string count(Eigen::Index n) { return std::to_string(n); }
@@ -253,14 +241,7 @@ std::optional<OptionProblem> BoxSampler::validate() const {
 void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const {
   out.clear();
   if (samples_ == 0 || box.finger_count() == 0) return;
-  const auto who = [&] { return std::string("sampler '") + name() + "': sample: "; };
-  try {
-    do_sample(box, random, out);
-  } catch (const std::exception& error) {
-    throw PluginError(who() + error.what());
-  } catch (...) {
-    throw PluginError(who() + "unknown exception");
-  }
+  detail::call_plugin(kKind, *this, "sample", [&] { do_sample(box, random, out); });
   const auto wanted = static_cast<std::size_t>(std::min<double>(static_cast<double>(samples_), box.grasp_count()));
   if (out.size() > wanted) out.resize(wanted);
   // A sampler outside its box would break the search's guarantee (samples are FC
@@ -270,7 +251,7 @@ void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<G
     std::string regions;
     for (const CircularInterval& region : box.regions())
       regions += (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
-    throw PluginError(who() + "returned " + grasp.to_string() + ", outside its box " + regions);
+    throw PluginError(detail::plugin_entry(kKind, *this, "sample") + "returned " + grasp.to_string() + ", outside its box " + regions);
   }
 }
 
