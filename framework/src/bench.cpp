@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -485,7 +486,6 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
   return failures;
 }
 
-
 std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress, std::ostream& summary) {
   if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
     throw InputError("--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
@@ -544,8 +544,8 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
   // The shards must be of one benchmark: the same file content (its hash), the same
   // count N in every K/N, each K once.
   struct Origin {
-    std::string hash, cells, runs;
-    std::size_t shards = 0;
+    std::string hash;
+    std::size_t cells = 0, runs = 0, shards = 0;
     fs::path input;
   };
   std::optional<Origin> first;
@@ -557,27 +557,32 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
       header[as_text(row[0])][as_text(row[1])] = as_text(row[2]);
     if (header.empty()) throw InputError(input.string() + ": no header: not a benchmark database");
     for (auto& [shard, keys] : header) {
+      // A count the header holds, or InputError naming it.
+      const auto number = [&](const std::string& text, const std::string& what) {
+        std::size_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size())
+          throw InputError(input.string() + ": shard '" + shard + "': its header's " + what + " '" + text +
+                           "' is not a count (a damaged database, or one an older reachgrasp wrote: rerun that shard)");
+        return value;
+      };
       const auto slash = shard.find('/');
-      std::size_t k = 0, n = 0;
-      try {
-        k = std::stoul(shard.substr(0, slash));
-        n = std::stoul(shard.substr(slash + 1));
-      } catch (const std::exception&) {
-      }
-      if (slash == std::string::npos || k < 1 || k > n)
-        throw InputError(input.string() + ": header shard '" + shard + "' is not K/N");
-      if (!keys.count("bench_file_hash") || !keys.count("cells"))
-        throw InputError(input.string() + ": shard " + shard +
-                         " records no bench_file_hash (an older reachgrasp wrote it): rerun that shard");
-      const Origin origin{keys["bench_file_hash"], keys["cells"], keys["runs_per_cell"], n, input};
+      const std::size_t k = number(shard.substr(0, slash), "shard"), n = number(slash == std::string::npos ? "" : shard.substr(slash + 1), "shard count");
+      if (k < 1 || k > n) throw InputError(input.string() + ": header shard '" + shard + "' is not K/N with 1 <= K <= N");
+      const Origin origin{keys["bench_file_hash"], number(keys["cells"], "cells"), number(keys["runs_per_cell"], "runs_per_cell"), n, input};
+      if (origin.hash.empty())
+        throw InputError(input.string() + ": shard " + shard + " records no bench_file_hash (an older reachgrasp wrote it): rerun that shard");
       if (!first) first = origin;
-      const auto differs = [&](const char* what, const std::string& mine, const std::string& theirs) {
-        if (mine != theirs)
-          throw InputError(input.string() + ": shard " + shard + " is of another benchmark than " +
-                           first->input.string() + " (" + what + " " + mine + ", there " + theirs + ")");
+      const auto differs = [&](const char* what, const auto& mine, const auto& theirs) {
+        if (mine != theirs) {
+          std::ostringstream text;
+          text << input.string() << ": shard " << shard << " is of another benchmark than " << first->input.string() << " ("
+               << what << " " << mine << ", there " << theirs << ")";
+          throw InputError(text.str());
+        }
       };
       differs("bench file hash", origin.hash, first->hash);
-      differs("shard count", std::to_string(n), std::to_string(first->shards));
+      differs("shard count", n, first->shards);
       differs("cells", origin.cells, first->cells);
       differs("runs per cell", origin.runs, first->runs);
       if (const auto [at, fresh] = shard_of.emplace(k, input); !fresh)
@@ -589,7 +594,11 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
   if (fs::symlink_status(temporary).type() != fs::file_type::not_found)
     throw InputError(temporary.string() + ": exists (left by a killed merge?); remove it");
   std::vector<std::size_t> missing;
-  {
+  const auto discard = [&] {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+  };
+  try {
     if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
     Database db(temporary, true);
     db.execute(bench::kSchema);
@@ -600,7 +609,6 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
                    "INSERT INTO skipped SELECT * FROM input.skipped; COMMIT;");
       } catch (const std::exception& error) {
         db.execute("ROLLBACK");
-        fs::remove(temporary);
         throw InputError(input.string() + ": cannot be merged (overlapping rows): " + error.what());
       }
       db.execute("DETACH DATABASE input");
@@ -609,21 +617,23 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
     std::set<std::size_t> complete;
     for (const Row& row : db.query("SELECT cell FROM runs GROUP BY cell HAVING COUNT(*) = ?1 "
                                    "UNION SELECT cell FROM skipped",
-                                   {static_cast<std::int64_t>(std::stoll(first->runs))}))
+                                   {static_cast<std::int64_t>(first->runs)}))
       complete.insert(static_cast<std::size_t>(std::get<std::int64_t>(row[0])));
-    const std::size_t cells = std::stoul(first->cells);
-    for (std::size_t cell = 0; cell < cells; ++cell)
+    for (std::size_t cell = 0; cell < first->cells; ++cell)
       if (!complete.count(cell)) missing.push_back(cell);
+  } catch (...) {
+    discard();
+    throw;
   }
   if (!missing.empty() && !allow_missing) {
-    fs::remove(temporary);
+    discard();
     std::string absent;
     for (std::size_t k = 1; k <= first->shards; ++k)
       if (!shard_of.count(k)) absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first->shards);
     std::string list;
     for (std::size_t i = 0; i < std::min<std::size_t>(missing.size(), 10); ++i)
       list += (i ? ", " : "") + std::to_string(missing[i]);
-    throw InputError("reachgrasp bench merge: " + std::to_string(missing.size()) + " of " + first->cells +
+    throw InputError("reachgrasp bench merge: " + std::to_string(missing.size()) + " of " + std::to_string(first->cells) +
                      " cells have not all their runs (cells " + list + (missing.size() > 10 ? ", ..." : "") + ")" +
                      (absent.empty() ? "" : "; shards absent: " + absent) +
                      "; give --allow-missing to merge what there is");
