@@ -321,10 +321,7 @@ int main(int argc, char** argv) {
       return bench(line, command_line);
     }
     return plugins(line);
-  } catch (const InputError& error) {
-    std::cerr << "error: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const PluginError& error) {  // a plugin's own code, while loading or reporting
+  } catch (const InputError& error) {  // PluginError too: a plugin's code while loading or reporting
     std::cerr << "error: " << error.what() << "\n";
     return kExitBadInput;
   } catch (const Interrupted& stopped) {

@@ -8,8 +8,6 @@ InputError::~InputError() = default;
 
 UnsupportedCombination::~UnsupportedCombination() = default;
 
-PluginError::PluginError(const std::string& message) : std::runtime_error(message) {}
-
 PluginError::~PluginError() = default;
 
 Interrupted::Interrupted(const std::string& message) : std::runtime_error(message) {}

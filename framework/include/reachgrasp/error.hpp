@@ -27,11 +27,12 @@ class UnsupportedCombination : public InputError {
 };
 
 // A plugin that threw or broke its contract (an output of the wrong size, a grasp outside
-// the box it was asked for). The message names the plugin and the entry point: "sampler
-// 'grid': sample: why". The search ends with status plugin_error and this message.
-class PluginError : public std::runtime_error {
+// the box it was asked for): bad input of its own kind. The message names the plugin and
+// the entry point: "sampler 'grid': sample: why". The search ends with status
+// plugin_error and this message; elsewhere it is bad input (exit 2).
+class PluginError : public InputError {
  public:
-  explicit PluginError(const std::string& message);
+  using InputError::InputError;
   ~PluginError() override;
 };
 
