@@ -301,7 +301,8 @@ int main(int argc, char** argv) {
         return 0;
       }
       if (files.size() < 2) throw InputError(std::string("reachgrasp bench merge: expected OUT.db IN.db...\n") + kUsage);
-      const std::vector<std::size_t> missing = merge_bench_databases(files[0], {files.begin() + 1, files.end()}, allow_missing);
+      const std::vector<std::size_t> missing =
+          merge_bench_databases(files[0], {files.begin() + 1, files.end()}, allow_missing);
       std::cout << "Merged " << files.size() - 1 << " database(s) into " << files[0] << ".";
       if (!missing.empty()) std::cout << " " << missing.size() << " cell(s) lack runs (--allow-missing).";
       std::cout << "\n";

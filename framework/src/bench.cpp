@@ -366,13 +366,16 @@ std::vector<BenchCell> expand_cells(const BenchSpec& spec, const StopToken& stop
 }
 
 // What loading a cell polls: the interrupt, no deadline.
-StopToken loading_stop(const BenchOptions& options) { return StopToken(options.interrupt, StopToken::Clock::time_point::max()); }
+StopToken loading_stop(const BenchOptions& options) {
+  return StopToken(options.interrupt, StopToken::Clock::time_point::max());
+}
 
 // Runs the loaded cells of a shard into `db`, then writes the summary.
 std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::size_t cell_count,
-                      const std::vector<BenchCell>& cells, const std::vector<std::pair<BenchCell, std::string>>& skipped,
-                      const PluginLoader& loader, Database& db, std::atomic<bool>& any_run, std::ostream& progress,
-                      std::ostream& summary, OutputDirectory& output) {
+                      const std::vector<BenchCell>& cells,
+                      const std::vector<std::pair<BenchCell, std::string>>& skipped, const PluginLoader& loader,
+                      Database& db, std::atomic<bool>& any_run, std::ostream& progress, std::ostream& summary,
+                      OutputDirectory& output) {
   db.execute(bench::kSchema);
   const std::string shard = std::to_string(options.shard) + "/" + std::to_string(options.shards);
   const std::vector<std::pair<std::string, std::string>> header = {
@@ -404,7 +407,7 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
     for (std::size_t run = 1; run <= spec.runs; ++run) jobs.push_back({&cell, run});
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> failures{0};
-  std::mutex write;             // guards db, bar and write_error
+  std::mutex write;                // guards db, bar and write_error
   std::exception_ptr write_error;  // the first run that could not be recorded: ends the benchmark
   std::atomic<bool> write_failed{false};
   Progress bar(progress, jobs.size(), ::isatty(STDERR_FILENO) && &progress == &std::cerr);
@@ -470,8 +473,8 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       threads.emplace_back(worker);
     } catch (const std::system_error& error) {
       const std::lock_guard<std::mutex> lock(write);
-      progress << "warning: --jobs " << options.jobs << ": thread " << t + 1 << " cannot be started ("
-               << error.what() << "); running " << t << " in parallel\n";
+      progress << "warning: --jobs " << options.jobs << ": thread " << t + 1 << " cannot be started (" << error.what()
+               << "); running " << t << " in parallel\n";
       break;
     }
   }
@@ -486,7 +489,8 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
   return failures;
 }
 
-std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress, std::ostream& summary) {
+std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::ostream& progress,
+                      std::ostream& summary) {
   if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
     throw InputError("--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) +
                      ": expected K/N with 1 <= K <= N");
@@ -521,8 +525,7 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
   std::optional<Database> db;
   try {
     db.emplace(database_file, true);
-    return run_cells(spec, options, all_cells.size(), cells, skipped, loader, *db, any_run, progress, summary,
-                     output);
+    return run_cells(spec, options, all_cells.size(), cells, skipped, loader, *db, any_run, progress, summary, output);
   } catch (...) {
     db.reset();
     if (!any_run) {
@@ -556,7 +559,9 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
     for (const Row& row : db.query("SELECT shard, key, value FROM header"))
       header[as_text(row[0])][as_text(row[1])] = as_text(row[2]);
     if (header.empty()) throw InputError(input.string() + ": no header: not a benchmark database");
-    for (auto& [shard, keys] : header) {
+    for (auto& entry : header) {
+      const std::string& shard = entry.first;  // not a structured binding: the lambdas below capture it
+      std::map<std::string, std::string>& keys = entry.second;
       // A count the header holds, or InputError naming it.
       const auto number = [&](const std::string& text, const std::string& what) {
         std::size_t value = 0;
@@ -567,17 +572,21 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
         return value;
       };
       const auto slash = shard.find('/');
-      const std::size_t k = number(shard.substr(0, slash), "shard"), n = number(slash == std::string::npos ? "" : shard.substr(slash + 1), "shard count");
-      if (k < 1 || k > n) throw InputError(input.string() + ": header shard '" + shard + "' is not K/N with 1 <= K <= N");
-      const Origin origin{keys["bench_file_hash"], number(keys["cells"], "cells"), number(keys["runs_per_cell"], "runs_per_cell"), n, input};
+      const std::size_t k = number(shard.substr(0, slash), "shard"),
+                        n = number(slash == std::string::npos ? "" : shard.substr(slash + 1), "shard count");
+      if (k < 1 || k > n)
+        throw InputError(input.string() + ": header shard '" + shard + "' is not K/N with 1 <= K <= N");
+      const Origin origin{keys["bench_file_hash"], number(keys["cells"], "cells"),
+                          number(keys["runs_per_cell"], "runs_per_cell"), n, input};
       if (origin.hash.empty())
-        throw InputError(input.string() + ": shard " + shard + " records no bench_file_hash (an older reachgrasp wrote it): rerun that shard");
+        throw InputError(input.string() + ": shard " + shard +
+                         " records no bench_file_hash (an older reachgrasp wrote it): rerun that shard");
       if (!first) first = origin;
       const auto differs = [&](const char* what, const auto& mine, const auto& theirs) {
         if (mine != theirs) {
           std::ostringstream text;
-          text << input.string() << ": shard " << shard << " is of another benchmark than " << first->input.string() << " ("
-               << what << " " << mine << ", there " << theirs << ")";
+          text << input.string() << ": shard " << shard << " is of another benchmark than " << first->input.string()
+               << " (" << what << " " << mine << ", there " << theirs << ")";
           throw InputError(text.str());
         }
       };
@@ -629,13 +638,14 @@ std::vector<std::size_t> merge_bench_databases(const fs::path& out, const std::v
     discard();
     std::string absent;
     for (std::size_t k = 1; k <= first->shards; ++k)
-      if (!shard_of.count(k)) absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first->shards);
+      if (!shard_of.count(k))
+        absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first->shards);
     std::string list;
     for (std::size_t i = 0; i < std::min<std::size_t>(missing.size(), 10); ++i)
       list += (i ? ", " : "") + std::to_string(missing[i]);
-    throw InputError("reachgrasp bench merge: " + std::to_string(missing.size()) + " of " + std::to_string(first->cells) +
-                     " cells have not all their runs (cells " + list + (missing.size() > 10 ? ", ..." : "") + ")" +
-                     (absent.empty() ? "" : "; shards absent: " + absent) +
+    throw InputError("reachgrasp bench merge: " + std::to_string(missing.size()) + " of " +
+                     std::to_string(first->cells) + " cells have not all their runs (cells " + list +
+                     (missing.size() > 10 ? ", ..." : "") + ")" + (absent.empty() ? "" : "; shards absent: " + absent) +
                      "; give --allow-missing to merge what there is");
   }
   fs::rename(temporary, out);

@@ -216,7 +216,8 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   // What the plugin's own option code throws names it, as its other entry points do.
   detail::call_plugin(Interface::kKind, *plugin, "declare_options", [&] { plugin->declare_options(options); });
   store_section(section, options, entries, config);
-  if (const auto problem = detail::call_plugin(Interface::kKind, *plugin, "validate", [&] { return plugin->validate(); }))
+  if (const auto problem =
+          detail::call_plugin(Interface::kKind, *plugin, "validate", [&] { return plugin->validate(); }))
     throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   return plugin;
 }
@@ -270,8 +271,8 @@ void check_contacts(const Grasp& grasp, std::size_t fingers, std::size_t points,
                        std::to_string(points) + " points (0.." + std::to_string(points - 1) + ")");
 }
 
-Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides,
-                           const PluginLoader& loader, const StopToken& stop) {
+Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides, const PluginLoader& loader,
+                           const StopToken& stop) {
   std::vector<RawEntry> entries = read_entries(file);
   for (const std::string& text : overrides) apply_override(text, entries);
   const std::string name = file.string();
@@ -369,13 +370,14 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);
   }
-  const Capability ik =
-      detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports", [&] { return experiment.ik->supports(*experiment.hand); });
+  const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
+                                            [&] { return experiment.ik->supports(*experiment.hand); });
   if (!ik.supported)
     throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
                      experiment.hand->name() + ": " + ik.reason);
   const Capability fc = detail::call_plugin(ForceClosureTest::kKind, *experiment.fc_test, "supports", [&] {
-    return experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact, kPlanarWrenchDimension);
+    return experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact,
+                                        kPlanarWrenchDimension);
   });
   if (!fc.supported)
     throw UnsupportedCombination(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +

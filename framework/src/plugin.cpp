@@ -63,7 +63,8 @@ std::size_t Hand::finger_count() const {
 std::vector<std::string> Hand::finger_names() const {
   std::vector<std::string> names = guarded(*this, "finger_names", [&] { return do_finger_names(); });
   if (names.size() != finger_count())
-    broken(*this, "finger_names", std::to_string(names.size()) + " names for " + std::to_string(finger_count()) + " fingers");
+    broken(*this, "finger_names",
+           std::to_string(names.size()) + " names for " + std::to_string(finger_count()) + " fingers");
   return names;
 }
 
@@ -76,7 +77,9 @@ std::vector<std::vector<std::size_t>> Hand::distinct_assignments() const {
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 0; i < sorted.size(); ++i)
       if (sorted[i] != i) sorted.clear();
-    if (sorted.size() != n) broken(*this, "distinct_assignments", "an assignment is not a permutation of the " + std::to_string(n) + " fingers");
+    if (sorted.size() != n)
+      broken(*this, "distinct_assignments",
+             "an assignment is not a permutation of the " + std::to_string(n) + " fingers");
   }
   return assignments;
 }
@@ -100,18 +103,22 @@ void Hand::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const
   guarded(*this, "variable_bounds", [&] { do_variable_bounds(lower, upper); });
   const auto n = static_cast<Eigen::Index>(variable_count());
   if (lower.size() != n || upper.size() != n)
-    broken(*this, "variable_bounds", "bounds of sizes " + count(lower.size()) + " and " + count(upper.size()) + " for " + count(n) + " variables");
+    broken(
+        *this, "variable_bounds",
+        "bounds of sizes " + count(lower.size()) + " and " + count(upper.size()) + " for " + count(n) + " variables");
   for (Eigen::Index j = 0; j < n; ++j)
     if (!(lower[j] <= upper[j])) broken(*this, "variable_bounds", "variable " + count(j) + " has lower > upper or NaN");
 }
 
 std::vector<Eigen::VectorXd> Hand::starting_postures(const ContactTargets& targets) const {
-  std::vector<Eigen::VectorXd> postures = guarded(*this, "starting_postures", [&] { return do_starting_postures(targets); });
+  std::vector<Eigen::VectorXd> postures =
+      guarded(*this, "starting_postures", [&] { return do_starting_postures(targets); });
   if (postures.empty()) broken(*this, "starting_postures", "returned none");
   const auto n = static_cast<Eigen::Index>(variable_count());
   for (const Eigen::VectorXd& q : postures)
     if (q.size() != n || !q.allFinite())
-      broken(*this, "starting_postures", "a posture of size " + count(q.size()) + " (expected " + count(n) + ") or not finite");
+      broken(*this, "starting_postures",
+             "a posture of size " + count(q.size()) + " (expected " + count(n) + ") or not finite");
   return postures;
 }
 
@@ -124,8 +131,9 @@ void Hand::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out
   const auto n = static_cast<Eigen::Index>(finger_count());
   const bool normals = has_fingertip_normals();
   if (out.positions.cols() != n || (normals && out.normals.cols() != n))
-    broken(*this, "forward_kinematics", count(out.positions.cols()) + " fingertips" + (normals ? " and " + count(out.normals.cols()) + " normals" : "") +
-                                            " for " + count(n) + " fingers");
+    broken(*this, "forward_kinematics",
+           count(out.positions.cols()) + " fingertips" +
+               (normals ? " and " + count(out.normals.cols()) + " normals" : "") + " for " + count(n) + " fingers");
   if (!with_jacobian) return;
   const auto variables = static_cast<Eigen::Index>(variable_count());
   const auto wrong = [&](const Eigen::MatrixXd& j) { return j.rows() != 3 * n || j.cols() != variables; };
@@ -140,7 +148,9 @@ bool Hand::has_closed_form() const {
 Eigen::VectorXd Hand::closed_form_ik(const ContactTargets& targets) const {
   Eigen::VectorXd q = guarded(*this, "closed_form_ik", [&] { return do_closed_form_ik(targets); });
   if (q.size() != static_cast<Eigen::Index>(variable_count()) || !q.allFinite())
-    broken(*this, "closed_form_ik", "a configuration of size " + count(q.size()) + " (expected " + std::to_string(variable_count()) + ") or not finite");
+    broken(*this, "closed_form_ik",
+           "a configuration of size " + count(q.size()) + " (expected " + std::to_string(variable_count()) +
+               ") or not finite");
   return q;
 }
 
@@ -150,9 +160,13 @@ Eigen::VectorXd Hand::do_closed_form_ik(const ContactTargets&) const {
 
 HandConfiguration Hand::describe(const Eigen::VectorXd& q) const {
   HandConfiguration configuration = guarded(*this, "describe", [&] { return do_describe(q); });
-  if (configuration.joint_names.size() != configuration.joints.size() || configuration.fingertips.size() != finger_count())
-    broken(*this, "describe", std::to_string(configuration.joint_names.size()) + " joint names for " + std::to_string(configuration.joints.size()) +
-                                  " joints, " + std::to_string(configuration.fingertips.size()) + " fingertips for " + std::to_string(finger_count()) + " fingers");
+  if (configuration.joint_names.size() != configuration.joints.size() ||
+      configuration.fingertips.size() != finger_count())
+    broken(*this, "describe",
+           std::to_string(configuration.joint_names.size()) + " joint names for " +
+               std::to_string(configuration.joints.size()) + " joints, " +
+               std::to_string(configuration.fingertips.size()) + " fingertips for " + std::to_string(finger_count()) +
+               " fingers");
   return configuration;
 }
 
@@ -161,18 +175,23 @@ std::vector<CollisionBody> Hand::collision_bodies() const {
   if (bodies.empty()) return bodies;
   const auto fingers = static_cast<int>(finger_count());
   std::vector<int> tips(static_cast<std::size_t>(fingers), 0);
-  const auto fail = [&](const CollisionBody& body, const std::string& why) { broken(*this, "collision_bodies", "body '" + body.name + "' " + why); };
+  const auto fail = [&](const CollisionBody& body, const std::string& why) {
+    broken(*this, "collision_bodies", "body '" + body.name + "' " + why);
+  };
   for (const CollisionBody& body : bodies) {
     if (body.finger >= fingers || body.finger < -1) fail(body, "belongs to no finger of the hand");
     if (!(body.radius >= 0.0) || !std::isfinite(body.radius) ||
         (body.shape == BodyShape::box && !(body.half_extents.minCoeff() > 0.0 && body.half_extents.allFinite())))
       fail(body, "has a negative or non-finite radius, or an empty box");
-    if (body.fingertip && (body.finger < 0 || body.shape != BodyShape::sphere)) fail(body, "is a fingertip but not a sphere of a finger");
+    if (body.fingertip && (body.finger < 0 || body.shape != BodyShape::sphere))
+      fail(body, "is a fingertip but not a sphere of a finger");
     if (body.fingertip) ++tips[static_cast<std::size_t>(body.finger)];
   }
   for (int i = 0; i < fingers; ++i)
     if (tips[static_cast<std::size_t>(i)] != 1)
-      broken(*this, "collision_bodies", "finger " + std::to_string(i) + " has " + std::to_string(tips[static_cast<std::size_t>(i)]) + " fingertip bodies, expected 1");
+      broken(*this, "collision_bodies",
+             "finger " + std::to_string(i) + " has " + std::to_string(tips[static_cast<std::size_t>(i)]) +
+                 " fingertip bodies, expected 1");
   return bodies;
 }
 
@@ -180,7 +199,9 @@ void Hand::body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobi
   guarded(*this, "body_poses", [&] { do_body_poses(q, out, with_jacobian); });
   if (with_jacobian && (out.jacobian.rows() != 6 * static_cast<Eigen::Index>(out.poses.size()) ||
                         out.jacobian.cols() != static_cast<Eigen::Index>(variable_count())))
-    broken(*this, "body_poses", "the Jacobian is not " + count(6 * static_cast<Eigen::Index>(out.poses.size())) + " x " + std::to_string(variable_count()));
+    broken(*this, "body_poses",
+           "the Jacobian is not " + count(6 * static_cast<Eigen::Index>(out.poses.size())) + " x " +
+               std::to_string(variable_count()));
 }
 
 void Hand::do_body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
@@ -189,9 +210,12 @@ void Hand::do_body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
 
 const char* to_string(BodyShape shape) {
   switch (shape) {
-    case BodyShape::sphere: return "sphere";
-    case BodyShape::capsule: return "capsule";
-    case BodyShape::box: return "box";
+    case BodyShape::sphere:
+      return "sphere";
+    case BodyShape::capsule:
+      return "capsule";
+    case BodyShape::box:
+      return "box";
   }
   return "unknown";
 }
@@ -211,7 +235,8 @@ FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wre
   FcResult result;
   try {
     const auto contacts = static_cast<std::size_t>(wrenches.cols()) / wrenches_per_contact;
-    if (const Capability capability = supports(contacts, wrenches_per_contact, static_cast<std::size_t>(wrenches.rows()));
+    if (const Capability capability =
+            supports(contacts, wrenches_per_contact, static_cast<std::size_t>(wrenches.rows()));
         !capability.supported)
       return {FcStatus::degenerate, 0.0, who() + capability.reason};
     result = do_evaluate(wrenches, wrenches_per_contact);
@@ -250,8 +275,10 @@ void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<G
     if (box.contains(grasp)) continue;
     std::string regions;
     for (const CircularInterval& region : box.regions())
-      regions += (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
-    throw PluginError(detail::plugin_entry(kKind, *this, "sample") + "returned " + grasp.to_string() + ", outside its box " + regions);
+      regions +=
+          (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
+    throw PluginError(detail::plugin_entry(kKind, *this, "sample") + "returned " + grasp.to_string() +
+                      ", outside its box " + regions);
   }
 }
 
@@ -286,7 +313,8 @@ IkResult IkSolver::solve(const Hand& hand, const IkRequest& request) const {
   try {
     fingers = hand.finger_count();
     if (request.reachability == nullptr) return fail(who() + "no reachability criterion in the request");
-    if (&request.reachability->hand() != &hand) return fail(who() + "the request's reachability criterion is for another hand");
+    if (&request.reachability->hand() != &hand)
+      return fail(who() + "the request's reachability criterion is for another hand");
     const auto n = static_cast<Eigen::Index>(fingers);
     if (request.targets.points.cols() != n || request.targets.normals.cols() != n)
       return fail(who() + "expected " + std::to_string(fingers) + " contact targets");
