@@ -348,11 +348,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("start", po::value(&start)->default_value("random"),
          "first start 'i,j,...' in finger order, or 'random' (the best-epsilon random FC grasp)");
     store_section("search", options, entries, config);
-    std::string why;
-    if (!search.IsValid(&why)) {
-      const auto colon = why.find(':');
-      throw InputError(location_of(config, name, "search", why.substr(0, colon)) + ":" + why.substr(colon + 1));
-    }
+    if (const std::optional<OptionProblem> problem = search.problem())
+      throw InputError(location_of(config, name, "search", problem->key) + ": " + problem->message);
   }
   // [output]
   {

@@ -81,19 +81,15 @@ const char* to_string(CheckStatus status) {
   return "unknown";
 }
 
-bool ReachCriterion::IsValid(std::string* why) const {
-  const auto fail = [&](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
+std::optional<OptionProblem> ReachCriterion::problem() const {
   if (!(std::isfinite(reach_tolerance) && reach_tolerance >= 0.0))
-    return fail("reach_tolerance: expected a finite number >= 0");
-  if (!(finger_tolerance > 0.0)) return fail("finger_tolerance: expected a number > 0 (inf: no per-finger bound)");
+    return OptionProblem{"reach_tolerance", "expected a finite number >= 0"};
+  if (!(finger_tolerance > 0.0)) return OptionProblem{"finger_tolerance", "expected a number > 0 (inf: no per-finger bound)"};
   if (!(normal_tolerance_deg > 0.0 && normal_tolerance_deg <= 180.0))
-    return fail("normal_tolerance: expected an angle in degrees in (0, 180]");
+    return OptionProblem{"normal_tolerance", "expected an angle in degrees in (0, 180]"};
   if (!(std::isfinite(penetration_tolerance) && penetration_tolerance >= 0.0))
-    return fail("penetration_tolerance: expected a finite number >= 0");
-  return true;
+    return OptionProblem{"penetration_tolerance", "expected a finite number >= 0"};
+  return std::nullopt;
 }
 
 bool ReachReport::feasible() const {

@@ -32,19 +32,15 @@ const char* to_string(SearchStatus status) {
   return "unknown";
 }
 
-bool SearchOptions::IsValid(std::string* why) const {
-  const auto fail = [&](const char* message) {
-    if (why) *why = message;
-    return false;
-  };
-  if (!(quality_ratio > 0.0 && quality_ratio <= 1.0)) return fail("quality_ratio: expected a number in (0, 1]");
-  if (!reach.IsValid(why)) return false;
-  if (max_iterations == 0) return fail("max_iterations: expected an integer >= 1");
-  if (max_evaluations == 0) return fail("max_evaluations: expected an integer >= 1");
-  if (!(max_seconds > 0.0)) return fail("max_seconds: expected a number > 0");
-  if (max_starts == 0) return fail("max_starts: expected an integer >= 1");
-  if (start_candidates == 0) return fail("start_candidates: expected an integer >= 1");
-  return true;
+std::optional<OptionProblem> SearchOptions::problem() const {
+  if (!(quality_ratio > 0.0 && quality_ratio <= 1.0)) return OptionProblem{"quality_ratio", "expected a number in (0, 1]"};
+  if (auto found = reach.problem()) return found;
+  if (max_iterations == 0) return OptionProblem{"max_iterations", "expected an integer >= 1"};
+  if (max_evaluations == 0) return OptionProblem{"max_evaluations", "expected an integer >= 1"};
+  if (!(max_seconds > 0.0)) return OptionProblem{"max_seconds", "expected a number > 0"};
+  if (max_starts == 0) return OptionProblem{"max_starts", "expected an integer >= 1"};
+  if (start_candidates == 0) return OptionProblem{"start_candidates", "expected an integer >= 1"};
+  return std::nullopt;
 }
 
 namespace {

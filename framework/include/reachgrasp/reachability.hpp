@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,8 +36,8 @@ struct ReachCriterion {
   bool check_hand_object = true;
   bool check_hand_self = true;
 
-  // False, with "key: expected ..." in *why, when a field is out of range.
-  bool IsValid(std::string* why) const;
+  // The first field out of range: its key and what is expected (as Plugin::validate()).
+  std::optional<OptionProblem> problem() const;
 };
 
 // The outcome of one check.

@@ -41,8 +41,9 @@ struct SearchOptions {
   // early with status `interrupted`. Checked between cost evaluations.
   const std::atomic<bool>* interrupt = nullptr;
 
-  // False, with the key and why, when a field is out of range.
-  bool IsValid(std::string* why) const;
+  // The first field out of range (the criterion's included): its key and what is expected
+  // (as Plugin::validate()), never a message to take apart.
+  std::optional<OptionProblem> problem() const;
 };
 
 enum class SearchStatus {
