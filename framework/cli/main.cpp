@@ -100,7 +100,8 @@ void check_address_space() {
 
 int interrupted_exit_code() { return 128 + static_cast<int>(g_signal); }
 
-// What loading polls: the signals, no deadline (max_seconds is the search's budget).
+// What loading polls, and what the search and check then watch: the signals, no deadline
+// (max_seconds is the search's own budget).
 StopToken interrupt_token() { return StopToken(&g_interrupt, StopToken::Clock::time_point::max()); }
 
 const char* kUsage =
@@ -171,8 +172,7 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
-  Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
-  experiment.search.interrupt = &g_interrupt;
+  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   OutputDirectory output(line.out.empty() ? default_output_directory("out", line.experiment) : fs::path(line.out),
                          {"result.json", "figure.svg"});
   const fs::path& out = output.path();
@@ -208,8 +208,7 @@ int run(const CommandLine& line) {
 
 int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
-  Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
-  experiment.search.interrupt = &g_interrupt;  // ends a long IK early
+  const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
   check_contacts(grasp, experiment.hand->finger_count(), experiment.object->size(), "--contacts " + line.contacts);
   std::cout << check_json(experiment, check_grasp(experiment, grasp)) << std::flush;

@@ -365,7 +365,7 @@ std::vector<BenchCell> expand_cells(const BenchSpec& spec, const StopToken& stop
   return cells;
 }
 
-// What loading a cell polls: the interrupt, no deadline.
+// What loading a cell polls, and its search then watches: the interrupt, no deadline.
 StopToken loading_stop(const BenchOptions& options) {
   return StopToken(options.interrupt, StopToken::Clock::time_point::max());
 }
@@ -433,8 +433,7 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       bool failed = false;
       try {
         const auto begin = std::chrono::steady_clock::now();
-        Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader, loading_stop(options));
-        experiment.search.interrupt = options.interrupt;
+        const Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader, loading_stop(options));
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         const SearchResult result = run_search(experiment);
         if (result.status == SearchStatus::interrupted) return;  // not a finished run

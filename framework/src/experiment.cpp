@@ -324,6 +324,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   experiment.ik = configure_plugin<IkSolver>("ik", "closed_form", entries, name, loader, config);
   // [search]
   SearchOptions& search = experiment.search;
+  search.interrupt = stop.interrupt();
   std::string start;
   {
     po::options_description options("[search]");

@@ -55,7 +55,8 @@ struct Experiment {
 // loads the plugins, validates every value and builds the object. Unknown sections or
 // keys, values of the wrong type or out of range, plugin combinations a plugin declares
 // it cannot handle: InputError naming the file, line, key and what was expected. Reading
-// the object polls `stop` (Interrupted when it asks).
+// the object polls `stop` (Interrupted when it asks), and the search and check of the
+// experiment watch its interrupt flag (SearchOptions::interrupt).
 Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                            const PluginLoader& loader, const StopToken& stop = {});
 

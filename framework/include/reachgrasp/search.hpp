@@ -37,8 +37,9 @@ struct SearchOptions {
   // step 4, on stagnation instead of exhaustion); 0: never (the paper's walk).
   std::size_t restart_after = 0;
   std::optional<Grasp> start;           // the first start, in finger order (to reproduce a figure)
-  // Not from the experiment file: set by the caller (e.g. on SIGINT) to stop the search
-  // early with status `interrupted`. Checked between cost evaluations.
+  // Not from the experiment file: a flag (set e.g. on SIGINT) that stops the search early
+  // with status `interrupted`; the IK calls poll it too. load_experiment takes it from the
+  // stop token it is given.
   const std::atomic<bool>* interrupt = nullptr;
 
   // The first field out of range (the criterion's included): its key and what is expected

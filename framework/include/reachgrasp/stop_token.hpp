@@ -19,6 +19,8 @@ class StopToken {
   bool stop_requested() const {
     return (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) || Clock::now() >= deadline_;
   }
+  // The interrupt flag it watches (null: none).
+  const std::atomic<bool>* interrupt() const { return interrupt_; }
 
  private:
   const std::atomic<bool>* interrupt_ = nullptr;
