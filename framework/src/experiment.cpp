@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -137,6 +138,30 @@ std::string known_keys(const po::options_description& options) {
 // Gives the entries of one section their types through `options` (whose values are
 // bound to fields), applies the defaults, and records the effective configuration.
 // Returns the keys that were set explicitly.
+// Why `value` cannot be stored for `key` (an unknown key, a value of the wrong type), or
+// nothing once it is stored into `values`.
+struct StoreProblem {
+  bool unknown_key = false;
+  std::string message;  // "unknown key 'k' (known keys: ...)" or "expected ..."
+};
+std::optional<StoreProblem> store_value(const po::options_description& options, const std::string& key,
+                                        const std::string& value, po::variables_map& values) {
+  const po::option_description* description = options.find_nothrow(key, false);
+  if (description == nullptr) return StoreProblem{true, "unknown key '" + key + "' (known keys: " + known_keys(options) + ")"};
+  const po::value_semantic* semantic = description->semantic().get();
+  // lexical_cast reads "-1" as a huge unsigned value; refuse it here.
+  if (is_unsigned(semantic) && value.find('-') != std::string::npos)
+    return StoreProblem{false, "expected " + expected_value(semantic)};
+  po::parsed_options parsed(&options);
+  parsed.options.emplace_back(key, std::vector<std::string>{value});
+  try {
+    po::store(parsed, values);
+  } catch (const po::error&) {
+    return StoreProblem{false, "expected " + expected_value(semantic)};
+  }
+  return std::nullopt;
+}
+
 std::set<std::string> store_section(const std::string& section, const po::options_description& options,
                                     const std::vector<RawEntry>& entries, std::vector<ConfigEntry>& config) {
   po::variables_map values;
@@ -144,22 +169,9 @@ std::set<std::string> store_section(const std::string& section, const po::option
   std::map<std::string, std::string> origins;
   for (const RawEntry& entry : entries) {
     if (entry.section != section) continue;
-    const std::string where = entry.origin + ": [" + section + "] " + entry.key + " = " + entry.value;
-    const po::option_description* description = options.find_nothrow(entry.key, false);
-    if (description == nullptr)
-      throw InputError(entry.origin + ": [" + section + "] unknown key '" + entry.key + "' (known keys: " +
-                       known_keys(options) + ")");
-    const po::value_semantic* semantic = description->semantic().get();
-    // lexical_cast reads "-1" as a huge unsigned value; refuse it here.
-    if (is_unsigned(semantic) && entry.value.find('-') != std::string::npos)
-      throw InputError(where + ": expected " + expected_value(semantic));
-    po::parsed_options parsed(&options);
-    parsed.options.emplace_back(entry.key, std::vector<std::string>{entry.value});
-    try {
-      po::store(parsed, values);
-    } catch (const po::error&) {
-      throw InputError(where + ": expected " + expected_value(semantic));
-    }
+    if (const std::optional<StoreProblem> problem = store_value(options, entry.key, entry.value, values))
+      throw InputError(entry.origin + ": [" + section + "] " +
+                       (problem->unknown_key ? "" : entry.key + " = " + entry.value + ": ") + problem->message);
     given.insert(entry.key);
     origins[entry.key] = entry.origin;
   }
@@ -228,6 +240,18 @@ void require(bool ok, const std::vector<ConfigEntry>& config, const std::string&
 }
 
 }  // namespace
+
+std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values) {
+  po::options_description options;
+  detail::call_plugin(plugin.descriptor().kind, plugin, "declare_options", [&] { plugin.declare_options(options); });
+  po::variables_map stored;
+  for (const auto& [key, value] : values)
+    if (std::optional<StoreProblem> problem = store_value(options, key, value, stored))
+      return OptionProblem{key, std::move(problem->message)};
+  po::store(po::parsed_options(&options), stored);  // the defaults of keys not given
+  po::notify(stored);
+  return detail::call_plugin(plugin.descriptor().kind, plugin, "validate", [&] { return plugin.validate(); });
+}
 
 std::string Experiment::where(const std::string& section, const std::string& key) const {
   return location_of(config, file.string(), section, key);

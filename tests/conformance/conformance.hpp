@@ -1,18 +1,13 @@
 #pragma once
-// What the conformance suites share: plugins set up as the experiment reader sets them
-// up, and random configurations of a hand.
+// What the conformance suites share: whether a plugin is built, and random
+// configurations of a hand. (Plugins are configured with the library's own
+// configure_plugin_options, experiment.hpp.)
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <optional>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <boost/program_options/options_description.hpp>
-#include <boost/program_options/parsers.hpp>
-#include <boost/program_options/variables_map.hpp>
 
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/plugin.hpp"
@@ -23,21 +18,6 @@ namespace reachgrasp::conformance {
 inline bool plugin_built(const std::string& kind, const std::string& name,
                          const std::filesystem::path& directory = REACHGRASP_PLUGIN_DIR) {
   return std::filesystem::exists(directory / ("libreachgrasp_" + kind + "_" + name + ".so"));
-}
-
-// Sets a plugin's options as the experiment reader does: store the given keys, then the
-// defaults of the others, notify, validate. Returns the validation problem, if any.
-inline std::optional<OptionProblem> configure(Plugin& plugin, const std::map<std::string, std::string>& values) {
-  namespace po = boost::program_options;
-  po::options_description options;
-  plugin.declare_options(options);
-  po::parsed_options parsed(&options);
-  for (const auto& [key, value] : values) parsed.options.emplace_back(key, std::vector<std::string>{value});
-  po::variables_map stored;
-  po::store(parsed, stored);
-  po::store(po::parsed_options(&options), stored);
-  po::notify(stored);
-  return plugin.validate();
 }
 
 // A random configuration within a hand's bounds: bounded variables uniform within them;

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "conformance.hpp"
+#include "reachgrasp/experiment.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 
@@ -46,7 +47,7 @@ class HandConformance : public ::testing::TestWithParam<HandCase> {
     if (!conformance::plugin_built("hand", GetParam().name, GetParam().directory))
       GTEST_SKIP() << "hand plugin '" << GetParam().name << "' is not built";
     hand_ = loader_.load<Hand>(GetParam().name);
-    const auto problem = conformance::configure(*hand_, {});
+    const auto problem = configure_plugin_options(*hand_, {});
     ASSERT_FALSE(problem) << problem->key << ": " << problem->message;
     hand_->variable_bounds(lower_, upper_);
   }

@@ -26,12 +26,10 @@
 #include <tuple>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
-#include <boost/program_options/parsers.hpp>
-#include <boost/program_options/variables_map.hpp>
 #include <gtest/gtest.h>
 
 #include "conformance.hpp"
+#include "reachgrasp/experiment.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/plugin_loader.hpp"
@@ -39,8 +37,6 @@
 
 namespace reachgrasp {
 namespace {
-
-namespace po = boost::program_options;
 
 const std::string kSolvers[] = {"ceres", "nlopt", "lm"};
 
@@ -64,7 +60,6 @@ void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name; }
 constexpr int kRoundTrips = 200;
 constexpr double kRequiredSuccess = 0.99;
 
-using conformance::configure;
 using conformance::plugin_built;
 
 double median(std::vector<double> values) {
@@ -97,7 +92,7 @@ class IkConformance : public ::testing::TestWithParam<Param> {
       GTEST_SKIP() << "hand plugin '" << hand_case.name << "' is not built (no library in " << REACHGRASP_PLUGIN_DIR
                    << ")";
     hand_ = loader_.load<Hand>(hand_case.name);
-    const auto hand_problem = configure(*hand_, {});
+    const auto hand_problem = configure_plugin_options(*hand_, {});
     ASSERT_FALSE(hand_problem) << hand_problem->key << ": " << hand_problem->message;
     solver_ = make_solver({});
     const Capability capability = solver_->supports(*hand_);
@@ -119,7 +114,7 @@ class IkConformance : public ::testing::TestWithParam<Param> {
 
   PluginPtr<IkSolver> make_solver(const std::map<std::string, std::string>& values) const {
     PluginPtr<IkSolver> solver = loader_.load<IkSolver>(solver_name());
-    const auto problem = configure(*solver, values);
+    const auto problem = configure_plugin_options(*solver, values);
     EXPECT_FALSE(problem) << problem->key << ": " << problem->message;
     return solver;
   }
@@ -357,7 +352,7 @@ TEST_P(IkConformance, DeterministicAndThreadSafe) {
 TEST_P(IkConformance, AgreesWithTheClosedForm) {
   if (!hand_->has_closed_form()) GTEST_SKIP() << "hand '" << hand_case().name << "' has no closed form";
   const PluginPtr<IkSolver> closed_form = loader_.load<IkSolver>("closed_form");
-  ASSERT_FALSE(configure(*closed_form, {}));
+  ASSERT_FALSE(configure_plugin_options(*closed_form, {}));
   ASSERT_TRUE(closed_form->supports(*hand_).supported);
   ASSERT_EQ(hand_->finger_count(), 2u) << "the closed-form agreement is written for two-finger hands";
   // The hand's largest fingertip distance L, from the closed form on a far pair: R = d − L.
@@ -466,14 +461,14 @@ class IkOptions : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(IkOptions, DefaultsAreValidAndBadValuesAreRefused) {
-  EXPECT_FALSE(configure(*load(), {}));
+  EXPECT_FALSE(configure_plugin_options(*load(), {}));
   for (const auto& [key, value] : std::map<std::string, std::string>{
            {"max_iterations", "0"}, {"starts", "-1"}}) {
-    const auto problem = configure(*load(), {{key, value}});
+    const auto problem = configure_plugin_options(*load(), {{key, value}});
     ASSERT_TRUE(problem) << key << " = " << value << " accepted";
     EXPECT_EQ(problem->key, key);
   }
-  EXPECT_FALSE(configure(*load(), {{"starts", "1"}, {"max_iterations", "5"}}));
+  EXPECT_FALSE(configure_plugin_options(*load(), {{"starts", "1"}, {"max_iterations", "5"}}));
 }
 
 TEST_P(IkOptions, LoadsUnderItsNameAndSaysWhatItHandles) {
@@ -491,7 +486,7 @@ TEST(IkNlopt, AlgorithmNamesAreValidated) {
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   for (const std::string bad : {"LD_NOPE", "GN_DIRECT", "LN_PRAXIS", "LN_NEWUOA", "AUGLAG", "ld_slsqp", ""}) {
     const auto solver = loader.load<IkSolver>("nlopt");
-    const auto problem = configure(*solver, {{"algorithm", bad}});
+    const auto problem = configure_plugin_options(*solver, {{"algorithm", bad}});
     ASSERT_TRUE(problem) << "'" << bad << "' accepted";
     EXPECT_EQ(problem->key, "algorithm");
     EXPECT_NE(problem->message.find("LD_SLSQP, "), std::string::npos) << problem->message;
@@ -502,7 +497,7 @@ TEST(IkNlopt, AlgorithmNamesAreValidated) {
 TEST(IkNlopt, EveryOfferedAlgorithmSolvesTwoFingerRoundTrips) {
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const auto hand = loader.load<Hand>("two_finger_opening");
-  ASSERT_FALSE(configure(*hand, {}));
+  ASSERT_FALSE(configure_plugin_options(*hand, {}));
   ReachCriterion criterion;
   criterion.reach_tolerance = 1e-3;
   const Reachability reach(*hand, nullptr, criterion);
@@ -510,7 +505,7 @@ TEST(IkNlopt, EveryOfferedAlgorithmSolvesTwoFingerRoundTrips) {
        {"LD_SLSQP", "LD_MMA", "LD_CCSAQ", "LD_LBFGS", "LD_TNEWTON_PRECOND_RESTART", "LD_TNEWTON_PRECOND",
         "LD_TNEWTON_RESTART", "LD_TNEWTON", "LD_VAR1", "LD_VAR2", "LN_BOBYQA", "LN_COBYLA", "LN_NELDERMEAD", "LN_SBPLX"}) {
     const auto solver = loader.load<IkSolver>("nlopt");
-    const auto problem = configure(*solver, {{"algorithm", algorithm}, {"max_iterations", "5000"}});
+    const auto problem = configure_plugin_options(*solver, {{"algorithm", algorithm}, {"max_iterations", "5000"}});
     ASSERT_FALSE(problem) << algorithm << ": " << problem->message;
     std::mt19937_64 random(17);
     std::uniform_real_distribution<double> coordinate(-10.0, 10.0), distance(0.0, 6.0),

@@ -9,20 +9,16 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
-#include <boost/program_options/parsers.hpp>
-#include <boost/program_options/variables_map.hpp>
 #include <gtest/gtest.h>
 
 #include "conformance.hpp"
+#include "reachgrasp/experiment.hpp"
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/sampler.hpp"
 
 namespace reachgrasp {
 namespace {
-
-namespace po = boost::program_options;
 
 struct SamplerCase {
   std::string name;
@@ -42,7 +38,7 @@ const std::size_t kSampleCounts[] = {1, 7, 20, 100};
 
 // Sets a plugin's options as the experiment reader does (conformance.hpp); no problem.
 void configure(Plugin& plugin, const std::map<std::string, std::string>& values) {
-  const auto problem = conformance::configure(plugin, values);
+  const auto problem = configure_plugin_options(plugin, values);
   ASSERT_FALSE(problem) << problem->key << ": " << problem->message;
 }
 

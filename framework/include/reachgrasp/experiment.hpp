@@ -3,7 +3,9 @@
 // [search] [output], read with Boost.Program_options (DESIGN §3).
 
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,12 @@ struct Experiment {
 // experiment watch its interrupt flag (SearchOptions::interrupt).
 Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                            const PluginLoader& loader, const StopToken& stop = {});
+
+// Sets a plugin's options from `values` (key -> text) as the experiment reader sets a
+// section's (the defaults of the keys not given, then validate()): for plugins made
+// outside an experiment (tests, programs). The problem of an unknown key, a value of the
+// wrong type or a value validate() refuses, or none.
+std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values);
 
 // Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
 SearchResult run_search(const Experiment& experiment);
