@@ -267,7 +267,6 @@ void write_summary(Database& db, std::ostream& out, OutputDirectory* output) {
 
 BenchSpec read_bench_file(const fs::path& file) {
   const std::string content = text::read_text_file(file, "benchmark file", 1 << 20);
-  std::istringstream in(content);
   BenchSpec spec;
   spec.file = file;
   // FNV-1a, 64 bits: identifies the file's content (not a cryptographic digest).
@@ -277,16 +276,11 @@ BenchSpec read_bench_file(const fs::path& file) {
   hex << std::hex << std::setw(16) << std::setfill('0') << hash;
   spec.hash = hex.str();
   std::set<std::string> axis_keys;
-  std::string line;
   bool runs_given = false;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::string where = file.string() + ":" + std::to_string(number);
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const auto equals = line.find('=');
-    if (equals == std::string::npos) throw InputError(where + ": expected 'key = value', got '" + line + "'");
-    const std::string key = trim(line.substr(0, equals)), value = trim(line.substr(equals + 1));
-    const std::string at = where + ": " + key + " = " + value;
+  for (const text::KeyValue& line : text::read_key_values(content, file.string())) {
+    const std::string& key = line.key;
+    const std::string& value = line.value;
+    const std::string at = line.origin + ": " + key + " = " + value;
     if (value.empty()) throw InputError(at + ": expected a value");
     if (key == "experiment") {
       const fs::path path = fs::path(value).is_absolute() ? fs::path(value) : file.parent_path() / value;

@@ -50,32 +50,19 @@ struct RawEntry {
 // The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
 // as text; Boost.Program_options gives them their types per section below.
 std::vector<RawEntry> read_entries(const fs::path& file) {
-  std::istringstream in(text::read_text_file(file, "experiment file", 1 << 20));
+  const auto check_section = [](const std::string& section, const std::string& origin) {
+    if (!is_section(section))
+      throw InputError(origin + ": unknown section [" + section + "] (sections: " + known_sections() + ")");
+  };
   std::vector<RawEntry> entries;
-  std::string section;
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const std::string origin = file.string() + ":" + std::to_string(number);
-    line = trim(line.substr(0, line.find_first_of("#;")));
-    if (line.empty()) continue;
-    if (line.front() == '[') {
-      if (line.back() != ']') throw InputError(origin + ": expected a section header like [object], got '" + line + "'");
-      section = trim(line.substr(1, line.size() - 2));
-      if (!is_section(section))
-        throw InputError(origin + ": unknown section [" + section + "] (sections: " + known_sections() + ")");
-      continue;
-    }
-    const auto equals = line.find('=');
-    if (equals == std::string::npos)
-      throw InputError(origin + ": expected 'key = value', got '" + line + "'");
-    if (section.empty()) throw InputError(origin + ": key outside any section: '" + line + "'");
-    RawEntry entry{section, trim(line.substr(0, equals)), trim(line.substr(equals + 1)), origin};
-    if (entry.key.empty()) throw InputError(origin + ": missing key before '='");
+  for (text::KeyValue& line :
+       text::read_key_values(text::read_text_file(file, "experiment file", 1 << 20), file.string(), check_section)) {
+    if (line.section.empty()) throw InputError(line.origin + ": key outside any section: '" + line.key + " = " + line.value + "'");
     for (const RawEntry& previous : entries)
-      if (previous.section == entry.section && previous.key == entry.key)
-        throw InputError(origin + ": [" + section + "] " + entry.key + " is set twice (first at " +
+      if (previous.section == line.section && previous.key == line.key)
+        throw InputError(line.origin + ": [" + line.section + "] " + line.key + " is set twice (first at " +
                          previous.origin + ")");
-    entries.push_back(std::move(entry));
+    entries.push_back({std::move(line.section), std::move(line.key), std::move(line.value), std::move(line.origin)});
   }
   return entries;
 }

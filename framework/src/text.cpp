@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <sstream>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -44,6 +45,31 @@ std::string read_text_file(const std::filesystem::path& file, const std::string&
   }
   content.resize(read_so_far);
   return content;
+}
+
+std::vector<KeyValue> read_key_values(const std::string& content, const std::string& name,
+                                      const std::function<void(const std::string&, const std::string&)>& on_section) {
+  std::istringstream in(content);
+  std::vector<KeyValue> entries;
+  std::string section;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    const std::string origin = name + ":" + std::to_string(number);
+    line = trim(line.substr(0, line.find_first_of("#;")));
+    if (line.empty()) continue;
+    if (line.front() == '[' && on_section) {
+      if (line.back() != ']') throw InputError(origin + ": expected a section header like [object], got '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      on_section(section, origin);
+      continue;
+    }
+    const auto equals = line.find('=');
+    if (equals == std::string::npos) throw InputError(origin + ": expected 'key = value', got '" + line + "'");
+    KeyValue entry{section, trim(line.substr(0, equals)), trim(line.substr(equals + 1)), origin};
+    if (entry.key.empty()) throw InputError(origin + ": missing key before '='");
+    entries.push_back(std::move(entry));
+  }
+  return entries;
 }
 
 }  // namespace reachgrasp::text

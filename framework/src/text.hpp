@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/stop_token.hpp"
@@ -22,6 +24,22 @@ inline void stop_if_requested(const StopToken& stop, const std::string& input) {
 // Interrupted when `stop` asks between chunks.
 std::string read_text_file(const std::filesystem::path& file, const std::string& what, std::uintmax_t max_bytes,
                            const StopToken& stop = {});
+
+// One `key = value` line of an INI-like file.
+struct KeyValue {
+  std::string section;  // the last `[section]` header before it ("" before any)
+  std::string key;
+  std::string value;
+  std::string origin;   // "FILE:LINE"
+};
+
+// The `key = value` lines of `content` (read from `name`), in order: `#` and `;` start
+// comments, blank lines are skipped, keys and values are trimmed. `[section]` headers are
+// allowed only when `on_section` is given; it is called with each header's name and
+// origin ("FILE:LINE") and may throw. Throws InputError "FILE:LINE: ..." for a line that
+// is neither, a header that is not closed or not allowed, an empty key.
+std::vector<KeyValue> read_key_values(const std::string& content, const std::string& name,
+                                      const std::function<void(const std::string&, const std::string&)>& on_section = {});
 
 // `text` without leading and trailing blanks (spaces, tabs, carriage returns).
 inline std::string trim(const std::string& text) {
