@@ -16,7 +16,7 @@
 
 namespace reachgrasp {
 
-// A benchmark file: INI-like `key = value` lines, `#` comments, no sections.
+// A benchmark file: INI-like `key = value` lines, `#` and `;` comments, no sections.
 //   experiment = PATH          repeatable, relative to the benchmark file
 //   runs = R                   runs per cell (>= 1, default 1)
 //   section.key = A B C        alternatives of an experiment key; `1..20` is a range
