@@ -57,7 +57,8 @@ std::vector<RawEntry> read_entries(const fs::path& file) {
   std::vector<RawEntry> entries;
   for (text::KeyValue& line :
        text::read_key_values(text::read_text_file(file, "experiment file", 1 << 20), file.string(), check_section)) {
-    if (line.section.empty()) throw InputError(line.origin + ": key outside any section: '" + line.key + " = " + line.value + "'");
+    if (line.section.empty())
+      throw InputError(line.origin + ": key outside any section: '" + line.key + " = " + line.value + "'");
     for (const RawEntry& previous : entries)
       if (previous.section == line.section && previous.key == line.key)
         throw InputError(line.origin + ": [" + line.section + "] " + line.key + " is set twice (first at " +
@@ -122,9 +123,6 @@ std::string known_keys(const po::options_description& options) {
   return list;
 }
 
-// Gives the entries of one section their types through `options` (whose values are
-// bound to fields), applies the defaults, and records the effective configuration.
-// Returns the keys that were set explicitly.
 // Why `value` cannot be stored for `key` (an unknown key, a value of the wrong type), or
 // nothing once it is stored into `values`.
 struct StoreProblem {
@@ -134,7 +132,8 @@ struct StoreProblem {
 std::optional<StoreProblem> store_value(const po::options_description& options, const std::string& key,
                                         const std::string& value, po::variables_map& values) {
   const po::option_description* description = options.find_nothrow(key, false);
-  if (description == nullptr) return StoreProblem{true, "unknown key '" + key + "' (known keys: " + known_keys(options) + ")"};
+  if (description == nullptr)
+    return StoreProblem{true, "unknown key '" + key + "' (known keys: " + known_keys(options) + ")"};
   const po::value_semantic* semantic = description->semantic().get();
   // lexical_cast reads "-1" as a huge unsigned value; refuse it here.
   if (is_unsigned(semantic) && value.find('-') != std::string::npos)
@@ -149,6 +148,9 @@ std::optional<StoreProblem> store_value(const po::options_description& options, 
   return std::nullopt;
 }
 
+// Gives the entries of one section their types through `options` (whose values are
+// bound to fields), applies the defaults, and records the effective configuration.
+// Returns the keys that were set explicitly.
 std::set<std::string> store_section(const std::string& section, const po::options_description& options,
                                     const std::vector<RawEntry>& entries, std::vector<ConfigEntry>& config) {
   po::variables_map values;
@@ -228,7 +230,8 @@ void require(bool ok, const std::vector<ConfigEntry>& config, const std::string&
 
 }  // namespace
 
-std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values) {
+std::optional<OptionProblem> configure_plugin_options(Plugin& plugin,
+                                                      const std::map<std::string, std::string>& values) {
   po::options_description options;
   detail::call_plugin(plugin.descriptor().kind, plugin, "declare_options", [&] { plugin.declare_options(options); });
   po::variables_map stored;
