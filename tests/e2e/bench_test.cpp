@@ -127,7 +127,8 @@ TEST(Bench, MergeRefusesShardsOfAnotherBenchmarkAndReportsMissingCells) {
 // busy timeout (5 s) ends the benchmark with exit 2 and the reason.
 TEST(Bench, ALockOnTheDatabaseDelaysTheBenchOrEndsItWithTheReason) {
   const fs::path dir = scratch_directory("bench_locked");
-  const fs::path bench = write_bench_file(dir, "experiment = " + paper_experiment("ex3_sah_rectangle") + "\nsearch.seed = 1..3\n");
+  // Twelve runs (seconds of work): the lock is taken while rows remain to be written.
+  const fs::path bench = write_bench_file(dir, "experiment = " + paper_experiment("ex3_sah_rectangle") + "\nsearch.seed = 1..12\n");
   for (const int hold_ms : {1000, 7000}) {
     const fs::path out = dir / ("out" + std::to_string(hold_ms));
     auto command = std::async(std::launch::async, [&] { return run_command({"bench", bench.string(), "--out", out.string(), "--jobs", "2"}); });
@@ -144,7 +145,7 @@ TEST(Bench, ALockOnTheDatabaseDelaysTheBenchOrEndsItWithTheReason) {
     const CommandResult result = command.get();
     if (hold_ms == 1000) {
       EXPECT_EQ(result.exit_code, 0) << result.err;
-      EXPECT_EQ(runs_without_timings(out / "bench.db").size(), 3u);
+      EXPECT_EQ(runs_without_timings(out / "bench.db").size(), 12u);
     } else {
       EXPECT_EQ(result.exit_code, 2) << result.err;
       EXPECT_NE(result.err.find("bench.db: database is locked (held by another process for more than 5 s)"), std::string::npos)
