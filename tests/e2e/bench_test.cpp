@@ -123,33 +123,44 @@ TEST(Bench, MergeRefusesShardsOfAnotherBenchmarkAndReportsMissingCells) {
 }
 
 // Issue 11: a benchmark whose bench.db a reader held aborted (exit 134: an exception in a
-// worker thread). A lock held briefly now only delays a write; one held past SQLite's
-// busy timeout (5 s) ends the benchmark with exit 2 and the reason.
+// worker thread). A lock held for 1 s only delays a write (SQLite's busy timeout is 5 s);
+// a lock held until the benchmark ends makes its next write fail after 5 s: exit 2 and
+// the reason. Neither depends on how fast the runs are (the sanitizer build is ~30x
+// slower); the benchmark has enough runs to be still writing when the lock is taken.
 TEST(Bench, ALockOnTheDatabaseDelaysTheBenchOrEndsItWithTheReason) {
   const fs::path dir = scratch_directory("bench_locked");
-  // Twelve runs (seconds of work): the lock is taken while rows remain to be written.
-  const fs::path bench = write_bench_file(dir, "experiment = " + paper_experiment("ex3_sah_rectangle") + "\nsearch.seed = 1..12\n");
-  for (const int hold_ms : {1000, 7000}) {
-    const fs::path out = dir / ("out" + std::to_string(hold_ms));
-    auto command = std::async(std::launch::async, [&] { return run_command({"bench", bench.string(), "--out", out.string(), "--jobs", "2"}); });
-    sqlite3* db = nullptr;
+  for (const bool held_to_the_end : {false, true}) {
+    const fs::path out = dir / (held_to_the_end ? "held" : "brief");
+    const fs::path files = out.string() + "_files";
+    fs::create_directories(files);
+    const fs::path bench = write_bench_file(files, "experiment = " + paper_experiment("ex3_sah_rectangle") +
+                                                       (held_to_the_end ? "\nsearch.seed = 1..12\n" : "\nsearch.seed = 1..3\n"));
+    auto command = std::async(std::launch::async, [&] {
+      return run_command({"bench", bench.string(), "--out", out.string(), "--jobs", "2"});
+    });
     // As soon as the database exists, lock it as a writer would (readers then wait too).
-    for (int waited = 0; !fs::exists(out / "bench.db") && waited < 30000; waited += 5)
+    for (int waited = 0; !fs::exists(out / "bench.db") && waited < 60000; waited += 5)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open((out / "bench.db").c_str(), &db), SQLITE_OK);
-    sqlite3_busy_timeout(db, 30000);
+    sqlite3_busy_timeout(db, 60000);
     ASSERT_EQ(sqlite3_exec(db, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
-    std::this_thread::sleep_for(std::chrono::milliseconds(hold_ms));
+    CommandResult result;
+    if (held_to_the_end) {
+      result = command.get();
+    } else {
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
     sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
     sqlite3_close(db);
-    const CommandResult result = command.get();
-    if (hold_ms == 1000) {
-      EXPECT_EQ(result.exit_code, 0) << result.err;
-      EXPECT_EQ(runs_without_timings(out / "bench.db").size(), 12u);
-    } else {
+    if (held_to_the_end) {
       EXPECT_EQ(result.exit_code, 2) << result.err;
       EXPECT_NE(result.err.find("bench.db: database is locked (held by another process for more than 5 s)"), std::string::npos)
           << result.err;
+    } else {
+      result = command.get();
+      EXPECT_EQ(result.exit_code, 0) << result.err;
+      EXPECT_EQ(runs_without_timings(out / "bench.db").size(), 3u);
     }
   }
   fs::remove_all(dir);
