@@ -40,12 +40,8 @@ std::string known_sections() {
   return list;
 }
 
-struct RawEntry {
-  std::string section;
-  std::string key;
-  std::string value;
-  std::string origin;  // "FILE:LINE" or "--set"
-};
+// One key of the file or of a --set (origin "FILE:LINE" or "--set ...").
+using RawEntry = text::KeyValue;
 
 // The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
 // as text; Boost.Program_options gives them their types per section below.
@@ -55,7 +51,7 @@ std::vector<RawEntry> read_entries(const fs::path& file) {
       throw InputError(origin + ": unknown section [" + section + "] (sections: " + known_sections() + ")");
   };
   std::vector<RawEntry> entries;
-  for (text::KeyValue& line :
+  for (RawEntry& line :
        text::read_key_values(text::read_text_file(file, "experiment file", 1 << 20), file.string(), check_section)) {
     if (line.section.empty())
       throw InputError(line.origin + ": key outside any section: '" + line.key + " = " + line.value + "'");
@@ -63,7 +59,7 @@ std::vector<RawEntry> read_entries(const fs::path& file) {
       if (previous.section == line.section && previous.key == line.key)
         throw InputError(line.origin + ": [" + line.section + "] " + line.key + " is set twice (first at " +
                          previous.origin + ")");
-    entries.push_back({std::move(line.section), std::move(line.key), std::move(line.value), std::move(line.origin)});
+    entries.push_back(std::move(line));
   }
   return entries;
 }

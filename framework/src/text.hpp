@@ -30,7 +30,7 @@ struct KeyValue {
   std::string section;  // the last `[section]` header before it ("" before any)
   std::string key;
   std::string value;
-  std::string origin;   // "FILE:LINE"
+  std::string origin;   // "FILE:LINE" (or what else it came from, e.g. "--set ...")
 };
 
 // The `key = value` lines of `content` (read from `name`), in order: `#` and `;` start
