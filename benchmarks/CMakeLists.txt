@@ -10,7 +10,7 @@ find_package(benchmark REQUIRED)
 foreach(bench fc_benchmark icrs_benchmark ik_benchmark search_benchmark prism_benchmark reach_cost_benchmark
               object_benchmark)
   add_executable(${bench} ${bench}.cpp)
-  target_link_libraries(${bench} PRIVATE reachgrasp benchmark::benchmark)
+  target_link_libraries(${bench} PRIVATE reachgrasp_app benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE
     REACHGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REACHGRASP_PLUGIN_DIR="${REACHGRASP_PLUGIN_OUTPUT_DIR}")

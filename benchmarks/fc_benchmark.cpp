@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "reachgrasp/fc_test.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/wrench.hpp"
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "reachgrasp/independent_contact_regions.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/wrench.hpp"
 
 namespace {

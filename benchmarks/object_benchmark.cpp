@@ -8,7 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 
 namespace {
 

@@ -27,6 +27,12 @@ function(reachgrasp_add_plugin kind name)
     # In-tree plugins are installed in <libdir>/reachgrasp/plugins, beside libreachgrasp
     # and reachgrasp_qhull two levels up.
     set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    # An in-tree plugin links the core alone (README, "Architecture"): a symbol of the
+    # application library, left for the command to provide at load, fails the link.
+    # (Sanitizer runtimes are provided by the executable, so not under them.)
+    if(NOT REACHGRASP_SANITIZE AND NOT REACHGRASP_FUZZ)
+      target_link_options(${target} PRIVATE -Wl,--no-undefined)
+    endif()
     install(TARGETS ${target} LIBRARY DESTINATION "${REACHGRASP_PLUGIN_INSTALL_DIR}")
   endif()
 endfunction()

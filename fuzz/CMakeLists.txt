@@ -22,7 +22,7 @@ reachgrasp_collect_targets("${PROJECT_SOURCE_DIR}/plugins" REACHGRASP_PLUGIN_TAR
 
 foreach(target fuzz_experiment fuzz_object_file fuzz_contacts_and_set)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE reachgrasp)
+  target_link_libraries(${target} PRIVATE reachgrasp_app)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -Wall -Wextra)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_compile_definitions(${target} PRIVATE
@@ -36,7 +36,7 @@ endforeach()
 # framework and every plugin get the coverage instrumentation (no libFuzzer main).
 option(REACHGRASP_FUZZ_INSTRUMENT_LIBRARY "Coverage-instrument the framework and plugins for libFuzzer" ON)
 if(REACHGRASP_FUZZ_INSTRUMENT_LIBRARY)
-  foreach(target reachgrasp ${REACHGRASP_PLUGIN_TARGETS})
+  foreach(target reachgrasp reachgrasp_app ${REACHGRASP_PLUGIN_TARGETS})
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()

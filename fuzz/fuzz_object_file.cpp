@@ -7,7 +7,7 @@
 
 #include "fuzz_common.hpp"
 #include "reachgrasp/error.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@ set(REACHGRASP_TEST_DEFINITIONS
 file(GLOB FRAMEWORK_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/framework/*_test.cpp")
 add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
-target_link_libraries(framework_tests PRIVATE reachgrasp reachgrasp_qhull GTest::gtest_main)
+target_link_libraries(framework_tests PRIVATE reachgrasp_app reachgrasp_qhull GTest::gtest_main)
 # FCL (Debian libfcl-dev, with libccd and octomap) is the reference of the prism and
 # shape-distance tests only; the library never uses it.
 find_package(fcl 0.7 REQUIRED)
@@ -24,7 +24,7 @@ file(GLOB CONFORMANCE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR
 if(CONFORMANCE_TEST_SOURCES)
   add_executable(conformance_tests ${CONFORMANCE_TEST_SOURCES})
   target_include_directories(conformance_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
-  target_link_libraries(conformance_tests PRIVATE reachgrasp GTest::gtest_main)
+  target_link_libraries(conformance_tests PRIVATE reachgrasp_app GTest::gtest_main)
   target_compile_definitions(conformance_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
   gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
   set(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS ON)  # the hand suite runs free_fingertips
@@ -45,7 +45,7 @@ file(GLOB E2E_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_
 add_executable(e2e_tests ${E2E_TEST_SOURCES})
 target_include_directories(e2e_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
 find_package(SQLite3 REQUIRED)
-target_link_libraries(e2e_tests PRIVATE reachgrasp nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main)
+target_link_libraries(e2e_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
 add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_hand_free_fingertips

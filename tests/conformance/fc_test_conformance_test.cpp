@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "reachgrasp/fc_test.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/wrench.hpp"
 #include "wrench_oracle.hpp"

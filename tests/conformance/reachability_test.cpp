@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "reachgrasp/ik_solver.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/reachability.hpp"

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "reachgrasp/force_closure.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/wrench.hpp"
 #include "wrench_oracle.hpp"
 

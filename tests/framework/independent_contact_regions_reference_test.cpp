@@ -17,7 +17,7 @@
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/independent_contact_regions.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {

@@ -1,6 +1,6 @@
 // Specification of reachgrasp::Object and make_object (DESIGN §1.1, object.hpp).
 
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

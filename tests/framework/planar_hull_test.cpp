@@ -16,7 +16,7 @@
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/force_closure.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {

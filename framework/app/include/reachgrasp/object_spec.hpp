@@ -1,48 +1,16 @@
 #pragma once
-// A planar object discretised into contact candidates (DESIGN §1.1).
+// The [object] section of an experiment file: a shape and its sizes, or a contour file,
+// made into an Object (DESIGN §1.1).
 
 #include <cstddef>
 #include <filesystem>
 #include <set>
 #include <string>
-#include <vector>
 
-#include <Eigen/Core>
-
+#include "reachgrasp/object.hpp"
 #include "reachgrasp/stop_token.hpp"
 
 namespace reachgrasp {
-
-// An immutable planar object: N boundary points ordered counter-clockwise around a
-// closed contour, each with the unit normal pointing INTO the object. Positions are in
-// the object frame, whose origin is the centre of mass (area centroid of the contour).
-// Indices are circular: N-1 is next to 0.
-class Object {
- public:
-  // Takes the points and normals as the object (no resampling). Requires N >= 3 equal
-  // sizes, finite values and unit normals; centres nothing: callers pass centred data.
-  Object(std::vector<Eigen::Vector2d> points, std::vector<Eigen::Vector2d> normals,
-         std::string description);
-
-  std::size_t size() const { return points_.size(); }
-  const Eigen::Vector2d& point(std::size_t k) const { return points_[k]; }
-  const Eigen::Vector2d& normal(std::size_t k) const { return normals_[k]; }
-  const std::vector<Eigen::Vector2d>& points() const { return points_; }
-  const std::vector<Eigen::Vector2d>& normals() const { return normals_; }
-  std::size_t next(std::size_t k) const { return k + 1 == size() ? 0 : k + 1; }
-  std::size_t previous(std::size_t k) const { return k == 0 ? size() - 1 : k - 1; }
-  // Largest distance from the centre of mass to a boundary point (the torque scale ρ
-  // of DESIGN §1.2), > 0.
-  double torque_scale() const { return torque_scale_; }
-  // Human-readable origin, e.g. "rectangle 12 x 6, 200 points".
-  const std::string& description() const { return description_; }
-
- private:
-  std::vector<Eigen::Vector2d> points_;
-  std::vector<Eigen::Vector2d> normals_;
-  double torque_scale_ = 0.0;
-  std::string description_;
-};
 
 // Most boundary points an object may be resampled to (memory: ~100 bytes a point).
 inline constexpr std::size_t kMaxObjectPoints = 1000000;
@@ -82,19 +50,11 @@ struct ObjectSpec {
 // Keys: every shape reads `shape` and `points` (point_file: `shape` and `file` only);
 // a key in `given_keys` that the shape does not read is an error.
 //
-// Sampling (L = perimeter, N = points, all lengths measured along the boundary):
-// - Polygons (rectangle, trapezium, polygon): sample k lies at arc length
-//   s_k = (k + 0.5) L / N from the first vertex, walking counter-clockwise; rectangle
-//   and trapezium start at their bottom-left corner. A sample therefore lands on a
-//   corner only by coincidence. Each sample takes the inward normal of the edge it
-//   lies on; a sample within 1e-12 L of a vertex is placed on that vertex and takes
-//   the normal of the edge that starts there. Corners are not rounded.
-// - Smooth curves (ellipse, star): sample k lies at arc length s_k = k L / N from
-//   parameter 0 (ellipse (a, 0) before centring; star φ = 0), with the exact normal of
-//   the curve there (from its analytic derivative). The arc-length parametrisation
-//   and the area centroid are computed numerically to ~1e-12 relative.
-// - point_file: the points as given (no resampling, N = number of points), translated
-//   so the area centroid of the polygon they form is the origin.
+// Sampling (contour.hpp): rectangle, trapezium and polygon by resample_polygon,
+// rectangle and trapezium starting at their bottom-left corner; ellipse and star by
+// resample_smooth from parameter 0 (ellipse (a, 0) before centring; star φ = 0);
+// point_file: the points as given (no resampling, N = number of points), translated
+// so the area centroid of the polygon they form is the origin.
 //
 // Data files: one vertex per line, "x y" (polygon) or "x y nx ny" (point_file); `#`
 // starts a comment; blank lines are ignored; the contour closes implicitly (a last

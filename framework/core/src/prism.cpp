@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "reachgrasp/contour.hpp"
 #include "reachgrasp/shape_distance.hpp"
 
 namespace reachgrasp {
@@ -20,8 +21,6 @@ constexpr double kDepthTolerance = 1e-7;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kUnknown = std::numeric_limits<std::uint32_t>::max();  // a Probe not yet searched,
 constexpr double kFar = 1e300;                                                  // with this distance
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double squared_distance_to_rectangle(const Eigen::Vector2d& u, const Eigen::Vector2d& lower,
                                      const Eigen::Vector2d& upper) {

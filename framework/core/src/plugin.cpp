@@ -16,7 +16,7 @@
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin.hpp"
 #include "reachgrasp/sampler.hpp"
-#include "plugin_call.hpp"
+#include "reachgrasp/plugin_call.hpp"
 
 namespace po = boost::program_options;
 

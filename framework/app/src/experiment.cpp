@@ -16,7 +16,7 @@
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
-#include "plugin_call.hpp"
+#include "reachgrasp/plugin_call.hpp"
 #include "text.hpp"
 
 namespace po = boost::program_options;

@@ -1,21 +1,14 @@
 #pragma once
 // Declaring plugin and section options (Boost.Program_options) with readable defaults.
 
-#include <array>
-#include <charconv>
 #include <string>
 #include <type_traits>
 
 #include <boost/program_options/value_semantic.hpp>
 
-namespace reachgrasp {
+#include "reachgrasp/format.hpp"
 
-// The shortest text that reads back as `value` ("6.1", not "6.0999999999999996").
-inline std::string format_number(double value) {
-  std::array<char, 64> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
-  return std::string(buffer.data(), end);
-}
+namespace reachgrasp {
 
 // An option bound to `field` whose default is the field's current value, shown as it
 // would be written in an experiment file:

@@ -1,6 +1,7 @@
 #pragma once
-// Calling a plugin's own code (internal to the framework library): what it throws becomes
-// PluginError naming the plugin and the entry point, "hand 'sah': forward_kinematics: why".
+// Calling a plugin's own code, for the framework's libraries (not part of the plugin API):
+// what it throws becomes PluginError naming the plugin and the entry point,
+// "hand 'sah': forward_kinematics: why".
 
 #include <exception>
 #include <string>

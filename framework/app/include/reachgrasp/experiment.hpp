@@ -13,7 +13,7 @@
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/ik_solver.hpp"
-#include "reachgrasp/object.hpp"
+#include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/sampler.hpp"

@@ -1,6 +1,7 @@
 #pragma once
-// The SQLite database of `reachgrasp bench` (internal to the framework library).
+// The SQLite database of `reachgrasp bench` (internal to the application library).
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -35,6 +36,18 @@ class Database {
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
 };
+
+// A value as a number (integers converted; NaN for text and NULL) or as text ("" unless text).
+inline double as_double(const Value& value) {
+  if (const auto* d = std::get_if<double>(&value)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return static_cast<double>(*i);
+  return std::nan("");
+}
+
+inline std::string as_text(const Value& value) {
+  if (const auto* t = std::get_if<std::string>(&value)) return *t;
+  return {};
+}
 
 // The schema (README.md, "Benchmarks"): header, runs, skipped.
 extern const char* const kSchema;

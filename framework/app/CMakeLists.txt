@@ -1,0 +1,21 @@
+# libreachgrasp_app: the application around the core (experiment files, plugin loading,
+# outputs, the bench and its database).
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                OUTPUT_VARIABLE REACHGRASP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT REACHGRASP_GIT_COMMIT)
+  set(REACHGRASP_GIT_COMMIT "unknown")
+endif()
+
+file(GLOB REACHGRASP_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(reachgrasp_app SHARED ${REACHGRASP_APP_SOURCES})
+reachgrasp_framework_library(reachgrasp_app)
+target_link_libraries(reachgrasp_app
+  PUBLIC reachgrasp
+  PRIVATE Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(reachgrasp_app
+  PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
+          REACHGRASP_GIT_COMMIT="${REACHGRASP_GIT_COMMIT}"
+          REACHGRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+          REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}")

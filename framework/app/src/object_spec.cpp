@@ -1,0 +1,172 @@
+// The [object] section (object_spec.hpp): the shapes, their keys and values, made into
+// objects by contour.hpp's resampling or read from contour files.
+
+#include "reachgrasp/object_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "contour_file.hpp"
+#include "reachgrasp/contour.hpp"
+#include "reachgrasp/error.hpp"
+#include "reachgrasp/format.hpp"
+
+namespace reachgrasp {
+namespace {
+
+using Eigen::Vector2d;
+
+// The shapes, in the order messages list them, with the keys each reads.
+struct Shape {
+  std::string_view name;
+  std::vector<std::string_view> keys;
+};
+
+const std::vector<Shape>& shapes() {
+  static const std::vector<Shape> all = {
+      {"rectangle", {"shape", "points", "width", "height", "thickness"}},
+      {"trapezium", {"shape", "points", "bottom", "top", "height", "thickness"}},
+      {"ellipse", {"shape", "points", "a", "b", "thickness"}},
+      {"star", {"shape", "points", "scale", "p", "eps", "m", "thickness"}},
+      {"polygon", {"shape", "points", "file", "thickness"}},
+      {"point_file", {"shape", "file", "thickness"}},
+  };
+  return all;
+}
+
+// "<origin>: [object] "
+std::string section(const ObjectSpec& spec) {
+  return (spec.origin.empty() ? "" : spec.origin + ": ") + "[object] ";
+}
+
+void require_length(const ObjectSpec& spec, std::string_view key, double value) {
+  if (!(std::isfinite(value) && value > 0))
+    throw InputError(section(spec) + std::string(key) + " = " + format_number(value) +
+                     ": expected a finite length > 0");
+  if (value > kLargestLength || value < kSmallestLength)
+    throw InputError(section(spec) + std::string(key) + " = " + format_number(value) +
+                     ": expected a length within [1e-100, 1e100]" + kRescale);
+}
+
+// Throws unless the spec names a shape, gives only keys it reads, and valid values.
+void validate(const ObjectSpec& spec) {
+  const auto& all = shapes();
+  const auto shape = std::find_if(all.begin(), all.end(),
+                                  [&](const Shape& s) { return s.name == spec.shape; });
+  if (shape == all.end()) {
+    std::string names;
+    for (const Shape& s : all) names += (names.empty() ? "" : ", ") + std::string(s.name);
+    throw InputError(section(spec) + "shape = " + spec.shape + ": expected one of " + names);
+  }
+  for (const std::string& key : spec.given_keys)
+    if (std::find(shape->keys.begin(), shape->keys.end(), key) == shape->keys.end())
+      throw InputError(section(spec) + key + " does not apply to shape " + spec.shape);
+
+  require_length(spec, "thickness", spec.thickness);
+  if (spec.shape != "point_file" && spec.points < 8)
+    throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
+                     ": too few points: expected at least 8");
+  if (spec.shape != "point_file" && spec.points > kMaxObjectPoints)
+    throw InputError(section(spec) + "points = " + std::to_string(spec.points) + ": too many points: expected at most " +
+                     std::to_string(kMaxObjectPoints));
+  if (spec.shape == "rectangle") {
+    require_length(spec, "width", spec.width);
+    require_length(spec, "height", spec.height);
+  } else if (spec.shape == "trapezium") {
+    require_length(spec, "bottom", spec.bottom);
+    require_length(spec, "top", spec.top);
+    require_length(spec, "height", spec.height);
+  } else if (spec.shape == "ellipse") {
+    require_length(spec, "a", spec.a);
+    require_length(spec, "b", spec.b);
+  } else if (spec.shape == "star") {
+    require_length(spec, "scale", spec.scale);
+    require_length(spec, "p", spec.p);
+    if (!(spec.eps >= 0 && spec.eps < 1))
+      throw InputError(section(spec) + "eps = " + format_number(spec.eps) + ": expected 0 <= eps < 1");
+    if (spec.m < 1)
+      throw InputError(section(spec) + "m = " + std::to_string(spec.m) +
+                       ": expected a number of lobes >= 1");
+  } else if (spec.file.empty()) {
+    throw InputError(section(spec) + "file is required for shape " + spec.shape);
+  }
+}
+
+}  // namespace
+
+Object make_object(const ObjectSpec& spec, const StopToken& stop) {
+  validate(spec);
+  const std::string n_points = ", " + std::to_string(spec.points) + " points";
+
+  if (spec.shape == "rectangle") {
+    const double x = 0.5 * spec.width;
+    const double y = 0.5 * spec.height;
+    return resample_polygon(
+        {{-x, -y}, {x, -y}, {x, y}, {-x, y}}, spec.points,
+        "rectangle " + format_number(spec.width) + " x " + format_number(spec.height) + n_points);
+  }
+  if (spec.shape == "trapezium") {
+    const double y = 0.5 * spec.height;
+    std::vector<Vector2d> vertices = {{-0.5 * spec.bottom, -y}, {0.5 * spec.bottom, -y},
+                                      {0.5 * spec.top, y}, {-0.5 * spec.top, y}};
+    const Vector2d centroid = area_centroid(vertices);
+    for (Vector2d& v : vertices) v -= centroid;
+    return resample_polygon(vertices, spec.points,
+                            "trapezium bottom " + format_number(spec.bottom) + ", top " +
+                                format_number(spec.top) + ", height " + format_number(spec.height) + n_points);
+  }
+  if (spec.shape == "ellipse") {
+    const double a = spec.a;
+    const double b = spec.b;
+    const SmoothCurve ellipse{
+        [=](double t) { return Vector2d(a * std::cos(t), b * std::sin(t)); },
+        [=](double t) { return Vector2d(-a * std::sin(t), b * std::cos(t)); }};
+    return resample_smooth(ellipse, spec.points,
+                           "ellipse " + format_number(a) + " x " + format_number(b) + " (semi-axes)" + n_points);
+  }
+  if (spec.shape == "star") {
+    // Jia's star r(φ) = scale p / (1 + eps cos mφ).
+    const double p = spec.scale * spec.p;
+    const double eps = spec.eps;
+    const double m = spec.m;
+    const auto r = [=](double phi) { return p / (1.0 + eps * std::cos(m * phi)); };
+    const auto dr = [=](double phi) {
+      const double denominator = 1.0 + eps * std::cos(m * phi);
+      return p * eps * m * std::sin(m * phi) / (denominator * denominator);
+    };
+    SmoothCurve star{
+        [=](double phi) { return Vector2d(r(phi) * Vector2d(std::cos(phi), std::sin(phi))); },
+        [=](double phi) {
+          const Vector2d radial(std::cos(phi), std::sin(phi));
+          return Vector2d(dr(phi) * radial + r(phi) * left_of(radial));
+        }};
+    // A lobe's tip is ~sqrt(1 - eps) / m wide in φ.
+    star.cells = static_cast<std::size_t>(
+        std::clamp(1024.0 * m / std::sqrt(1.0 - eps), 8192.0, 2097152.0));
+    return resample_smooth(star, spec.points,
+                           "star scale " + format_number(spec.scale) + ", p " + format_number(spec.p) + ", eps " +
+                               format_number(spec.eps) + ", m " + std::to_string(spec.m) + n_points);
+  }
+  if (spec.shape == "polygon") {
+    const FileContour contour = read_contour(spec.file, "x y", stop);
+    return resample_polygon(contour.points, spec.points,
+                            "polygon " + spec.file.string() + n_points);
+  }
+
+  // point_file: the contour as given; each normal must point into the object.
+  FileContour contour = read_contour(spec.file, "x y nx ny", stop);
+  const std::size_t n = contour.points.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vector2d chord = contour.points[(k + 1) % n] - contour.points[(k + n - 1) % n];
+    if (!(contour.normals[k].dot(left_of(chord)) > 0))
+      throw InputError(spec.file.string() + ":" + std::to_string(contour.lines[k]) +
+                       ": the normal points out of the object: normals must point into it");
+  }
+  return Object(std::move(contour.points), std::move(contour.normals),
+                "point_file " + spec.file.string() + ", " + std::to_string(n) + " points");
+}
+
+}  // namespace reachgrasp
