@@ -232,10 +232,9 @@ TEST(HandContract, ABrokenHandOutsideTheIkEndsTheSearchWithPluginError) {
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const Experiment e = load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex1a_rectangle_open6.1.ini",
                                        {"ik.plugin=lm"}, loader);
-  const WrenchModel wrenches(*e.object, e.friction);
   const FaultyHand hand("distinct_assignments", Fault::wrong_size);
   SearchResult r;
-  ASSERT_NO_THROW(r = search_reachable_grasp(wrenches, nullptr, hand, *e.fc_test, *e.sampler, *e.ik, e.search));
+  ASSERT_NO_THROW(r = search_reachable_grasp(*e.problem, hand, *e.fc_test, *e.sampler, *e.ik, e.search));
   EXPECT_EQ(r.status, SearchStatus::plugin_error);
   EXPECT_EQ(r.message.rfind("hand 'unnamed': distinct_assignments: ", 0), 0u) << r.message;
 }

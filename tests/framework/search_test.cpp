@@ -47,10 +47,9 @@ TEST(Search, ASamplerThatThrowsOrLeavesItsBoxEndsTheSearchWithPluginError) {
   const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
   const Experiment e =
       load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + kUnreachable + ".ini", {}, loader);
-  const WrenchModel wrenches(*e.object, e.friction);
   for (const bool outside : {false, true}) {
     const BrokenSampler sampler(outside);
-    const SearchResult r = search_reachable_grasp(wrenches, e.solid.get(), *e.hand, *e.fc_test, sampler, *e.ik, e.search);
+    const SearchResult r = search_reachable_grasp(*e.problem, *e.hand, *e.fc_test, sampler, *e.ik, e.search);
     EXPECT_EQ(r.status, SearchStatus::plugin_error);
     EXPECT_EQ(r.message.rfind("sampler 'unnamed': sample: ", 0), 0u) << r.message;
     EXPECT_NE(r.message.find(outside ? ", outside its box [" : "out of ideas"), std::string::npos) << r.message;

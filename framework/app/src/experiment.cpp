@@ -244,9 +244,8 @@ std::string Experiment::where(const std::string& section, const std::string& key
 }
 
 SearchResult run_search(const Experiment& experiment) {
-  const WrenchModel wrenches(*experiment.object, experiment.friction);
-  return search_reachable_grasp(wrenches, experiment.solid.get(), *experiment.hand, *experiment.fc_test, *experiment.sampler, *experiment.ik,
-                                experiment.search);
+  return search_reachable_grasp(*experiment.problem, *experiment.hand, *experiment.fc_test, *experiment.sampler,
+                                *experiment.ik, experiment.search);
 }
 
 Grasp parse_contacts(const std::string& text, const std::string& where) {
@@ -319,12 +318,13 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
             "a shape: rectangle, trapezium, ellipse, star, polygon or point_file");
   }
   // [contact]
+  double friction = 0.5;
   {
     po::options_description options("[contact]");
-    options.add_options()("friction", option(&experiment.friction),
+    options.add_options()("friction", option(&friction),
                           "Coulomb friction coefficient mu (>= 0; 0 is frictionless)");
     store_section("contact", options, entries, config);
-    require(std::isfinite(experiment.friction) && experiment.friction >= 0.0, config, name, "contact", "friction",
+    require(std::isfinite(friction) && friction >= 0.0, config, name, "contact", "friction",
             "a finite friction coefficient >= 0");
   }
   // Plugins.
@@ -371,12 +371,11 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
 
   // The object, then what depends on it and on the plugins together.
-  experiment.object = std::make_shared<const Object>(make_object(spec, stop));
-  experiment.solid = std::make_shared<const Prism>(experiment.object->points(), spec.thickness);
+  experiment.problem = std::make_shared<const GraspProblem>(make_object(spec, stop), friction, spec.thickness);
   if (!start.empty() && start != "random") {
     const std::string where = location_of(config, name, "search", "start");
     search.start = parse_contacts(start, where);
-    check_contacts(*search.start, experiment.hand->finger_count(), experiment.object->size(), where);
+    check_contacts(*search.start, experiment.hand->finger_count(), experiment.problem->object().size(), where);
   }
   const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
                                             [&] { return experiment.ik->supports(*experiment.hand); });

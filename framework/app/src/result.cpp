@@ -129,7 +129,8 @@ std::string effective_configuration_json(const Experiment& experiment) { return 
 
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing) {
-  const Object& object = *experiment.object;
+  const GraspProblem& problem = *experiment.problem;
+  const Object& object = problem.object();
   json doc;
   doc["status"] = result.status == SearchStatus::found         ? "found"
                   : result.status == SearchStatus::interrupted ? "interrupted"
@@ -140,14 +141,14 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   json& obj = doc["object"];
   obj["description"] = object.description();
   obj["torque_scale"] = object.torque_scale();
-  obj["thickness"] = experiment.solid ? experiment.solid->thickness() : experiment.object_spec.thickness;
+  obj["thickness"] = problem.solid().thickness();
   obj["points"] = json::array();
   obj["normals"] = json::array();
   for (std::size_t k = 0; k < object.size(); ++k) {
     obj["points"].push_back({object.point(k).x(), object.point(k).y()});
     obj["normals"].push_back({object.normal(k).x(), object.normal(k).y()});
   }
-  doc["contact"]["friction"] = experiment.friction;
+  doc["contact"]["friction"] = problem.friction();
 
   if (result.has_grasp) {
     json& grasp = doc["grasp"];
@@ -193,13 +194,13 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
 }
 
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
-  const WrenchModel wrenches(*experiment.object, experiment.friction);
+  const GraspProblem& problem = *experiment.problem;
   GraspCheck check;
   check.grasp = grasp;
-  check.fc = experiment.fc_test->evaluate(wrenches.grasp_wrenches(grasp), kPlanarWrenchesPerContact);
-  check.quality = evaluate_grasp_quality(wrenches, grasp);
-  const Reachability reachability(*experiment.hand, experiment.solid.get(), experiment.search.reach);
-  const ContactTargets targets = contact_targets(*experiment.object, grasp);
+  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp), kPlanarWrenchesPerContact);
+  check.quality = evaluate_grasp_quality(problem.wrenches(), grasp);
+  const Reachability reachability(*experiment.hand, &problem.solid(), experiment.search.reach);
+  const ContactTargets targets = contact_targets(problem.object(), grasp);
   std::string why;
   check.contacts_compatible = reachability.contacts_compatible(targets, &why);
   check.contacts_message = why;

@@ -12,6 +12,7 @@
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/planar_hull.hpp"
+#include "reachgrasp/problem.hpp"
 #include "reachgrasp/reachability.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/wrench.hpp"
@@ -154,14 +155,14 @@ struct Node {
 
 class Search {
  public:
-  Search(const WrenchModel& wrenches, const Prism* solid, const Hand& hand, const ForceClosureTest& fc_test,
-         const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options)
-      : wrenches_(wrenches), object_(wrenches.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
-        ik_(ik), options_(options), reachability_(hand, solid, options.reach), random_(options.seed),
+  Search(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test, const BoxSampler& sampler,
+         const IkSolver& ik, const SearchOptions& options)
+      : wrenches_(problem.wrenches()), object_(problem.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
+        ik_(ik), options_(options), reachability_(hand, &problem.solid(), options.reach), random_(options.seed),
         assignments_(hand.distinct_assignments()), began_(Clock::now()),
         stop_(options.interrupt, began_ + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(std::min(options.max_seconds, 1e9)))),
-        boxes_(hand.finger_count(), wrenches.object().size()) {
+        boxes_(hand.finger_count(), problem.object().size()) {
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);
@@ -474,12 +475,11 @@ class Search {
 
 }  // namespace
 
-SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Prism* solid, const Hand& hand,
-                                    const ForceClosureTest& fc_test, const BoxSampler& sampler, const IkSolver& ik,
-                                    const SearchOptions& options) {
+SearchResult search_reachable_grasp(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test,
+                                    const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options) {
   try {
     // Its members ask the hand for its assignments and collision bodies.
-    Search search(wrenches, solid, hand, fc_test, sampler, ik, options);
+    Search search(problem, hand, fc_test, sampler, ik, options);
     return search.run();  // which turns the plugins' errors during the walk into its status
   } catch (const PluginError& error) {
     SearchResult result;

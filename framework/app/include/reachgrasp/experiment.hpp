@@ -15,7 +15,7 @@
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
-#include "reachgrasp/prism.hpp"
+#include "reachgrasp/problem.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/search.hpp"
 
@@ -38,9 +38,9 @@ struct ConfigEntry {
 struct Experiment {
   std::filesystem::path file;
   ObjectSpec object_spec;
-  std::shared_ptr<const Object> object;
-  std::shared_ptr<const Prism> solid;  // the object as a solid: its contour as a prism of [object] thickness
-  double friction = 0.5;  // [contact] friction: Coulomb μ, finite, >= 0
+  // The object of [object], its wrenches for [contact] friction (Coulomb μ, finite,
+  // >= 0) and its solid of [object] thickness: built once, shared read-only.
+  std::shared_ptr<const GraspProblem> problem;
   SearchOptions search;
   OutputOptions output;
   PluginPtr<Hand> hand;

@@ -19,8 +19,7 @@ namespace reachgrasp {
 
 class ForceClosureTest;
 class BoxSampler;
-class Prism;
-class WrenchModel;
+class GraspProblem;
 
 // The [search] section of an experiment file.
 struct SearchOptions {
@@ -97,13 +96,11 @@ struct SearchResult {
   std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
 };
 
-// Runs the search of DESIGN §1.6 on an object, with one plugin of each kind. `solid` is
-// the object as a solid (null: none, checks against it do not apply). All arguments
-// must outlive the call; none is modified. Never throws for numerical trouble: that
-// becomes a status.
-SearchResult search_reachable_grasp(const WrenchModel& wrenches, const Prism* solid, const Hand& hand,
-                                    const ForceClosureTest& fc_test, const BoxSampler& sampler,
-                                    const IkSolver& ik, const SearchOptions& options);
+// Runs the search of DESIGN §1.6 on a problem, with one plugin of each kind. All
+// arguments must outlive the call; none is modified. Never throws for numerical trouble
+// or a plugin's fault: those become a status.
+SearchResult search_reachable_grasp(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test,
+                                    const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options);
 
 // The contact targets of a grasp in finger order: points and inward normals (z = 0).
 ContactTargets contact_targets(const Object& object, const Grasp& grasp);
