@@ -20,8 +20,10 @@ void BM_ForceClosure(benchmark::State& state, const std::string& plugin, reachgr
   const reachgrasp::Object object = reachgrasp::make_object(spec);
   const reachgrasp::WrenchModel wrenches(object, 0.5);
   const reachgrasp::GraspWrenches w = wrenches.grasp_wrenches(grasp);
-  for (auto _ : state) benchmark::DoNotOptimize(test->evaluate(w, reachgrasp::kPlanarWrenchesPerContact));
-  state.SetLabel(reachgrasp::to_string(test->evaluate(w, reachgrasp::kPlanarWrenchesPerContact).status));
+  const reachgrasp::GraspContacts contacts = wrenches.grasp_contacts(grasp);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(test->evaluate(w, reachgrasp::kPlanarWrenchesPerContact, &contacts));
+  state.SetLabel(reachgrasp::to_string(test->evaluate(w, reachgrasp::kPlanarWrenchesPerContact, &contacts).status));
 }
 
 }  // namespace

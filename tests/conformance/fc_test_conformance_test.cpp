@@ -87,7 +87,8 @@ TEST_P(FcKnownAnswers, MatchTheExpectedStatus) {
   if (c.expected == FcStatus::degenerate) EXPECT_EQ(oracle, -std::numeric_limits<double>::infinity());
   else EXPECT_EQ(oracle > 1e-9, c.expected == FcStatus::force_closure) << "oracle ε = " << oracle;
 
-  const FcResult result = test->evaluate(w, kPlanarWrenchesPerContact);
+  const GraspContacts contacts = wrenches.grasp_contacts(c.grasp);
+  const FcResult result = test->evaluate(w, kPlanarWrenchesPerContact, &contacts);
   EXPECT_EQ(result.status, c.expected) << plugin_name << " on " << c.name << ": " << to_string(result.status) << " "
                                        << result.message << " (margin " << result.margin << ")";
   if (result.status == FcStatus::force_closure) EXPECT_GT(result.margin, 0.0);
@@ -149,6 +150,7 @@ TEST(FcAgreement, AllPluginsAgreeOnRandomGraspsOfThePaperObjectsAwayFromTheBound
           Grasp grasp;
           for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random));
           const GraspWrenches w = wrenches.grasp_wrenches(grasp);
+          const GraspContacts contacts = wrenches.grasp_contacts(grasp);
           // Within tolerance of the FC boundary, tests may legitimately differ.
           const double epsilon = testing::brute_force_epsilon(w);
           if (std::isfinite(epsilon) && std::abs(epsilon) < 1e-6) {
@@ -160,7 +162,7 @@ TEST(FcAgreement, AllPluginsAgreeOnRandomGraspsOfThePaperObjectsAwayFromTheBound
           ++compared;
           for (std::size_t t = 0; t < tests.size(); ++t) {
             if (!supports(*tests[t], fingers)) continue;
-            const FcResult result = tests[t]->evaluate(w, kPlanarWrenchesPerContact);
+            const FcResult result = tests[t]->evaluate(w, kPlanarWrenchesPerContact, &contacts);
             if ((result.status == FcStatus::force_closure) != expected) {
               if (++disagreements[kFcPlugins[t]] <= 3)
                 ADD_FAILURE() << kFcPlugins[t] << " says " << to_string(result.status) << " for " << grasp.to_string()

@@ -174,7 +174,8 @@ class FaultyFcTest final : public ForceClosureTest {
   }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
+                       const GraspContacts*) const override {
     if (wrenches.cols() != 4) throw std::logic_error("asked what it does not support");
     if (fault_ == Fault::throws) throw std::runtime_error("broken on purpose");
     return {FcStatus::force_closure, fault_ == Fault::nan ? kNaN : -1.0, ""};
@@ -195,6 +196,26 @@ TEST(FcTestContract, AThrowOrAnInvalidMarginIsDegenerateNamingTheTest) {
   const FcResult unsupported = FaultyFcTest(Fault::none).evaluate(Eigen::MatrixXd::Identity(3, 6), 2);
   EXPECT_EQ(unsupported.status, FcStatus::degenerate);
   EXPECT_EQ(unsupported.message, "fc_test 'unnamed': evaluate: two contacts only");
+}
+
+TEST(FcTestContract, ContactsThatDoNotMatchTheWrenchesAreDegenerateBeforeTheTestSeesThem) {
+  const Eigen::MatrixXd wrenches = Eigen::MatrixXd::Identity(3, 4);
+  GraspContacts contacts;
+  contacts.points.setZero(3, 2);
+  contacts.normals.setZero(3, 2);
+  contacts.friction = 0.5;
+  // Matching contacts reach the test (whose answer, a margin of -1 for FC, is refused).
+  const FcResult reached = FaultyFcTest(Fault::wrong_size).evaluate(wrenches, 2, &contacts);
+  EXPECT_EQ(reached.message.rfind("fc_test 'unnamed': evaluate: ", 0), 0u) << reached.message;
+  contacts.points.setZero(3, 3);  // three contacts for four wrenches of two each
+  const FcResult three = FaultyFcTest(Fault::wrong_size).evaluate(wrenches, 2, &contacts);
+  EXPECT_EQ(three.status, FcStatus::degenerate);
+  EXPECT_EQ(three.message.rfind("the contacts do not match the wrenches", 0), 0u) << three.message;
+  contacts.points.setZero(3, 2);
+  contacts.normals(1, 1) = kNaN;
+  const FcResult nan = FaultyFcTest(Fault::wrong_size).evaluate(wrenches, 2, &contacts);
+  EXPECT_EQ(nan.status, FcStatus::degenerate);
+  EXPECT_EQ(nan.message.rfind("non-finite contacts", 0), 0u) << nan.message;
 }
 
 // A solver that throws, or returns a configuration of the wrong size or with NaN.

@@ -197,7 +197,8 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   const GraspProblem& problem = *experiment.problem;
   GraspCheck check;
   check.grasp = grasp;
-  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp), kPlanarWrenchesPerContact);
+  const GraspContacts contacts = problem.wrenches().grasp_contacts(grasp);
+  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp), kPlanarWrenchesPerContact, &contacts);
   check.quality = evaluate_grasp_quality(problem.wrenches(), grasp);
   const Reachability reachability(*experiment.hand, &problem.solid(), experiment.search.reach);
   const ContactTargets targets = contact_targets(problem.object(), grasp);

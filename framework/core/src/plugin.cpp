@@ -225,21 +225,27 @@ ForceClosureTest::~ForceClosureTest() = default;
 
 Capability ForceClosureTest::supports(std::size_t, std::size_t, std::size_t) const { return Capability::yes(); }
 
-FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
-                                    std::size_t wrenches_per_contact) const {
+FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t wrenches_per_contact,
+                                    const GraspContacts* contacts) const {
   if (wrenches_per_contact == 0 || wrenches.cols() % static_cast<Eigen::Index>(wrenches_per_contact) != 0)
     return {FcStatus::degenerate, 0.0, "wrench count is not a multiple of the wrenches per contact"};
   if (!wrenches.allFinite()) return {FcStatus::degenerate, 0.0, "non-finite wrenches"};
+  if (contacts && (contacts->points.cols() * static_cast<Eigen::Index>(wrenches_per_contact) != wrenches.cols() ||
+                   contacts->normals.cols() != contacts->points.cols()))
+    return {FcStatus::degenerate, 0.0, "the contacts do not match the wrenches (one contact per wrenches_per_contact)"};
+  if (contacts && !(contacts->points.allFinite() && contacts->normals.allFinite() &&
+                    std::isfinite(contacts->friction) && contacts->friction >= 0 && contacts->torque_scale > 0))
+    return {FcStatus::degenerate, 0.0, "non-finite contacts, or a friction < 0 or a torque scale <= 0"};
   // Built only for a message: evaluate is on the search's hot path.
   const auto who = [&] { return std::string("fc_test '") + name() + "': evaluate: "; };
   FcResult result;
   try {
-    const auto contacts = static_cast<std::size_t>(wrenches.cols()) / wrenches_per_contact;
+    const auto contact_count = static_cast<std::size_t>(wrenches.cols()) / wrenches_per_contact;
     if (const Capability capability =
-            supports(contacts, wrenches_per_contact, static_cast<std::size_t>(wrenches.rows()));
+            supports(contact_count, wrenches_per_contact, static_cast<std::size_t>(wrenches.rows()));
         !capability.supported)
       return {FcStatus::degenerate, 0.0, who() + capability.reason};
-    result = do_evaluate(wrenches, wrenches_per_contact);
+    result = do_evaluate(wrenches, wrenches_per_contact, contacts);
   } catch (const std::exception& error) {
     return {FcStatus::degenerate, 0.0, who() + error.what()};
   } catch (...) {

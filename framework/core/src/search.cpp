@@ -315,20 +315,23 @@ class Search {
       });
       const Grasp chosen = best->grasp;
       pool_.erase(best);
-      wrenches_.grasp_wrenches(chosen, w);
       ++result_.fc_calls;
-      if (fc_test_.evaluate(w, kPlanarWrenchesPerContact).status == FcStatus::force_closure) return chosen;
+      if (selected_fc_test(chosen).status == FcStatus::force_closure) return chosen;
     }
+  }
+
+  // The experiment's FC test on a grasp, given its wrenches and contacts.
+  FcResult selected_fc_test(const Grasp& grasp) const {
+    const GraspContacts contacts = wrenches_.grasp_contacts(grasp);
+    return fc_test_.evaluate(wrenches_.grasp_wrenches(grasp), kPlanarWrenchesPerContact, &contacts);
   }
 
   void explore_from_start(std::size_t start) {
     std::optional<Grasp> g0;
     if (start == 0 && options_.start) {
       g0 = options_.start;
-      GraspWrenches w;
-      wrenches_.grasp_wrenches(*g0, w);
       ++result_.fc_calls;
-      const FcResult fc = fc_test_.evaluate(w, kPlanarWrenchesPerContact);
+      const FcResult fc = selected_fc_test(*g0);
       if (fc.status != FcStatus::force_closure) {
         result_.message = "the given start " + g0->to_string() + " is not force closure (" + to_string(fc.status) +
                           (fc.message.empty() ? "" : ": " + fc.message) + ")";

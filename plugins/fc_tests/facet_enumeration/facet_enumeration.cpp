@@ -40,7 +40,8 @@ class FacetEnumerationTest final : public reachgrasp::ForceClosureTest {
   std::string capabilities() const override { return "planar grasps of at most 16 primitive wrenches (8 fingers)"; }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
+                       const reachgrasp::GraspContacts*) const override {
     const reachgrasp::PlanarHull::Points w = wrenches;  // supported: at most 16, fixed capacity, no allocation
     const reachgrasp::GraspQuality quality = reachgrasp::hull_quality(reachgrasp::PlanarHull(w), tolerance_);
     return {quality.status, quality.epsilon, quality.message};

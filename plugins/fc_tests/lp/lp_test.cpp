@@ -49,7 +49,8 @@ class LpForceClosureTest final : public reachgrasp::ForceClosureTest {
   std::string capabilities() const override { return "any number of contacts, any wrench space"; }
 
  protected:
-  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+  FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
+                       const reachgrasp::GraspContacts*) const override {
     const int dimension = static_cast<int>(wrenches.rows());
     const int count = static_cast<int>(wrenches.cols());
     // A flat hull (affine rank < dimension, which includes rank W < dimension) cannot

@@ -28,7 +28,8 @@ class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
   }
 
  protected:
-  reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t) const override {
+  reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
+                                   const reachgrasp::GraspContacts*) const override {
     const reachgrasp::GraspQuality quality = reachgrasp::evaluate_wrench_quality(wrenches, tolerance_);
     return {quality.status, quality.epsilon, quality.message};
   }

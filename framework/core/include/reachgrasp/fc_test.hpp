@@ -30,16 +30,19 @@ class ForceClosureTest : public Plugin {
   virtual Capability supports(std::size_t finger_count, std::size_t wrenches_per_contact,
                               std::size_t dimension) const;
 
-  // wrenches: dimension x m, one primitive wrench per column, grouped by contact.
-  // Never throws: a set the test does not support (supports()), and anything the plugin
-  // throws, becomes a degenerate result with the reason; do_evaluate sees only what the
-  // test supports.
-  FcResult evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
-                    std::size_t wrenches_per_contact) const;
+  // wrenches: dimension x (n m), one primitive wrench per column, grouped by contact, m =
+  // wrenches_per_contact. contacts: the n contacts that give them (the framework always
+  // passes them), or null for a bare wrench set. Never throws: a set the test does not
+  // support (supports()), contacts that do not match the wrenches (count, finiteness),
+  // and anything the plugin throws, become a degenerate result with the reason;
+  // do_evaluate sees only what the test supports.
+  FcResult evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t wrenches_per_contact,
+                    const GraspContacts* contacts = nullptr) const;
 
  protected:
-  virtual FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches,
-                               std::size_t wrenches_per_contact) const = 0;
+  // A test that needs the contacts returns a degenerate result when they are null.
+  virtual FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t wrenches_per_contact,
+                               const GraspContacts* contacts) const = 0;
 };
 
 }  // namespace reachgrasp

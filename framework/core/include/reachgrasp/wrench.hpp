@@ -21,6 +21,16 @@ inline constexpr int kPlanarWrenchesPerContact = 2;
 using GraspWrenches = Eigen::Matrix<double, kPlanarWrenchDimension, Eigen::Dynamic, Eigen::ColMajor,
                                     kPlanarWrenchDimension, kPlanarWrenchesPerContact * kMaxFingers>;
 
+// The contacts of a grasp, as a force-closure test sees them beside their primitive
+// wrenches: column i is finger i's contact. Fixed capacity, no heap allocation.
+struct GraspContacts {
+  using Columns = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxFingers>;
+  Columns points;             // in the object frame (z = 0 on a planar object)
+  Columns normals;            // unit, pointing into the object
+  double friction = 0.0;      // Coulomb μ of every contact (before the kMaxFriction cap)
+  double torque_scale = 1.0;  // ρ: a primitive wrench's torque is τ/ρ
+};
+
 // The primitive wrenches of every boundary point of an object, for one friction
 // coefficient: immutable, built once, shared read-only.
 //
@@ -42,6 +52,8 @@ class WrenchModel {
   // The 2n primitive wrenches of a grasp (contacts must be < object().size()).
   void grasp_wrenches(const Grasp& grasp, GraspWrenches& out) const;
   GraspWrenches grasp_wrenches(const Grasp& grasp) const;
+  // The contacts of a grasp (contacts must be < object().size()).
+  GraspContacts grasp_contacts(const Grasp& grasp) const;
 
  private:
   const Object* object_;
