@@ -23,7 +23,7 @@ void BM_Icrs(benchmark::State& state) {
   for (auto _ : state) {
     const auto icrs = reachgrasp::compute_independent_contact_regions(wrenches, grasp, 0.5);
     region_points = 0;
-    for (const auto& region : icrs.box.regions()) region_points += region.length();
+    for (const auto& region : icrs.box.regions()) region_points += region.size();
     benchmark::DoNotOptimize(region_points);
   }
   state.counters["region_points"] = static_cast<double>(region_points);

@@ -44,40 +44,51 @@ void configure(Plugin& plugin, const std::map<std::string, std::string>& values)
 
 struct NamedBox {
   std::string name;
-  GraspBox box;
+  RegionSet box;
 };
 
-std::string describe(const GraspBox& box) {
+std::string describe(const RegionSet& box) {
   std::string text;
-  for (const CircularInterval& r : box.regions())
-    text += (text.empty() ? "" : " x ") + std::to_string(r.lo()) + ".." + std::to_string(r.hi()) + "/" +
-            std::to_string(r.ring_size());
+  for (const ContactRegion& r : box.regions()) {
+    text += text.empty() ? "" : " x ";
+    if (const CircularInterval* interval = r.interval())
+      text += std::to_string(interval->lo()) + ".." + std::to_string(interval->hi());
+    else
+      text += std::to_string(r.size()) + " contacts";
+    text += "/" + std::to_string(r.surface_size());
+  }
   return text;
 }
 
 std::vector<NamedBox> test_boxes() {
   using CI = CircularInterval;
   std::vector<NamedBox> boxes = {
-      {"2 fingers, one grasp", GraspBox({CI(17, 1, 200), CI(0, 1, 200)})},
-      {"2 fingers, length 1 and 2", GraspBox({CI(199, 1, 200), CI(5, 2, 200)})},
-      {"2 fingers, small", GraspBox({CI(10, 3, 200), CI(120, 4, 200)})},
-      {"2 fingers, large", GraspBox({CI(10, 50, 200), CI(100, 80, 200)})},
-      {"2 fingers, wrapped", GraspBox({CI::from_bounds(195, 7, 200), CI::from_bounds(190, 3, 200)})},
-      {"2 fingers, wrapped and length 1", GraspBox({CI::from_bounds(195, 7, 200), CI(0, 1, 200)})},
-      {"2 fingers, whole contour", GraspBox({CI(150, 200, 200), CI(199, 200, 200)})},
-      {"2 fingers, 10 x 10 (B = 100 exactly)", GraspBox({CI(95, 10, 100), CI(3, 10, 100)})},
+      {"2 fingers, one grasp", RegionSet({CI(17, 1, 200), CI(0, 1, 200)})},
+      {"2 fingers, length 1 and 2", RegionSet({CI(199, 1, 200), CI(5, 2, 200)})},
+      {"2 fingers, small", RegionSet({CI(10, 3, 200), CI(120, 4, 200)})},
+      {"2 fingers, large", RegionSet({CI(10, 50, 200), CI(100, 80, 200)})},
+      {"2 fingers, wrapped", RegionSet({CI::from_bounds(195, 7, 200), CI::from_bounds(190, 3, 200)})},
+      {"2 fingers, wrapped and length 1", RegionSet({CI::from_bounds(195, 7, 200), CI(0, 1, 200)})},
+      {"2 fingers, whole contour", RegionSet({CI(150, 200, 200), CI(199, 200, 200)})},
+      {"2 fingers, 10 x 10 (B = 100 exactly)", RegionSet({CI(95, 10, 100), CI(3, 10, 100)})},
       // At B = 100 the grid's even stride over its interior points once missed every
       // point of one grid value of finger 0 here (a gap along that finger).
-      {"2 fingers, 69 x 3", GraspBox({CI(150, 69, 200), CI::from_bounds(199, 1, 200)})},
-      {"4 fingers, one grasp", GraspBox({CI(1, 1, 50), CI(2, 1, 50), CI(3, 1, 50), CI(49, 1, 50)})},
-      {"4 fingers, small", GraspBox({CI(0, 2, 50), CI(10, 3, 50), CI(20, 1, 50), CI(48, 2, 50)})},
-      {"4 fingers, large", GraspBox({CI(0, 100, 1000), CI(300, 150, 1000), CI(600, 120, 1000), CI(900, 90, 1000)})},
-      {"4 fingers, wrapped", GraspBox({CI::from_bounds(195, 7, 200), CI::from_bounds(198, 1, 200),
+      {"2 fingers, 69 x 3", RegionSet({CI(150, 69, 200), CI::from_bounds(199, 1, 200)})},
+      {"4 fingers, one grasp", RegionSet({CI(1, 1, 50), CI(2, 1, 50), CI(3, 1, 50), CI(49, 1, 50)})},
+      {"4 fingers, small", RegionSet({CI(0, 2, 50), CI(10, 3, 50), CI(20, 1, 50), CI(48, 2, 50)})},
+      {"4 fingers, large", RegionSet({CI(0, 100, 1000), CI(300, 150, 1000), CI(600, 120, 1000), CI(900, 90, 1000)})},
+      {"4 fingers, wrapped", RegionSet({CI::from_bounds(195, 7, 200), CI::from_bounds(198, 1, 200),
                                        CI::from_bounds(100, 120, 200), CI::from_bounds(199, 0, 200)})},
-      {"3 fingers, 2 x 3 x 17 (just over B = 100)", GraspBox({CI(0, 2, 30), CI(28, 3, 30), CI(20, 17, 30)})},
+      {"3 fingers, 2 x 3 x 17 (just over B = 100)", RegionSet({CI(0, 2, 30), CI(28, 3, 30), CI(20, 17, 30)})},
       {"8 fingers, 2^20 points each (more than 2^64 grasps)",
-       GraspBox(std::vector<CI>(8, CI((1u << 20) - 5, 1u << 20, 1u << 20)))},
-      {"8 fingers, length 2", GraspBox(std::vector<CI>(8, CI(99, 2, 100)))},
+       RegionSet(std::vector<ContactRegion>(8, CI((1u << 20) - 5, 1u << 20, 1u << 20)))},
+      {"8 fingers, length 2", RegionSet(std::vector<ContactRegion>(8, CI(99, 2, 100)))},
+      // Regions that are not intervals (a mesh's, later): members in any order.
+      {"2 fingers, general regions", RegionSet({ContactRegion({5, 17, 3, 99, 42}, {5, 42}, 200),
+                                                ContactRegion({8, 7}, {8, 7}, 200)})},
+      {"3 fingers, general regions of 1, 6 and 40", RegionSet({ContactRegion({150}, {150}, 200),
+                                                               ContactRegion({1, 9, 2, 8, 3, 7}, {1, 7}, 200),
+                                                               CI(20, 40, 200)})},
   };
   // Boxes of 2 to 4 fingers with lengths from 1 to the whole contour, starting anywhere
   // (so many wrap).
@@ -85,14 +96,14 @@ std::vector<NamedBox> test_boxes() {
   for (int k = 0; k < 24; ++k) {
     const std::size_t fingers = 2 + k % 3;
     const std::size_t ring = std::vector<std::size_t>{10, 200, 1000}[k / 3 % 3];
-    std::vector<CI> regions;
+    std::vector<ContactRegion> regions;
     for (std::size_t i = 0; i < fingers; ++i) {
       const std::size_t lo = std::uniform_int_distribution<std::size_t>(0, ring - 1)(random);
       const std::size_t max_length = std::vector<std::size_t>{1, 3, 12, ring}[(k + i) % 4];
-      regions.emplace_back(lo, std::uniform_int_distribution<std::size_t>(1, std::min(max_length, ring))(random),
-                           ring);
+      regions.emplace_back(
+          CI(lo, std::uniform_int_distribution<std::size_t>(1, std::min(max_length, ring))(random), ring));
     }
-    GraspBox box(std::move(regions));
+    RegionSet box(std::move(regions));
     boxes.push_back({"generated " + describe(box), box});
   }
   return boxes;
@@ -100,15 +111,20 @@ std::vector<NamedBox> test_boxes() {
 
 // In the box, with every contact a valid boundary index (box.contains alone accepts an
 // index past N-1 that is congruent to one inside).
-bool inside(const GraspBox& box, const Grasp& grasp) {
+bool inside(const RegionSet& box, const Grasp& grasp) {
   if (!box.contains(grasp)) return false;
   for (std::size_t i = 0; i < grasp.size(); ++i)
-    if (grasp[i] >= box.region(i).ring_size()) return false;
+    if (grasp[i] >= box.region(i).surface_size()) return false;
   return true;
 }
 
-std::size_t offset_in(const CircularInterval& region, std::size_t contact) {
-  return (contact + region.ring_size() - region.lo()) % region.ring_size();
+// Where `contact` lies in the region's order (at()).
+std::size_t offset_in(const ContactRegion& region, std::size_t contact) {
+  if (const CircularInterval* interval = region.interval())
+    return (contact + interval->ring_size() - interval->lo()) % interval->ring_size();
+  std::size_t offset = 0;
+  while (offset < region.size() && region.at(offset) != contact) ++offset;
+  return offset;
 }
 
 std::vector<Grasp> sorted(std::vector<Grasp> grasps) {
@@ -125,14 +141,14 @@ class SamplerConformance : public ::testing::TestWithParam<SamplerCase> {
     return sampler;
   }
 
-  std::vector<Grasp> run(const BoxSampler& sampler, const GraspBox& box, std::uint64_t seed) const {
+  std::vector<Grasp> run(const BoxSampler& sampler, const RegionSet& box, std::uint64_t seed) const {
     RandomEngine random(seed);
     std::vector<Grasp> out;
     sampler.sample(box, random, out);
     return out;
   }
 
-  static std::size_t expected_count(std::size_t samples, const GraspBox& box) {
+  static std::size_t expected_count(std::size_t samples, const RegionSet& box) {
     return static_cast<std::size_t>(std::min(static_cast<double>(samples), box.grasp_count()));
   }
 
@@ -247,7 +263,7 @@ TEST_P(SamplerConformance, GridHitsEveryCornerWhenBCoversThem) {
   for (const std::size_t b : {1u, 2u, 4u, 7u, 16u, 20u, 100u, 256u}) {
     const auto sampler = make(b);
     for (const NamedBox& box : boxes_) {
-      box.box.vertices(corners);
+      box.box.representatives(corners);
       if (b < corners.size()) continue;
       const std::vector<Grasp> out = run(*sampler, box.box, 1);
       const std::set<Grasp> got(out.begin(), out.end());
@@ -266,17 +282,17 @@ TEST_P(SamplerConformance, GridOffsetsAreEvenlySpacedAlongEachFinger) {
   for (const std::size_t b : {2u, 4u, 7u, 16u, 20u, 50u, 100u, 256u, 1000u}) {
     const auto sampler = make(b);
     for (const NamedBox& box : boxes_) {
-      box.box.vertices(corners);
+      box.box.representatives(corners);
       if (b < corners.size()) continue;
       const std::vector<Grasp> out = run(*sampler, box.box, 1);
       for (std::size_t i = 0; i < box.box.finger_count(); ++i) {
-        const CircularInterval& region = box.box.region(i);
+        const ContactRegion& region = box.box.region(i);
         std::set<std::size_t> offsets;
         for (const Grasp& grasp : out) offsets.insert(offset_in(region, grasp[i]));
         const std::string where = box.name + ", finger " + std::to_string(i) + ", B = " + std::to_string(b);
         ASSERT_FALSE(offsets.empty()) << where;
         EXPECT_EQ(*offsets.begin(), 0u) << where;
-        EXPECT_EQ(*offsets.rbegin(), region.length() - 1) << where;
+        EXPECT_EQ(*offsets.rbegin(), region.size() - 1) << where;
         std::vector<std::size_t> gaps;
         for (auto it = std::next(offsets.begin()); it != offsets.end(); ++it) gaps.push_back(*it - *std::prev(it));
         if (gaps.empty()) continue;

@@ -35,7 +35,7 @@ IcrsRecord record(const Grasp& seed, std::vector<CircularInterval> regions) {
   IcrsRecord r;
   r.regions.status = FcStatus::force_closure;
   r.regions.seed = seed;
-  r.regions.box = GraspBox(std::move(regions));
+  r.regions.box = RegionSet(std::vector<ContactRegion>(regions.begin(), regions.end()));
   return r;
 }
 

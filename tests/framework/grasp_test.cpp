@@ -28,10 +28,10 @@ TEST(CircularInterval, RejectsEmptyOrOversizedIntervals) {
   EXPECT_THROW(CircularInterval(10, 1, 10), std::invalid_argument);
 }
 
-TEST(GraspBox, VerticesAreTheDistinctCorners) {
-  const GraspBox box({CircularInterval::from_bounds(10, 20, 100), CircularInterval::from_bounds(95, 4, 100)});
+TEST(RegionSet, TheRepresentativesOfContourRegionsAreTheDistinctCorners) {
+  const RegionSet box({CircularInterval::from_bounds(10, 20, 100), CircularInterval::from_bounds(95, 4, 100)});
   std::vector<Grasp> corners;
-  box.vertices(corners);
+  box.representatives(corners);
   ASSERT_EQ(corners.size(), 4u);
   EXPECT_EQ(corners[0], Grasp({10, 95}));
   EXPECT_EQ(corners[1], Grasp({20, 95}));
@@ -43,11 +43,38 @@ TEST(GraspBox, VerticesAreTheDistinctCorners) {
   EXPECT_DOUBLE_EQ(box.grasp_count(), 11.0 * 10.0);
 }
 
-TEST(GraspBox, OnePointRegionsHaveOneCorner) {
-  const GraspBox box({CircularInterval(7, 1, 50), CircularInterval(3, 5, 50), CircularInterval(9, 1, 50)});
+TEST(RegionSet, OnePointRegionsHaveOneCorner) {
+  const RegionSet box({CircularInterval(7, 1, 50), CircularInterval(3, 5, 50), CircularInterval(9, 1, 50)});
   std::vector<Grasp> corners;
-  box.vertices(corners);
+  box.representatives(corners);
   EXPECT_EQ(corners.size(), 2u);
+}
+
+TEST(ContactRegion, AGeneralRegionHoldsItsMembersInTheirOrderAndRefusesWhatIsNotASet) {
+  const ContactRegion region({9, 2, 40, 7}, {40, 2}, 50);
+  EXPECT_EQ(region.size(), 4u);
+  EXPECT_EQ(region.interval(), nullptr);
+  EXPECT_EQ(region.at(0), 9u);
+  EXPECT_EQ(region.at(2), 40u);
+  for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(region.contains(k), k == 9 || k == 2 || k == 40 || k == 7) << k;
+  EXPECT_FALSE(region.contains(59));  // congruent to 9, past the surface
+  EXPECT_THROW(ContactRegion({}, {}, 50), std::invalid_argument);
+  EXPECT_THROW(ContactRegion({3, 3}, {3}, 50), std::invalid_argument);
+  EXPECT_THROW(ContactRegion({3, 50}, {3}, 50), std::invalid_argument);
+  EXPECT_THROW(ContactRegion({3, 4}, {5}, 50), std::invalid_argument);
+  EXPECT_THROW(ContactRegion({3, 4}, {}, 50), std::invalid_argument);
+}
+
+TEST(RegionSet, TheRepresentativesOfGeneralRegionsAreEveryCombinationFingerZeroFastest) {
+  const RegionSet set({ContactRegion({9, 2, 40, 7}, {40, 2}, 50), CircularInterval(45, 10, 50),
+                       ContactRegion({11}, {11}, 50)});
+  std::vector<Grasp> grasps;
+  set.representatives(grasps);
+  const std::vector<Grasp> expected = {Grasp({40, 45, 11}), Grasp({2, 45, 11}), Grasp({40, 4, 11}), Grasp({2, 4, 11})};
+  EXPECT_EQ(grasps, expected);
+  EXPECT_DOUBLE_EQ(set.grasp_count(), 40.0);
+  EXPECT_TRUE(set.contains(Grasp({7, 0, 11})));
+  EXPECT_FALSE(set.contains(Grasp({8, 0, 11})));
 }
 
 TEST(Grasp, PermutedGivesFingerIItsAssignedContact) {

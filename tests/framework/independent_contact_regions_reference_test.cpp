@@ -167,7 +167,7 @@ Tally compare_on_random_seeds(const Object& object, const std::string& name, std
     EXPECT_EQ(icrs.box.finger_count(), fingers) << where;
     if (icrs.box.finger_count() != fingers) return tally;
     tally.unconstrained += expected.has_unconstrained_finger;
-    if (icrs.box.regions() == expected.regions) {
+    if (icrs.box.regions() == std::vector<ContactRegion>(expected.regions.begin(), expected.regions.end())) {
       ++tally.identical;
       continue;
     }
@@ -175,7 +175,7 @@ Tally compare_on_random_seeds(const Object& object, const std::string& name, std
     const ReferenceRegions larger = qhull_regions(wrenches, seed, quality_ratio, -kTie);
     const ReferenceRegions smaller = qhull_regions(wrenches, seed, quality_ratio, kTie);
     for (std::size_t i = 0; i < fingers; ++i) {
-      const CircularInterval& region = icrs.box.region(i);
+      const CircularInterval& region = *icrs.box.region(i).interval();
       EXPECT_TRUE(contains(region, smaller.regions[i]) && contains(larger.regions[i], region))
           << where << " finger " << i << ": [" << region.lo() << ", +" << region.length() << ") vs qhull ["
           << expected.regions[i].lo() << ", +" << expected.regions[i].length() << "), not a tie (qhull for ρ (1 ± "

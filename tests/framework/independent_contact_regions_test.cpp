@@ -69,8 +69,8 @@ TEST_P(IcrGuarantee, EveryGraspOfEveryBoxIsForceClosureWithAtLeastRho) {
     EXPECT_NEAR(icrs.seed_quality, seed_epsilon, 1e-9) << "hull ε disagrees with the oracle at " << seed.to_string();
     ASSERT_TRUE(icrs.box.contains(seed));
     ++boxes;
-    const CircularInterval& r0 = icrs.box.region(0);
-    const CircularInterval& r1 = icrs.box.region(1);
+    const CircularInterval& r0 = *icrs.box.region(0).interval();
+    const CircularInterval& r1 = *icrs.box.region(1).interval();
     largest_box = std::max<std::size_t>(largest_box, r0.length() * r1.length());
     for (std::size_t a = 0; a < r0.length(); ++a)
       for (std::size_t b = 0; b < r1.length(); ++b) {
@@ -113,11 +113,11 @@ TEST(IndependentContactRegions, FourFingerBoxesKeepTheGuaranteeOnSampledGrasps) 
     ASSERT_EQ(icrs.status, FcStatus::force_closure);
     ++boxes;
     std::vector<Grasp> corners;
-    icrs.box.vertices(corners);
+    icrs.box.representatives(corners);
     for (int s = 0; s < 200; ++s) {
       Grasp g;
       for (std::size_t i = 0; i < 4; ++i)
-        g.push_back(icrs.box.region(i).at(std::uniform_int_distribution<std::size_t>(0, icrs.box.region(i).length() - 1)(random)));
+        g.push_back(icrs.box.region(i).at(std::uniform_int_distribution<std::size_t>(0, icrs.box.region(i).size() - 1)(random)));
       corners.push_back(g);
     }
     for (const Grasp& g : corners)

@@ -113,10 +113,10 @@ class FirstGrasps final : public BoxSampler {
   mutable std::size_t boxes = 0;
 
  protected:
-  void do_sample(const GraspBox& box, RandomEngine&, std::vector<Grasp>& out) const override {
+  void do_sample(const RegionSet& box, RandomEngine&, std::vector<Grasp>& out) const override {
     ++boxes;
-    for (std::size_t s = 0; s < samples() && s < box.region(0).length(); ++s)
-      out.push_back(Grasp{box.region(0).at(s), box.region(1).lo()});
+    for (std::size_t s = 0; s < samples() && s < box.region(0).size(); ++s)
+      out.push_back(Grasp{box.region(0).at(s), box.region(1).at(0)});
   }
 };
 

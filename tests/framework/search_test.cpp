@@ -29,11 +29,11 @@ class BrokenSampler final : public BoxSampler {
   explicit BrokenSampler(bool outside) : outside_(outside) {}
 
  protected:
-  void do_sample(const GraspBox& box, RandomEngine&, std::vector<Grasp>& out) const override {
+  void do_sample(const RegionSet& box, RandomEngine&, std::vector<Grasp>& out) const override {
     if (!outside_) throw std::runtime_error("out of ideas");
     Grasp grasp;
-    grasp.push_back((box.region(0).hi() + 1) % box.region(0).ring_size());  // one past the region's end
-    for (std::size_t i = 1; i < box.finger_count(); ++i) grasp.push_back(box.region(i).lo());
+    grasp.push_back((box.region(0).interval()->hi() + 1) % box.region(0).surface_size());  // one past the region's end
+    for (std::size_t i = 1; i < box.finger_count(); ++i) grasp.push_back(box.region(i).at(0));
     out.push_back(grasp);
   }
 
@@ -143,7 +143,7 @@ TEST(Search, EveryIcrsSeedIsTheStartOrAVertexOfAnEarlierBox) {
   for (std::size_t i = 1; i < r.icrs.size(); ++i) {
     bool is_vertex = false;
     for (std::size_t j = 0; j < i && !is_vertex; ++j) {
-      r.icrs[j].regions.box.vertices(corners);
+      r.icrs[j].regions.box.representatives(corners);
       is_vertex = std::find(corners.begin(), corners.end(), r.icrs[i].regions.seed) != corners.end();
     }
     EXPECT_TRUE(is_vertex) << "ICRS " << i << " seed " << r.icrs[i].regions.seed.to_string();

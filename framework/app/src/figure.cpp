@@ -176,10 +176,13 @@ class Figure {
     if (result.has_grasp) check_grasp(result.grasp, n, "grasp");
     for (const Grasp& start : result.starts) check_grasp(start, n, "start");
     for (std::size_t j = 0; j < result.icrs.size(); ++j)
-      for (const CircularInterval& region : result.icrs[j].regions.box.regions())
-        require(region.ring_size() == n, "ICRS " + std::to_string(j + 1) + " has an interval of a ring of " +
-                                             std::to_string(region.ring_size()) + " points, the object has " +
-                                             std::to_string(n));
+      for (const ContactRegion& region : result.icrs[j].regions.box.regions()) {
+        require(region.interval() != nullptr,
+                "ICRS " + std::to_string(j + 1) + " has a region that is not an interval of the contour");
+        require(region.surface_size() == n, "ICRS " + std::to_string(j + 1) + " has an interval of a ring of " +
+                                                std::to_string(region.surface_size()) + " points, the object has " +
+                                                std::to_string(n));
+      }
     two_panels_ = fingers_ == 2;
     width_ = 2 * kMargin + kPanel + (two_panels_ ? kGap + kPanel : 0.0);
   }
@@ -283,11 +286,11 @@ class Figure {
     // Every ICR of every ICRS, in generation order.
     body_ << "<g class=\"icrs\" fill=\"none\" stroke-width=\"7\" stroke-opacity=\"0.35\" stroke-linejoin=\"round\">\n";
     for (std::size_t j = 0; j < result.icrs.size(); ++j) {
-      const GraspBox& box = result.icrs[j].regions.box;
+      const RegionSet& box = result.icrs[j].regions.box;
       for (std::size_t i = 0; i < box.finger_count(); ++i) {
-        std::vector<Vector2d> path = icr_path(object, box.region(i));
+        std::vector<Vector2d> path = icr_path(object, *box.region(i).interval());
         for (Vector2d& p : path) p = view(p);
-        const bool closed = box.region(i).length() == object.size();
+        const bool closed = box.region(i).size() == object.size();
         body_ << '<' << (closed ? "polygon" : "polyline") << " class=\"icr\" data-icrs=\"" << j + 1
               << "\" data-finger=\"" << i << "\" stroke=\"" << finger_colour(i) << "\" points=\""
               << points_attribute(path) << "\"/>\n";
@@ -405,11 +408,11 @@ class Figure {
     body_ << "<g class=\"boxes\" fill=\"" << kBoxColour << "\" fill-opacity=\"0.08\" stroke=\"" << kBoxColour
           << "\" stroke-width=\"1\">\n";
     for (std::size_t j = 0; j < result.icrs.size(); ++j) {
-      const GraspBox& box = result.icrs[j].regions.box;
+      const RegionSet& box = result.icrs[j].regions.box;
       if (box.finger_count() != 2) continue;
       const std::string number = std::to_string(j + 1);
-      for (const auto& [u1_first, u1_last] : pieces(box.region(0)))
-        for (const auto& [u2_first, u2_last] : pieces(box.region(1))) {
+      for (const auto& [u1_first, u1_last] : pieces(*box.region(0).interval()))
+        for (const auto& [u2_first, u2_last] : pieces(*box.region(1).interval())) {
           const double x = view.x(static_cast<double>(u1_first));
           const double y = view.y(static_cast<double>(u2_last + 1));
           const double w = static_cast<double>(u1_last + 1 - u1_first) * cell;

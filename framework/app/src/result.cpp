@@ -117,9 +117,18 @@ json config_json(const Experiment& experiment) {
   return out;
 }
 
-json regions_json(const GraspBox& box) {
+// A contour region as [lo, hi]; any other as its members and representatives.
+json regions_json(const RegionSet& box) {
   json out = json::array();
-  for (const CircularInterval& region : box.regions()) out.push_back({region.lo(), region.hi()});
+  for (const ContactRegion& region : box.regions()) {
+    if (const CircularInterval* interval = region.interval()) {
+      out.push_back({interval->lo(), interval->hi()});
+      continue;
+    }
+    json members = json::array();
+    for (std::size_t i = 0; i < region.size(); ++i) members.push_back(region.at(i));
+    out.push_back({{"members", members}, {"representatives", region.representatives()}});
+  }
   return out;
 }
 

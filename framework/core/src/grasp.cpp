@@ -65,32 +65,54 @@ CircularInterval CircularInterval::from_bounds(std::size_t lo, std::size_t hi, s
   return {lo, (hi + ring_size - lo) % ring_size + 1, ring_size};
 }
 
-bool GraspBox::contains(const Grasp& grasp) const {
+ContactRegion::ContactRegion(const CircularInterval& interval)
+    : interval_(interval), surface_size_(interval.ring_size()) {
+  representatives_.push_back(interval.lo());
+  if (interval.length() > 1) representatives_.push_back(interval.hi());
+}
+
+ContactRegion::ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives,
+                             std::size_t surface_size)
+    : members_(std::move(members)), sorted_(members_), representatives_(std::move(representatives)),
+      surface_size_(surface_size) {
+  std::sort(sorted_.begin(), sorted_.end());
+  if (sorted_.empty() || sorted_.back() >= surface_size ||
+      std::adjacent_find(sorted_.begin(), sorted_.end()) != sorted_.end())
+    throw std::invalid_argument("ContactRegion: need distinct members < surface_size, at least one");
+  if (representatives_.empty() ||
+      !std::all_of(representatives_.begin(), representatives_.end(), [&](std::size_t k) { return contains(k); }))
+    throw std::invalid_argument("ContactRegion: need representatives among the members, at least one");
+}
+
+bool ContactRegion::contains(std::size_t k) const {
+  if (interval_) return k < surface_size_ && interval_->contains(k);
+  return std::binary_search(sorted_.begin(), sorted_.end(), k);
+}
+
+bool RegionSet::contains(const Grasp& grasp) const {
   if (grasp.size() != regions_.size()) return false;
   for (std::size_t i = 0; i < regions_.size(); ++i)
     if (!regions_[i].contains(grasp[i])) return false;
   return true;
 }
 
-double GraspBox::grasp_count() const {
+double RegionSet::grasp_count() const {
   double count = 1.0;
-  for (const auto& r : regions_) count *= static_cast<double>(r.length());
+  for (const auto& r : regions_) count *= static_cast<double>(r.size());
   return count;
 }
 
-void GraspBox::vertices(std::vector<Grasp>& out) const {
+void RegionSet::representatives(std::vector<Grasp>& out) const {
   out.clear();
   const std::size_t n = regions_.size();
-  for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask) {
-    Grasp corner;
-    bool duplicate = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool upper = (mask >> i) & 1u;
-      // A one-point region has a single corner: skip the masks that pick its "hi".
-      if (upper && regions_[i].length() == 1) duplicate = true;
-      corner.push_back(upper ? regions_[i].hi() : regions_[i].lo());
-    }
-    if (!duplicate) out.push_back(corner);
+  std::vector<std::size_t> choice(n, 0);
+  for (;;) {
+    Grasp grasp;
+    for (std::size_t i = 0; i < n; ++i) grasp.push_back(regions_[i].representatives()[choice[i]]);
+    out.push_back(grasp);
+    std::size_t i = 0;
+    for (; i < n && ++choice[i] == regions_[i].representatives().size(); ++i) choice[i] = 0;
+    if (i == n) return;
   }
 }
 

@@ -74,7 +74,7 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
   icrs.guaranteed_quality = rho;
 
   const std::size_t ring = wrenches.object().size();
-  std::vector<CircularInterval> regions;
+  std::vector<ContactRegion> regions;
   regions.reserve(seed.size());
   for (std::size_t finger = 0; finger < seed.size(); ++finger) {
     const FingerZones zones(hull, finger);
@@ -89,9 +89,9 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
       lo = k;
       ++length;
     }
-    regions.emplace_back(lo, length, ring);
+    regions.emplace_back(CircularInterval(lo, length, ring));
   }
-  icrs.box = GraspBox(std::move(regions));
+  icrs.box = RegionSet(std::move(regions));
   return icrs;
 }
 

@@ -269,7 +269,7 @@ std::optional<OptionProblem> BoxSampler::validate() const {
   return std::nullopt;
 }
 
-void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const {
+void BoxSampler::sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const {
   out.clear();
   if (samples_ == 0 || box.finger_count() == 0) return;
   detail::call_plugin(kKind, *this, "sample", [&] { do_sample(box, random, out); });
@@ -280,9 +280,13 @@ void BoxSampler::sample(const GraspBox& box, RandomEngine& random, std::vector<G
   for (const Grasp& grasp : out) {
     if (box.contains(grasp)) continue;
     std::string regions;
-    for (const CircularInterval& region : box.regions())
-      regions +=
-          (regions.empty() ? "[" : " x [") + std::to_string(region.lo()) + ", " + std::to_string(region.hi()) + "]";
+    for (const ContactRegion& region : box.regions()) {
+      regions += regions.empty() ? "[" : " x [";
+      if (const CircularInterval* interval = region.interval())
+        regions += std::to_string(interval->lo()) + ", " + std::to_string(interval->hi()) + "]";
+      else
+        regions += std::to_string(region.size()) + " contacts]";
+    }
     throw PluginError(detail::plugin_entry(kKind, *this, "sample") + "returned " + grasp.to_string() +
                       ", outside its box " + regions);
   }

@@ -90,13 +90,13 @@ class BoxIndex {
   BoxIndex(std::size_t fingers, std::size_t ring) : fingers_(fingers), ring_(ring) {}
 
   std::size_t size() const { return count_; }
-  void add(const GraspBox& box) {
+  void add(const RegionSet& box) {
     const std::size_t b = count_++;
     if (b % 64 == 0) words_.emplace_back(fingers_ * ring_, 0);
     std::vector<std::uint64_t>& word = words_.back();
     for (std::size_t i = 0; i < fingers_; ++i) {
-      const CircularInterval& region = box.region(i);
-      for (std::size_t offset = 0; offset < region.length(); ++offset)
+      const ContactRegion& region = box.region(i);
+      for (std::size_t offset = 0; offset < region.size(); ++offset)
         word[i * ring_ + region.at(offset)] |= std::uint64_t{1} << (b % 64);
     }
   }
@@ -407,7 +407,7 @@ class Search {
         return compute_independent_contact_regions(wrenches_, node.grasp, options_.quality_ratio);
       }();
       if (regions.status != FcStatus::force_closure) continue;  // a vertex FC only within rounding
-      const GraspBox box = regions.box;
+      const RegionSet box = regions.box;
       const IkResult& node_ik = costs_.at(node.grasp);
       result_.icrs.push_back({std::move(regions), node_ik.cost, node_ik.reach.violation, start, current_assignment_});
       const std::size_t box_index = boxes_.size();
@@ -424,7 +424,7 @@ class Search {
       for (const Grasp& sample : candidates)
         if (reachable(cost(sample, parent))) found(sample);
 
-      box.vertices(candidates);
+      box.representatives(candidates);
       for (const Grasp& vertex : candidates) {
         const IkResult& ik = cost(vertex, parent);
         if (reachable(ik)) found(vertex);

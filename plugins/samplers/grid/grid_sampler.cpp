@@ -16,12 +16,12 @@ namespace {
 
 class GridSampler final : public reachgrasp::BoxSampler {
  protected:
-  void do_sample(const reachgrasp::GraspBox& box, reachgrasp::RandomEngine&,
+  void do_sample(const reachgrasp::RegionSet& box, reachgrasp::RandomEngine&,
                  std::vector<reachgrasp::Grasp>& out) const override {
     const std::size_t n = box.finger_count();
     const double wanted = std::min<double>(static_cast<double>(samples()), box.grasp_count());
     std::vector<std::size_t> counts(n);
-    for (std::size_t i = 0; i < n; ++i) counts[i] = std::min<std::size_t>(2, box.region(i).length());
+    for (std::size_t i = 0; i < n; ++i) counts[i] = std::min<std::size_t>(2, box.region(i).size());
     const auto grid_size = [&] {
       double size = 1.0;
       for (std::size_t c : counts) size *= static_cast<double>(c);
@@ -31,8 +31,8 @@ class GridSampler final : public reachgrasp::BoxSampler {
       std::size_t widest = 0;
       double widest_spacing = -1.0;
       for (std::size_t i = 0; i < n; ++i) {
-        if (counts[i] >= box.region(i).length()) continue;
-        const double spacing = static_cast<double>(box.region(i).length()) / static_cast<double>(counts[i]);
+        if (counts[i] >= box.region(i).size()) continue;
+        const double spacing = static_cast<double>(box.region(i).size()) / static_cast<double>(counts[i]);
         if (spacing > widest_spacing) {
           widest_spacing = spacing;
           widest = i;
@@ -46,7 +46,7 @@ class GridSampler final : public reachgrasp::BoxSampler {
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t j = index % counts[i];
         index /= counts[i];
-        const std::size_t last = box.region(i).length() - 1;
+        const std::size_t last = box.region(i).size() - 1;
         const std::size_t offset =
             counts[i] == 1 ? last / 2 : static_cast<std::size_t>(std::llround(static_cast<double>(j * last) / static_cast<double>(counts[i] - 1)));
         grasp.push_back(box.region(i).at(offset));

@@ -3,7 +3,7 @@
 // Contract:
 // - Finger i uses prime base b_i = 2, 3, 5, 7, 11, 13, 17, 19. Sequence point j gives
 //   finger i the offset floor(radical_inverse_{b_i}(skip + j) * length_i) in its region
-//   (walked with CircularInterval::at, so regions wrapping past N-1 work); j = 0, 1, ...
+//   (walked with ContactRegion::at (a contour region wraps past N-1)); j = 0, 1, ...
 // - skip is the only randomness: one uniform draw in [0, 2^20) from the RandomEngine
 //   passed in, so different seeds give different (shifted) point sets and the same
 //   engine state gives the same grasps in the same order.
@@ -23,7 +23,7 @@
 namespace {
 
 using reachgrasp::Grasp;
-using reachgrasp::GraspBox;
+using reachgrasp::RegionSet;
 
 constexpr std::array<std::uint64_t, reachgrasp::kMaxFingers> kBases{2, 3, 5, 7, 11, 13, 17, 19};
 
@@ -41,21 +41,21 @@ std::size_t halton_offset(std::uint64_t index, std::uint64_t base, std::uint64_t
 
 // Calls add(grasp) for the grasps of the box in linear order until it returns false.
 template <class Add>
-void for_each_grasp(const GraspBox& box, Add add) {
+void for_each_grasp(const RegionSet& box, Add add) {
   std::vector<std::size_t> offset(box.finger_count(), 0);
   for (;;) {
     Grasp grasp;
     for (std::size_t i = 0; i < offset.size(); ++i) grasp.push_back(box.region(i).at(offset[i]));
     if (!add(grasp)) return;
     std::size_t i = 0;
-    for (; i < offset.size() && ++offset[i] == box.region(i).length(); ++i) offset[i] = 0;
+    for (; i < offset.size() && ++offset[i] == box.region(i).size(); ++i) offset[i] = 0;
     if (i == offset.size()) return;
   }
 }
 
 class HaltonSampler final : public reachgrasp::BoxSampler {
  protected:
-  void do_sample(const GraspBox& box, reachgrasp::RandomEngine& random, std::vector<Grasp>& out) const override {
+  void do_sample(const RegionSet& box, reachgrasp::RandomEngine& random, std::vector<Grasp>& out) const override {
     const std::size_t wanted = samples();
     if (box.grasp_count() <= static_cast<double>(wanted)) {
       for_each_grasp(box, [&](const Grasp& grasp) { return out.push_back(grasp), true; });
@@ -69,7 +69,7 @@ class HaltonSampler final : public reachgrasp::BoxSampler {
     for (std::uint64_t j = 0; j < budget && out.size() < wanted; ++j) {
       Grasp grasp;
       for (std::size_t i = 0; i < box.finger_count(); ++i)
-        grasp.push_back(box.region(i).at(halton_offset(skip + j, kBases[i], box.region(i).length())));
+        grasp.push_back(box.region(i).at(halton_offset(skip + j, kBases[i], box.region(i).size())));
       if (taken.insert(grasp).second) out.push_back(grasp);
     }
     if (out.size() < wanted)

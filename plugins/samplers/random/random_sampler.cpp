@@ -9,7 +9,7 @@
 //   algorithm over the box's linear index space (offset of finger 0 varying fastest)
 //   when the box size fits in 64 bits; beyond that (more than 2^64 grasps) uniform
 //   draws per finger with repeats rejected, which are then rare.
-// - Offsets are walked with CircularInterval::at, so regions wrapping past N-1 work.
+// - Offsets are walked with ContactRegion::at (a contour region wraps past N-1).
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -22,31 +22,31 @@
 namespace {
 
 using reachgrasp::Grasp;
-using reachgrasp::GraspBox;
+using reachgrasp::RegionSet;
 
 // The number of grasps of the box, or nothing when it does not fit in 64 bits.
-std::optional<std::uint64_t> exact_size(const GraspBox& box) {
+std::optional<std::uint64_t> exact_size(const RegionSet& box) {
   std::uint64_t size = 1;
   for (const auto& region : box.regions()) {
-    if (size > std::numeric_limits<std::uint64_t>::max() / region.length()) return std::nullopt;
-    size *= region.length();
+    if (size > std::numeric_limits<std::uint64_t>::max() / region.size()) return std::nullopt;
+    size *= region.size();
   }
   return size;
 }
 
 // The grasp of linear index `index` (mixed radix over the region lengths, finger 0 fastest).
-Grasp grasp_at(const GraspBox& box, std::uint64_t index) {
+Grasp grasp_at(const RegionSet& box, std::uint64_t index) {
   Grasp grasp;
   for (const auto& region : box.regions()) {
-    grasp.push_back(region.at(static_cast<std::size_t>(index % region.length())));
-    index /= region.length();
+    grasp.push_back(region.at(static_cast<std::size_t>(index % region.size())));
+    index /= region.size();
   }
   return grasp;
 }
 
 class RandomSampler final : public reachgrasp::BoxSampler {
  protected:
-  void do_sample(const GraspBox& box, reachgrasp::RandomEngine& random, std::vector<Grasp>& out) const override {
+  void do_sample(const RegionSet& box, reachgrasp::RandomEngine& random, std::vector<Grasp>& out) const override {
     const std::uint64_t wanted = samples();
     const std::optional<std::uint64_t> size = exact_size(box);
     if (size && *size <= wanted) {
@@ -71,7 +71,7 @@ class RandomSampler final : public reachgrasp::BoxSampler {
     while (out.size() < wanted) {
       Grasp grasp;
       for (const auto& region : box.regions())
-        grasp.push_back(region.at(std::uniform_int_distribution<std::size_t>(0, region.length() - 1)(random)));
+        grasp.push_back(region.at(std::uniform_int_distribution<std::size_t>(0, region.size() - 1)(random)));
       if (taken.insert(grasp).second) out.push_back(grasp);
     }
   }

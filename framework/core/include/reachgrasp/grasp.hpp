@@ -1,11 +1,12 @@
 #pragma once
-// Grasps, circular contact regions and boxes in grasp space (DESIGN §1.1, §1.4).
+// Grasps, contact regions and region sets (boxes) of grasp space (DESIGN §1.1, §1.4).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,26 +70,58 @@ class CircularInterval {
   std::size_t ring_size_;
 };
 
-// An axis-aligned box of grasp space: one circular interval per finger. Every grasp
-// taking one contact from each interval belongs to the box.
-class GraspBox {
+// The contacts one finger may take: a set of contact indices of a surface of N contacts,
+// in an order (at(), what samplers walk), with representatives (what the walk evaluates
+// as the region set's vertices, DESIGN §1.6). A contour region is a circular interval:
+// its order runs from lo to hi and its representatives are lo and hi (one, for a region
+// of one contact). Any other set (a mesh region, later) gives its members and
+// representatives.
+class ContactRegion {
  public:
-  GraspBox() = default;
-  explicit GraspBox(std::vector<CircularInterval> regions) : regions_(std::move(regions)) {}
+  ContactRegion(const CircularInterval& interval);  // implicit: a contour's regions are intervals
+  // members: distinct, each < surface_size, not empty, in the order at() gives them;
+  // representatives: members, not empty (std::invalid_argument else).
+  ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives, std::size_t surface_size);
 
-  std::size_t finger_count() const { return regions_.size(); }
-  const CircularInterval& region(std::size_t finger) const { return regions_[finger]; }
-  const std::vector<CircularInterval>& regions() const { return regions_; }
-  bool contains(const Grasp& grasp) const;
-  // Number of grasps in the box (product of the region lengths).
-  double grasp_count() const;
-  // The distinct corners of the box, at most 2^n: each finger at lo or hi. Corners
-  // that coincide (a region of one point) are listed once. Order: finger 0 varies
-  // fastest, lo before hi.
-  void vertices(std::vector<Grasp>& out) const;
+  std::size_t size() const { return interval_ ? interval_->length() : members_.size(); }
+  std::size_t surface_size() const { return surface_size_; }
+  // The member `offset` steps along the order, 0 <= offset < size().
+  std::size_t at(std::size_t offset) const { return interval_ ? interval_->at(offset) : members_[offset]; }
+  bool contains(std::size_t k) const;
+  const std::vector<std::size_t>& representatives() const { return representatives_; }
+  // The interval of a contour region (result.json's [lo, hi], figures); null otherwise.
+  const CircularInterval* interval() const { return interval_ ? &*interval_ : nullptr; }
+
+  friend bool operator==(const ContactRegion&, const ContactRegion&) = default;
 
  private:
-  std::vector<CircularInterval> regions_;
+  std::optional<CircularInterval> interval_;
+  std::vector<std::size_t> members_;  // not for intervals
+  std::vector<std::size_t> sorted_;   // members_, sorted: contains()
+  std::vector<std::size_t> representatives_;
+  std::size_t surface_size_ = 0;
+};
+
+// A product set of grasp space, one contact region per finger (the paper's box): every
+// grasp taking one contact from each region belongs to it.
+class RegionSet {
+ public:
+  RegionSet() = default;
+  explicit RegionSet(std::vector<ContactRegion> regions) : regions_(std::move(regions)) {}
+
+  std::size_t finger_count() const { return regions_.size(); }
+  const ContactRegion& region(std::size_t finger) const { return regions_[finger]; }
+  const std::vector<ContactRegion>& regions() const { return regions_; }
+  bool contains(const Grasp& grasp) const;
+  // Number of grasps in the set (product of the region sizes).
+  double grasp_count() const;
+  // The grasps of representatives: every combination of the regions' representatives,
+  // finger 0 varying fastest, each region's in its order. For contour regions, the
+  // distinct corners of the box, at most 2^n, lo before hi.
+  void representatives(std::vector<Grasp>& out) const;
+
+ private:
+  std::vector<ContactRegion> regions_;
 };
 
 }  // namespace reachgrasp

@@ -22,7 +22,7 @@ struct IndependentContactRegions {
   Grasp seed;
   double seed_quality = 0.0;        // ε0 of the seed
   double guaranteed_quality = 0.0;  // ρ = quality_ratio · ε0
-  GraspBox box;
+  RegionSet box;
 };
 
 // Computes the ICRS around `seed` (DESIGN §1.4): every hull facet plane is shifted

@@ -16,7 +16,8 @@ namespace reachgrasp {
 // 2: Hand collision bodies; IkRequest carries a Reachability; IkResult a ReachReport.
 // 3: IkRequest carries a StopToken.
 // 4: Hand's entry points are non-virtual, its hooks the protected do_ members.
-// 5: ForceClosureTest::do_evaluate receives the contacts (GraspContacts).
+// 5: ForceClosureTest::do_evaluate receives the contacts (GraspContacts); samplers take a
+//    RegionSet (contact regions of any kind) instead of a GraspBox of intervals.
 inline constexpr std::uint32_t kPluginAbiVersion = 5;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.

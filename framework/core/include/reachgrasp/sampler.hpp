@@ -14,7 +14,8 @@ namespace reachgrasp {
 // The one random engine of the framework; seeded from [search] seed.
 using RandomEngine = std::mt19937_64;
 
-// Picks grasps inside a box. Every sampler has the option `samples` (B).
+// Picks grasps inside a box: a RegionSet, one contact region per finger. Every sampler
+// has the option `samples` (B).
 class BoxSampler : public Plugin {
  public:
   static constexpr const char* kKind = "sampler";
@@ -27,11 +28,11 @@ class BoxSampler : public Plugin {
 
   // Replaces `out` with at most samples() grasps, each inside `box` (fewer only when the
   // box holds fewer grasps). Draws randomness only from `random`.
-  void sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const;
+  void sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const;
 
  protected:
   // out is empty on entry; add min(samples(), box.grasp_count()) grasps of the box.
-  virtual void do_sample(const GraspBox& box, RandomEngine& random, std::vector<Grasp>& out) const = 0;
+  virtual void do_sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const = 0;
 
  private:
   std::size_t samples_ = 20;
