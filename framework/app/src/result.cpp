@@ -127,7 +127,9 @@ json regions_json(const RegionSet& box) {
     }
     json members = json::array();
     for (std::size_t i = 0; i < region.size(); ++i) members.push_back(region.at(i));
-    out.push_back({{"members", members}, {"representatives", region.representatives()}});
+    const std::span<const std::size_t> representatives = region.representatives();
+    out.push_back({{"members", members},
+                   {"representatives", std::vector<std::size_t>(representatives.begin(), representatives.end())}});
   }
   return out;
 }
@@ -141,6 +143,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   const GraspProblem& problem = *experiment.problem;
   const Object& object = problem.object();
   json doc;
+  doc["schema_version"] = kResultSchemaVersion;
   doc["status"] = result.status == SearchStatus::found         ? "found"
                   : result.status == SearchStatus::interrupted ? "interrupted"
                                                                : "not_found";
@@ -151,11 +154,16 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   obj["description"] = object.description();
   obj["torque_scale"] = object.torque_scale();
   obj["thickness"] = problem.solid().thickness();
+  // A contour's points and normals as [x, y]; any other surface's as [x, y, z].
+  const ContactSurface& surface = object.surface();
+  const Eigen::Index coordinates = surface.is_contour() ? 2 : 3;
+  obj["dimension"] = coordinates;
   obj["points"] = json::array();
   obj["normals"] = json::array();
-  for (std::size_t k = 0; k < object.size(); ++k) {
-    obj["points"].push_back({object.point(k).x(), object.point(k).y()});
-    obj["normals"].push_back({object.normal(k).x(), object.normal(k).y()});
+  for (std::size_t k = 0; k < surface.size(); ++k) {
+    const auto point = surface.point(k).head(coordinates), normal = surface.normal(k).head(coordinates);
+    obj["points"].push_back(std::vector<double>(point.begin(), point.end()));
+    obj["normals"].push_back(std::vector<double>(normal.begin(), normal.end()));
   }
   doc["contact"]["friction"] = problem.friction();
 

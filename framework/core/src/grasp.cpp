@@ -66,10 +66,7 @@ CircularInterval CircularInterval::from_bounds(std::size_t lo, std::size_t hi, s
 }
 
 ContactRegion::ContactRegion(const CircularInterval& interval)
-    : interval_(interval), surface_size_(interval.ring_size()) {
-  representatives_.push_back(interval.lo());
-  if (interval.length() > 1) representatives_.push_back(interval.hi());
-}
+    : interval_(interval), surface_size_(interval.ring_size()), ends_{interval.lo(), interval.hi()} {}
 
 ContactRegion::ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives,
                              std::size_t surface_size)

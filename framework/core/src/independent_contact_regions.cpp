@@ -1,8 +1,11 @@
 #include "reachgrasp/independent_contact_regions.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "reachgrasp/planar_hull.hpp"
 
@@ -51,7 +54,61 @@ class FingerZones {
   int zone_count_ = 0;
 };
 
+// The members farthest either way along each principal direction of the members' points
+// (the directions of non-negligible spread, widest first), each once; the first member
+// when they all coincide.
+std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const std::vector<std::size_t>& members) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const std::size_t k : members) mean += surface.point(k);
+  mean /= static_cast<double>(members.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const std::size_t k : members) scatter += (surface.point(k) - mean) * (surface.point(k) - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(scatter);
+  std::vector<std::size_t> extremes;
+  const auto add = [&](std::size_t k) {
+    if (std::find(extremes.begin(), extremes.end(), k) == extremes.end()) extremes.push_back(k);
+  };
+  for (int axis = 2; axis >= 0; --axis) {
+    if (!(principal.eigenvalues()[axis] > 1e-12 * principal.eigenvalues()[2])) break;
+    const Eigen::Vector3d direction = principal.eigenvectors().col(axis);
+    const auto along = [&](std::size_t k) { return direction.dot(surface.point(k)); };
+    add(*std::min_element(members.begin(), members.end(), [&](auto a, auto b) { return along(a) < along(b); }));
+    add(*std::max_element(members.begin(), members.end(), [&](auto a, auto b) { return along(a) < along(b); }));
+  }
+  if (extremes.empty()) extremes.push_back(members.front());
+  return extremes;
+}
+
 }  // namespace
+
+ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies) {
+  const std::size_t n = surface.size();
+  // The marks and the queue are the thread's, kept between calls: a region costs its own
+  // size, not the surface's. A contact is a member iff its stamp is this call's.
+  thread_local std::vector<std::uint32_t> stamp;
+  thread_local std::uint32_t epoch = 0;
+  thread_local std::vector<std::size_t> members;
+  if (stamp.size() < n || ++epoch == 0) {
+    stamp.assign(std::max(n, stamp.size()), 0);
+    epoch = 1;
+  }
+  const auto member = [&](std::size_t k) { return stamp[k] == epoch; };
+  members.assign(1, seed);
+  stamp[seed] = epoch;
+  for (std::size_t head = 0; head < members.size(); ++head)
+    for (const std::uint32_t j : surface.neighbours(members[head]))
+      if (!member(j) && qualifies(j)) {
+        stamp[j] = epoch;
+        members.push_back(j);
+      }
+  if (!surface.is_contour()) return ContactRegion(members, principal_extremes(surface, members), n);
+  // On the ring the members are an arc: it starts at the member after a contact that is
+  // not one (at the seed when they are the whole contour).
+  std::size_t lo = seed;
+  if (members.size() < n)
+    while (member(lo == 0 ? n - 1 : lo - 1)) lo = lo == 0 ? n - 1 : lo - 1;
+  return CircularInterval(lo, members.size(), n);
+}
 
 IndependentContactRegions compute_independent_contact_regions(const WrenchModel& wrenches, const Grasp& seed,
                                                               double quality_ratio, double tolerance) {
@@ -73,23 +130,15 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
   const double rho = quality_ratio * icrs.seed_quality;
   icrs.guaranteed_quality = rho;
 
-  const std::size_t ring = wrenches.object().size();
   std::vector<ContactRegion> regions;
   regions.reserve(seed.size());
   for (std::size_t finger = 0; finger < seed.size(); ++finger) {
     const FingerZones zones(hull, finger);
-    const auto ok = [&](std::size_t k) { return zones.qualifies(wrenches.primitive_wrenches(k), rho); };
     // The seed contact belongs to its region by construction (its wrenches are the
     // zone vertices, at depth >= ε0 >= ρ); rounding must not take it out.
-    std::size_t length = 1;
-    std::size_t lo = seed[finger];
-    for (std::size_t k = wrenches.object().next(seed[finger]); length < ring && ok(k); k = wrenches.object().next(k))
-      ++length;
-    for (std::size_t k = wrenches.object().previous(lo); length < ring && ok(k); k = wrenches.object().previous(k)) {
-      lo = k;
-      ++length;
-    }
-    regions.emplace_back(CircularInterval(lo, length, ring));
+    regions.push_back(grow_region(wrenches.object().surface(), seed[finger], [&](std::size_t k) {
+      return zones.qualifies(wrenches.primitive_wrenches(k), rho);
+    }));
   }
   icrs.box = RegionSet(std::move(regions));
   return icrs;

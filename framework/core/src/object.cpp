@@ -35,6 +35,7 @@ Object::Object(std::vector<Eigen::Vector2d> points, std::vector<Eigen::Vector2d>
   }
   if (!(torque_scale_ > 0))
     throw InputError(where + "every point is at the origin: expected a contour around it");
+  surface_ = ContactSurface::contour(points_, normals_);
 }
 
 }  // namespace reachgrasp

@@ -12,7 +12,7 @@
 
 namespace reachgrasp {
 
-// Most boundary points an object may be resampled to (memory: ~100 bytes a point).
+// Most boundary points an object may be resampled to (memory: ~200 bytes a point).
 inline constexpr std::size_t kMaxObjectPoints = 1000000;
 
 // What the [object] section of an experiment file asks for. Lengths are in the

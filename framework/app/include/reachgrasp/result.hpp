@@ -10,6 +10,12 @@
 
 namespace reachgrasp {
 
+// The layout of result.json, its "schema_version". 1: the unversioned layout's fields,
+// plus schema_version, object.dimension (2: points and normals are [x, y]; 3: [x, y, z])
+// and, for a region that is not an interval of a contour, {"members": [...],
+// "representatives": [...]} in place of [lo, hi].
+inline constexpr int kResultSchemaVersion = 1;
+
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.
 std::string result_json(const Experiment& experiment, const SearchResult& result,

@@ -7,6 +7,7 @@
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -88,7 +89,10 @@ class ContactRegion {
   // The member `offset` steps along the order, 0 <= offset < size().
   std::size_t at(std::size_t offset) const { return interval_ ? interval_->at(offset) : members_[offset]; }
   bool contains(std::size_t k) const;
-  const std::vector<std::size_t>& representatives() const { return representatives_; }
+  std::span<const std::size_t> representatives() const {
+    if (interval_) return {ends_.data(), interval_->length() > 1 ? 2u : 1u};
+    return representatives_;
+  }
   // The interval of a contour region (result.json's [lo, hi], figures); null otherwise.
   const CircularInterval* interval() const { return interval_ ? &*interval_ : nullptr; }
 
@@ -98,7 +102,8 @@ class ContactRegion {
   std::optional<CircularInterval> interval_;
   std::vector<std::size_t> members_;  // not for intervals
   std::vector<std::size_t> sorted_;   // members_, sorted: contains()
-  std::vector<std::size_t> representatives_;
+  std::vector<std::size_t> representatives_;  // not for intervals: theirs are ends_
+  std::array<std::size_t, 2> ends_{};          // an interval's lo and hi
   std::size_t surface_size_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Independent contact regions by search zones (DESIGN §1.4; the paper's ICRS, §2.5).
 
+#include <cstddef>
 #include <string>
 
 #include "reachgrasp/force_closure.hpp"
@@ -29,17 +30,39 @@ struct IndependentContactRegions {
 // towards the origin to distance ρ = quality_ratio · ε0; contact k qualifies for finger i
 // iff, for every hull vertex owned by finger i, one primitive wrench of k lies beyond all
 // shifted planes of the facets through that vertex. Region i grows from seed[i] over
-// contour neighbours while contacts qualify. A finger none of whose wrenches is a hull
-// vertex is unconstrained: its region is the whole contour.
+// the object's neighbour graph while contacts qualify (grow_region). A finger none of
+// whose wrenches is a hull vertex is unconstrained: its region is the whole contour.
 //
 // The hull is the seed's PlanarHull: coplanar facets are one, and of coincident wrenches
-// (two fingers on one contact) only the first finger's is a vertex. Allocates nothing but
-// the box and, when the seed is not FC, the message.
+// (two fingers on one contact) only the first finger's is a vertex. Allocates the box,
+// a mark per contact while a region grows and, when the seed is not FC, the message.
 //
 // quality_ratio in (0, 1]; tolerance as in evaluate_grasp_quality.
 IndependentContactRegions compute_independent_contact_regions(const WrenchModel& wrenches,
                                                               const Grasp& seed,
                                                               double quality_ratio,
                                                               double tolerance = 1e-9);
+
+// Whether a contact qualifies for a region: a callable held by reference (it must
+// outlive the call it is passed to), without the copy and allocation of std::function.
+class ContactPredicate {
+ public:
+  template <class F>
+  ContactPredicate(const F& f)  // NOLINT: implicit, from any bool(std::size_t) callable
+      : callable_(&f), call_([](const void* c, std::size_t k) { return (*static_cast<const F*>(c))(k); }) {}
+  bool operator()(std::size_t k) const { return call_(callable_, k); }
+
+ private:
+  const void* callable_;
+  bool (*call_)(const void*, std::size_t);
+};
+
+// The contacts reachable from `seed` over the surface's neighbour graph through
+// contacts that qualify, breadth-first (the seed belongs whatever `qualifies` says of
+// it). On a contour: the circular interval they form (from the seed round when it is the
+// whole contour). On any other surface: the members in breadth-first order, with the
+// members farthest either way along each principal direction of their points as
+// representatives (the first member alone when they all coincide).
+ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies);
 
 }  // namespace reachgrasp

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/contact_surface.hpp"
+
 namespace reachgrasp {
 
 // An immutable planar object: N boundary points ordered counter-clockwise around a
@@ -33,12 +35,16 @@ class Object {
   double torque_scale() const { return torque_scale_; }
   // Human-readable origin, e.g. "rectangle 12 x 6, 200 points".
   const std::string& description() const { return description_; }
+  // The same points and normals as a contact surface (3-D columns, z = 0; the ring of
+  // neighbours): what the ICR grows over and the FC test receives.
+  const ContactSurface& surface() const { return surface_; }
 
  private:
   std::vector<Eigen::Vector2d> points_;
   std::vector<Eigen::Vector2d> normals_;
   double torque_scale_ = 0.0;
   std::string description_;
+  ContactSurface surface_;
 };
 
 }  // namespace reachgrasp
