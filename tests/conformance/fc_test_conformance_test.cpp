@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reachgrasp/contact_surface.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
@@ -123,6 +124,87 @@ TEST_P(FcRawWrenches, NonFiniteWrenchesAreAStatusNotACrash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcRawWrenches, ::testing::ValuesIn(kFcPlugins));
+
+// --- Six dimensions: contacts on the unit sphere ----------------------------------------
+// Points p (unit), inward normals -p, no neighbours; μ = 0.5, 8 cone edges; ρ = 1.
+ContactSurface on_sphere(const std::vector<Eigen::Vector3d>& directions) {
+  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(directions.size()));
+  for (std::size_t i = 0; i < directions.size(); ++i) points.col(static_cast<Eigen::Index>(i)) = directions[i].normalized();
+  return ContactSurface(points, -points, std::vector<std::vector<std::uint32_t>>(directions.size()));
+}
+
+Eigen::MatrixXd sphere_wrenches(const ContactSurface& surface, double mu) {
+  const FrictionModel friction{mu, 8};
+  Eigen::MatrixXd all(6, 0), w;
+  for (std::size_t k = 0; k < surface.size(); ++k) {
+    primitive_wrenches(surface, k, friction, 1.0, w);
+    all.conservativeResize(6, all.cols() + w.cols());
+    all.rightCols(w.cols()) = w;
+  }
+  return all;
+}
+
+TEST(FcSixDimensions, TheConeEdgesLieOnTheFrictionConeAndCarryTheirTorque) {
+  const ContactSurface surface = on_sphere({{1, 2, 3}});
+  Eigen::MatrixXd w;
+  primitive_wrenches(surface, 0, FrictionModel{0.5, 8}, 2.0, w);
+  ASSERT_EQ(w.rows(), 6);
+  ASSERT_EQ(w.cols(), 8);
+  const Eigen::Vector3d p = surface.point(0), n = surface.normal(0);
+  for (Eigen::Index j = 0; j < 8; ++j) {
+    const Eigen::Vector3d f = w.col(j).head<3>();
+    EXPECT_NEAR(f.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(std::acos(f.dot(n)), std::atan(0.5), 1e-12) << "edge " << j;
+    EXPECT_LT((w.col(j).tail<3>() - p.cross(f) / 2.0).norm(), 1e-15);
+    // Successive edges 45° apart round the cone's axis.
+    const Eigen::Vector3d next = w.col((j + 1) % 8).head<3>();
+    const Eigen::Vector3d a = f - f.dot(n) * n, b = next - next.dot(n) * n;
+    EXPECT_NEAR(std::acos(a.normalized().dot(b.normalized())), M_PI / 4, 1e-12);
+  }
+  EXPECT_THROW(primitive_wrenches(surface, 0, FrictionModel{0.5, 2}, 1.0, w), std::invalid_argument);
+}
+
+struct SixDimensionalAnswer {
+  const char* name;
+  std::vector<Eigen::Vector3d> directions;
+  double mu;
+  FcStatus expected;
+};
+
+// Point contacts on a sphere: every normal passes through the centre, so torques come
+// from friction alone.
+const std::vector<SixDimensionalAnswer> kSixDimensionalAnswers = {
+    // No torque about the axis through two antipodal contacts: the wrenches are flat.
+    {"two_antipodal", {{0, 0, 1}, {0, 0, -1}}, 0.5, FcStatus::degenerate},
+    // Frictionless: no torque at all.
+    {"six_frictionless_faces", {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, 0.0,
+     FcStatus::degenerate},
+    // Four contacts at a tetrahedron's vertices squeeze, and their friction resists any
+    // torque.
+    {"tetrahedron", {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, 0.5, FcStatus::force_closure},
+    // Four contacts on the upper cap: nothing pushes the sphere up.
+    {"upper_cap", {{1, 0, 1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, 1}}, 0.5, FcStatus::not_force_closure},
+};
+
+class FcSixDimensionalAnswers : public ::testing::TestWithParam<std::tuple<std::string, SixDimensionalAnswer>> {};
+
+TEST_P(FcSixDimensionalAnswers, MatchTheExpectedStatus) {
+  const auto& [plugin_name, c] = GetParam();
+  const PluginPtr<ForceClosureTest> test = load(plugin_name);
+  if (!test->supports(c.directions.size(), 8, 6).supported) GTEST_SKIP() << plugin_name << " does not decide R^6";
+  const ContactSurface surface = on_sphere(c.directions);
+  GraspContacts contacts;
+  contacts.points = surface.points();
+  contacts.normals = surface.normals();
+  contacts.friction = c.mu;
+  const FcResult result = test->evaluate(sphere_wrenches(surface, c.mu), 8, &contacts);
+  EXPECT_EQ(result.status, c.expected) << plugin_name << " on " << c.name << ": " << to_string(result.status) << " "
+                                       << result.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcSixDimensionalAnswers,
+                         ::testing::Combine(::testing::ValuesIn(kFcPlugins), ::testing::ValuesIn(kSixDimensionalAnswers)),
+                         [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
 
 TEST(FcCapabilities, TheAntipodalTestRefusesAnythingButTwoPlanarContactsWithAReason) {
   const PluginPtr<ForceClosureTest> test = load("two_finger_antipodal");

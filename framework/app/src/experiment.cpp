@@ -383,8 +383,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
                      experiment.hand->name() + ": " + ik.reason);
   const Capability fc = detail::call_plugin(ForceClosureTest::kKind, *experiment.fc_test, "supports", [&] {
-    return experiment.fc_test->supports(experiment.hand->finger_count(), kPlanarWrenchesPerContact,
-                                        kPlanarWrenchDimension);
+    const WrenchModel& wrenches = experiment.problem->wrenches();
+    return experiment.fc_test->supports(experiment.hand->finger_count(), wrenches.wrenches_per_contact(),
+                                        wrenches.dimension());
   });
   if (!fc.supported)
     throw UnsupportedCombination(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +

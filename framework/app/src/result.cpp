@@ -215,7 +215,8 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   GraspCheck check;
   check.grasp = grasp;
   const GraspContacts contacts = problem.wrenches().grasp_contacts(grasp);
-  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp), kPlanarWrenchesPerContact, &contacts);
+  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp),
+                                          problem.wrenches().wrenches_per_contact(), &contacts);
   check.quality = evaluate_grasp_quality(problem.wrenches(), grasp);
   const Reachability reachability(*experiment.hand, &problem.solid(), experiment.search.reach);
   const ContactTargets targets = contact_targets(problem.object(), grasp);

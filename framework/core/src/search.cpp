@@ -323,7 +323,7 @@ class Search {
   // The experiment's FC test on a grasp, given its wrenches and contacts.
   FcResult selected_fc_test(const Grasp& grasp) const {
     const GraspContacts contacts = wrenches_.grasp_contacts(grasp);
-    return fc_test_.evaluate(wrenches_.grasp_wrenches(grasp), kPlanarWrenchesPerContact, &contacts);
+    return fc_test_.evaluate(wrenches_.grasp_wrenches(grasp), wrenches_.wrenches_per_contact(), &contacts);
   }
 
   void explore_from_start(std::size_t start) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
 #include <stdexcept>
 
 namespace reachgrasp {
@@ -10,20 +13,33 @@ WrenchModel::WrenchModel(const Object& object, double friction)
     : object_(&object), friction_(friction) {
   if (!std::isfinite(friction) || friction < 0.0)
     throw std::invalid_argument("WrenchModel: friction must be finite and >= 0");
-  // Beyond kMaxFriction the cone is within 0.006° of a half-plane, and its edges' normal
-  // parts (1 / sqrt(1 + μ²)) would fall below what the FC tests can tell from zero: such a
-  // μ acts as kMaxFriction, so that a huge μ gives the verdicts of a large one.
-  const double mu = std::min(friction, kMaxFriction);
-  const double rho = object.torque_scale();
+  const FrictionModel model{friction};
   wrenches_.resize(object.size());
+  Eigen::MatrixXd w;
   for (std::size_t k = 0; k < object.size(); ++k) {
-    const Eigen::Vector2d& p = object.point(k);
-    const Eigen::Vector2d& n = object.normal(k);
-    const Eigen::Vector2d t(n.y(), -n.x());
-    for (int edge = 0; edge < 2; ++edge) {
-      const Eigen::Vector2d f = (n + (edge == 0 ? mu : -mu) * t).normalized();
-      wrenches_[k].col(edge) << f.x(), f.y(), (p.x() * f.y() - p.y() * f.x()) / rho;
+    reachgrasp::primitive_wrenches(object.surface(), k, model, object.torque_scale(), w);
+    wrenches_[k] = w;
+  }
+}
+
+void primitive_wrenches(const ContactSurface& surface, std::size_t k, const FrictionModel& friction,
+                        double torque_scale, Eigen::MatrixXd& out) {
+  if (!std::isfinite(friction.mu) || friction.mu < 0.0 || (!surface.is_contour() && friction.edges < 3))
+    throw std::invalid_argument("primitive_wrenches: need a finite μ >= 0 and, in 3-D, at least 3 cone edges");
+  const double mu = std::min(friction.mu, FrictionModel::kMaxFriction);
+  const Eigen::Vector3d p = surface.point(k), n = surface.normal(k), t = surface.tangent(k);
+  const std::size_t m = friction.wrenches_per_contact(surface);
+  out.resize(static_cast<Eigen::Index>(friction.dimension(surface)), static_cast<Eigen::Index>(m));
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto c = static_cast<Eigen::Index>(j);
+    if (surface.is_contour()) {
+      const Eigen::Vector3d f = (n + (j == 0 ? mu : -mu) * t).normalized();
+      out.col(c) << f.x(), f.y(), (p.x() * f.y() - p.y() * f.x()) / torque_scale;
+      continue;
     }
+    const double theta = 2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(m);
+    const Eigen::Vector3d f = (n + mu * (std::cos(theta) * t + std::sin(theta) * surface.bitangent(k))).normalized();
+    out.col(c) << f, p.cross(f) / torque_scale;
   }
 }
 

@@ -1,11 +1,12 @@
 #pragma once
-// Primitive contact wrenches of a planar object (DESIGN §1.2).
+// Friction cones and primitive contact wrenches (DESIGN §1.2).
 
 #include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "reachgrasp/contact_surface.hpp"
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/object.hpp"
 
@@ -21,6 +22,30 @@ inline constexpr int kPlanarWrenchesPerContact = 2;
 using GraspWrenches = Eigen::Matrix<double, kPlanarWrenchDimension, Eigen::Dynamic, Eigen::ColMajor,
                                     kPlanarWrenchDimension, kPlanarWrenchesPerContact * kMaxFingers>;
 
+// Coulomb friction at point contacts, its cone linearised into edges (DESIGN §1.2): on a
+// contour the 2 edges of the planar cone, in the wrench space (f_x, f_y, τ/ρ) of R³; on
+// any other surface `edges` edges equally spaced round the cone, in (f, τ/ρ) of R⁶.
+struct FrictionModel {
+  // Beyond this the cone is within 0.006° of a half-plane (its edges' normal parts,
+  // 1 / sqrt(1 + μ²), would fall below what the FC tests can tell from zero): a larger
+  // μ acts as kMaxFriction, so that a huge μ gives the verdicts of a large one.
+  static constexpr double kMaxFriction = 1e4;
+
+  double mu = 0.5;         // Coulomb coefficient, finite, >= 0
+  std::size_t edges = 8;   // m on a 3-D surface, >= 3 (a contour's cone has 2 whatever this says)
+
+  std::size_t dimension(const ContactSurface& surface) const { return surface.is_contour() ? 3 : 6; }
+  std::size_t wrenches_per_contact(const ContactSurface& surface) const { return surface.is_contour() ? 2 : edges; }
+};
+
+// The primitive wrenches of contact k of `surface` into `out` (dimension x m, resized):
+// edge j's force f_j = (n + μ (cos θ_j t + sin θ_j b)) / ‖·‖, θ_j = 2πj/m (the tangent
+// frame of the surface), and its wrench (f, (p × f)/ρ). On a contour (m = 2, θ = 0, π)
+// that is f± = (n ± μ t)/‖·‖ and (f_x, f_y, (p_x f_y − p_y f_x)/ρ). ρ: torque_scale > 0.
+// std::invalid_argument for a μ or an m out of range.
+void primitive_wrenches(const ContactSurface& surface, std::size_t k, const FrictionModel& friction,
+                        double torque_scale, Eigen::MatrixXd& out);
+
 // The contacts of a grasp, as a force-closure test sees them beside their primitive
 // wrenches: column i is finger i's contact. Fixed capacity, no heap allocation.
 struct GraspContacts {
@@ -34,20 +59,21 @@ struct GraspContacts {
 // The primitive wrenches of every boundary point of an object, for one friction
 // coefficient: immutable, built once, shared read-only.
 //
-// At point k with inward normal n and tangent t (n rotated by -90°), the friction cone
-// edges are f± = (n ± μ t)/‖n ± μ t‖ and the wrench of f is (f_x, f_y, (p_x f_y − p_y f_x)/ρ),
-// ρ = object.torque_scale(). Column 0 is f+, column 1 is f−. With μ = 0 both columns are
-// the normal wrench. A μ above kMaxFriction acts as kMaxFriction (the limit of large μ:
-// a cone within 0.006° of a half-plane, ε of order 1/μ).
+// The wrenches are primitive_wrenches of the object's surface with ρ =
+// object.torque_scale(): column 0 is f+, column 1 is f− (t = n rotated by -90°). With μ = 0
+// both columns are the normal wrench; a μ above kMaxFriction acts as kMaxFriction.
 class WrenchModel {
  public:
-  static constexpr double kMaxFriction = 1e4;
+  static constexpr double kMaxFriction = FrictionModel::kMaxFriction;
 
   // friction: Coulomb coefficient μ, finite and >= 0 (throws std::invalid_argument otherwise).
   WrenchModel(const Object& object, double friction);
 
   const Object& object() const { return *object_; }
   double friction() const { return friction_; }
+  // The wrench space and the primitive wrenches per contact (3 and 2: the object is planar).
+  std::size_t dimension() const { return kPlanarWrenchDimension; }
+  std::size_t wrenches_per_contact() const { return kPlanarWrenchesPerContact; }
   const Eigen::Matrix<double, 3, 2>& primitive_wrenches(std::size_t k) const { return wrenches_[k]; }
   // The 2n primitive wrenches of a grasp (contacts must be < object().size()).
   void grasp_wrenches(const Grasp& grasp, GraspWrenches& out) const;
