@@ -79,35 +79,50 @@ std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const
   return extremes;
 }
 
-}  // namespace
-
-ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies) {
+// grow_region, with the predicate inlined where the ICR calls it.
+template <class Qualifies>
+ContactRegion grow(const ContactSurface& surface, std::size_t seed, const Qualifies& qualifies) {
   const std::size_t n = surface.size();
+  if (surface.is_contour()) {
+    // Breadth-first over a ring is the walk forward from the seed and the walk back,
+    // each while contacts qualify: the arc, without marks (the contour's hot path).
+    const auto next = [n](std::size_t k) { return k + 1 == n ? 0 : k + 1; };
+    const auto previous = [n](std::size_t k) { return k == 0 ? n - 1 : k - 1; };
+    std::size_t length = 1, lo = seed;
+    for (std::size_t k = next(seed); length < n && qualifies(k); k = next(k)) ++length;
+    for (std::size_t k = previous(lo); length < n && qualifies(k); k = previous(k), ++length) lo = k;
+    return CircularInterval(lo, length, n);
+  }
   // The marks and the queue are the thread's, kept between calls: a region costs its own
   // size, not the surface's. A contact is a member iff its stamp is this call's.
-  thread_local std::vector<std::uint32_t> stamp;
-  thread_local std::uint32_t epoch = 0;
-  thread_local std::vector<std::size_t> members;
-  if (stamp.size() < n || ++epoch == 0) {
+  struct Scratch {
+    std::vector<std::uint32_t> stamp;
+    std::uint32_t epoch = 0;
+    std::vector<std::size_t> members;
+  };
+  thread_local Scratch scratch;
+  std::vector<std::uint32_t>& stamp = scratch.stamp;
+  std::vector<std::size_t>& members = scratch.members;
+  if (stamp.size() < n || ++scratch.epoch == 0) {
     stamp.assign(std::max(n, stamp.size()), 0);
-    epoch = 1;
+    scratch.epoch = 1;
   }
-  const auto member = [&](std::size_t k) { return stamp[k] == epoch; };
+  const std::uint32_t epoch = scratch.epoch;
   members.assign(1, seed);
   stamp[seed] = epoch;
   for (std::size_t head = 0; head < members.size(); ++head)
     for (const std::uint32_t j : surface.neighbours(members[head]))
-      if (!member(j) && qualifies(j)) {
+      if (stamp[j] != epoch && qualifies(j)) {
         stamp[j] = epoch;
         members.push_back(j);
       }
-  if (!surface.is_contour()) return ContactRegion(members, principal_extremes(surface, members), n);
-  // On the ring the members are an arc: it starts at the member after a contact that is
-  // not one (at the seed when they are the whole contour).
-  std::size_t lo = seed;
-  if (members.size() < n)
-    while (member(lo == 0 ? n - 1 : lo - 1)) lo = lo == 0 ? n - 1 : lo - 1;
-  return CircularInterval(lo, members.size(), n);
+  return ContactRegion(members, principal_extremes(surface, members), n);
+}
+
+}  // namespace
+
+ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies) {
+  return grow(surface, seed, qualifies);
 }
 
 IndependentContactRegions compute_independent_contact_regions(const WrenchModel& wrenches, const Grasp& seed,
@@ -136,7 +151,7 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
     const FingerZones zones(hull, finger);
     // The seed contact belongs to its region by construction (its wrenches are the
     // zone vertices, at depth >= ε0 >= ρ); rounding must not take it out.
-    regions.push_back(grow_region(wrenches.object().surface(), seed[finger], [&](std::size_t k) {
+    regions.push_back(grow(wrenches.object().surface(), seed[finger], [&](std::size_t k) {
       return zones.qualifies(wrenches.primitive_wrenches(k), rho);
     }));
   }
