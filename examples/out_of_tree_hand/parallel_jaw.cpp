@@ -20,27 +20,18 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
-
-namespace po = boost::program_options;
 
 namespace {
 
 class ParallelJawHand final : public reachgrasp::Hand {
  public:
-  // [hand] max_width = ... in an experiment file.
-  void declare_options(po::options_description& options) override {
-    options.add_options()("max_width", reachgrasp::option(&max_width_),
-                          "widest jaw opening, distance between the two jaws (object units, > 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!(std::isfinite(max_width_) && max_width_ > 0.0))
-      return reachgrasp::OptionProblem{"max_width", "expected a finite number > 0"};
-    return std::nullopt;
+  // [hand] max_width = ... in an experiment file: declared once, with what it accepts.
+  ParallelJawHand() {
+    options_.add("max_width", &max_width_, "widest jaw opening, distance between the two jaws (object units, > 0)",
+                 reachgrasp::above(0.0));
   }
 
   std::size_t do_finger_count() const override { return 2; }

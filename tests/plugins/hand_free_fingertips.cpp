@@ -4,8 +4,6 @@
 #include <limits>
 #include <numeric>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
@@ -14,13 +12,11 @@ namespace {
 
 class FreeFingertips final : public reachgrasp::Hand {
  public:
-  void declare_options(boost::program_options::options_description& options) override {
-    options.add_options()("fingers", reachgrasp::option(&fingers_), "number of fingertips (2..8)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (fingers_ < 2 || fingers_ > reachgrasp::kMaxFingers)
-      return reachgrasp::OptionProblem{"fingers", "expected an integer in 2..8"};
-    return std::nullopt;
+  FreeFingertips() {
+    options_.add<std::size_t>("fingers", &fingers_, "number of fingertips (2..8)", [](std::size_t n) -> std::optional<std::string> {
+      if (n >= 2 && n <= reachgrasp::kMaxFingers) return std::nullopt;
+      return "expected an integer in 2..8";
+    });
   }
   std::size_t do_finger_count() const override { return fingers_; }
   std::vector<std::string> do_finger_names() const override {

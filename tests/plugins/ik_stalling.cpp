@@ -5,8 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
@@ -15,13 +13,11 @@ namespace {
 
 class StallingIk final : public reachgrasp::IkSolver {
  public:
-  void declare_options(boost::program_options::options_description& options) override {
-    options.add_options()("mode", reachgrasp::option(&mode_), "nan | throw | stay");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (mode_ != "nan" && mode_ != "throw" && mode_ != "stay")
-      return reachgrasp::OptionProblem{"mode", "expected nan, throw or stay"};
-    return std::nullopt;
+  StallingIk() {
+    options_.add<std::string>("mode", &mode_, "nan | throw | stay", [](const std::string& mode) -> std::optional<std::string> {
+      if (mode == "nan" || mode == "throw" || mode == "stay") return std::nullopt;
+      return "expected nan, throw or stay";
+    });
   }
 
  protected:

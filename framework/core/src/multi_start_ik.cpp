@@ -15,19 +15,18 @@
 namespace reachgrasp {
 
 MultiStartIkSolver::MultiStartIkSolver(int max_iterations, std::string max_iterations_description)
-    : max_iterations_(max_iterations), max_iterations_description_(std::move(max_iterations_description)) {}
-
-void MultiStartIkSolver::declare_options(boost::program_options::options_description& options) {
-  options.add_options()
-      ("max_iterations", option(&max_iterations_), max_iterations_description_.c_str())
-      ("starts", option(&starts_),
-       "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)");
-}
-
-std::optional<OptionProblem> MultiStartIkSolver::validate() const {
-  if (max_iterations_ < 1) return OptionProblem{"max_iterations", "expected an integer >= 1"};
-  if (starts_ < 0) return OptionProblem{"starts", "expected an integer >= 0 (0: all)"};
-  return std::nullopt;
+    : max_iterations_(max_iterations) {
+  options_
+      .add<int>("max_iterations", &max_iterations_, std::move(max_iterations_description),
+                [](int v) -> std::optional<std::string> {
+                  if (v >= 1) return std::nullopt;
+                  return "expected an integer >= 1";
+                })
+      .add<int>("starts", &starts_, "how many of the hand's starting postures to try after the warm start (>= 0; 0: all)",
+                [](int v) -> std::optional<std::string> {
+                  if (v >= 0) return std::nullopt;
+                  return "expected an integer >= 0 (0: all)";
+                });
 }
 
 std::string MultiStartIkSolver::capabilities() const {

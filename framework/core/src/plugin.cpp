@@ -25,8 +25,18 @@ namespace reachgrasp {
 const PluginDescriptor Plugin::kUnnamed{kPluginAbiVersion, "", "unnamed", ""};
 
 Plugin::~Plugin() = default;
-void Plugin::declare_options(po::options_description&) {}
-std::optional<OptionProblem> Plugin::validate() const { return std::nullopt; }
+void Plugin::declare_options(po::options_description& options) { options_.declare(options); }
+std::optional<OptionProblem> Plugin::validate() const { return options_.problem(); }
+
+void OptionTable::declare(po::options_description& options) const {
+  for (const Entry& entry : entries_) entry.declare(options);
+}
+
+std::optional<OptionProblem> OptionTable::problem() const {
+  for (const Entry& entry : entries_)
+    if (std::optional<OptionProblem> problem = entry.check()) return problem;
+  return std::nullopt;
+}
 std::string Plugin::capabilities() const { return {}; }
 
 void set_plugin_descriptor(Plugin& plugin, const PluginDescriptor& descriptor) {
@@ -257,17 +267,15 @@ FcResult ForceClosureTest::evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wre
 }
 
 // --- BoxSampler ------------------------------------------------------------------
+BoxSampler::BoxSampler() {
+  options_.add<std::size_t>("samples", &samples_, "B, grasps tested in each box before its vertices (>= 0)",
+                            [](std::size_t b) -> std::optional<std::string> {
+                              if (b <= 1000000) return std::nullopt;
+                              return "expected at most 1000000";
+                            });
+}
+
 BoxSampler::~BoxSampler() = default;
-
-void BoxSampler::declare_options(po::options_description& options) {
-  options.add_options()("samples", option(&samples_),
-                        "B, grasps tested in each box before its vertices (>= 0)");
-}
-
-std::optional<OptionProblem> BoxSampler::validate() const {
-  if (samples_ > 1000000) return OptionProblem{"samples", "expected at most 1000000"};
-  return std::nullopt;
-}
 
 void BoxSampler::sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const {
   out.clear();

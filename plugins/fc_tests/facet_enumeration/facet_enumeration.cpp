@@ -7,8 +7,6 @@
 // hull. A set whose points all lie on one plane is `degenerate`.
 #include <cmath>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/force_closure.hpp"
 #include "reachgrasp/options.hpp"
@@ -24,14 +22,9 @@ constexpr std::size_t kMaxWrenches = reachgrasp::PlanarHull::kMaxPoints;
 
 class FacetEnumerationTest final : public reachgrasp::ForceClosureTest {
  public:
-  void declare_options(boost::program_options::options_description& options) override {
-    options.add_options()("tolerance", reachgrasp::option(&tolerance_),
-                          "smallest ε that counts as force closure (wrench units, >= 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!(std::isfinite(tolerance_) && tolerance_ >= 0.0))
-      return reachgrasp::OptionProblem{"tolerance", "expected a finite number >= 0"};
-    return std::nullopt;
+  FacetEnumerationTest() {
+    options_.add("tolerance", &tolerance_, "smallest ε that counts as force closure (wrench units, >= 0)",
+                 reachgrasp::at_least(0.0));
   }
   reachgrasp::Capability supports(std::size_t fingers, std::size_t per_contact, std::size_t dimension) const override {
     if (dimension == 3 && fingers * per_contact <= kMaxWrenches) return reachgrasp::Capability::yes();

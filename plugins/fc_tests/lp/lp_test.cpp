@@ -13,14 +13,11 @@
 #include <vector>
 
 #include <Eigen/LU>
-#include <boost/program_options/options_description.hpp>
 #include <glpk.h>
 
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
-
-namespace po = boost::program_options;
 
 namespace {
 
@@ -33,18 +30,12 @@ struct ProblemDeleter {
 
 class LpForceClosureTest final : public reachgrasp::ForceClosureTest {
  public:
-  void declare_options(po::options_description& options) override {
-    options.add_options()("tolerance", reachgrasp::option(&tolerance_),
-                          "smallest LP margin d* that counts as force closure (>= 0)")(
-        "rank_tolerance", reachgrasp::option(&rank_tolerance_),
-        "relative singular-value threshold of the rank test (> 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!(std::isfinite(tolerance_) && tolerance_ >= 0.0))
-      return reachgrasp::OptionProblem{"tolerance", "expected a finite number >= 0"};
-    if (!(rank_tolerance_ > 0.0 && rank_tolerance_ < 1.0))
-      return reachgrasp::OptionProblem{"rank_tolerance", "expected a number in (0, 1)"};
-    return std::nullopt;
+  LpForceClosureTest() {
+    options_
+        .add("tolerance", &tolerance_, "smallest LP margin d* that counts as force closure (>= 0)",
+             reachgrasp::at_least(0.0))
+        .add("rank_tolerance", &rank_tolerance_, "relative singular-value threshold of the rank test (in (0, 1))",
+             reachgrasp::between(0.0, 1.0));
   }
   std::string capabilities() const override { return "any number of contacts, any wrench space"; }
 

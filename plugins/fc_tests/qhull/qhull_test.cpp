@@ -3,29 +3,20 @@
 // Its margin is the Ferrari–Canny ε = min(−b).
 #include <cmath>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
-namespace po = boost::program_options;
-
 namespace {
 
 class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
  public:
-  void declare_options(po::options_description& options) override {
-    options.add_options()("tolerance", reachgrasp::option(&tolerance_),
-                          "smallest ε that counts as force closure (wrench units, >= 0)");
+  QhullForceClosureTest() {
+    options_.add("tolerance", &tolerance_, "smallest ε that counts as force closure (wrench units, >= 0)",
+                 reachgrasp::at_least(0.0));
   }
   std::string capabilities() const override { return "any number of contacts, any wrench space (qhull)"; }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!(std::isfinite(tolerance_) && tolerance_ >= 0.0))
-      return reachgrasp::OptionProblem{"tolerance", "expected a finite number >= 0"};
-    return std::nullopt;
-  }
 
  protected:
   reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,

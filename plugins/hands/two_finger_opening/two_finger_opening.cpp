@@ -7,26 +7,17 @@
 #include <cmath>
 #include <limits>
 
-#include <boost/program_options/options_description.hpp>
-
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
-
-namespace po = boost::program_options;
 
 namespace {
 
 class TwoFingerOpeningHand final : public reachgrasp::Hand {
  public:
-  void declare_options(po::options_description& options) override {
-    options.add_options()("max_opening", reachgrasp::option(&max_opening_),
-                          "L, largest distance between the two fingertips (object units, > 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!(std::isfinite(max_opening_) && max_opening_ > 0.0))
-      return reachgrasp::OptionProblem{"max_opening", "expected a finite number > 0"};
-    return std::nullopt;
+  TwoFingerOpeningHand() {
+    options_.add("max_opening", &max_opening_, "L, largest distance between the two fingertips (object units, > 0)",
+                 reachgrasp::above(0.0));
   }
 
   std::size_t do_finger_count() const override { return 2; }

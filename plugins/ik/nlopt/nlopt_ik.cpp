@@ -27,15 +27,12 @@
 #include <string_view>
 #include <vector>
 
-#include <boost/program_options/options_description.hpp>
 #include <nlopt.hpp>
 
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/multi_start_ik.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
-
-namespace po = boost::program_options;
 
 namespace {
 
@@ -120,34 +117,26 @@ struct Objective {
 
 class NloptIk final : public reachgrasp::MultiStartIkSolver {
  public:
-  NloptIk() : MultiStartIkSolver(1000, "objective evaluations per start, at most (>= 1)") {}
-
-  void declare_options(po::options_description& options) override {
-    options.add_options()("algorithm", reachgrasp::option(&algorithm_),
-                          ("NLopt algorithm name, one of: " + algorithm_list()).c_str());
-    MultiStartIkSolver::declare_options(options);
-    options.add_options()
-        ("xtol_rel", reachgrasp::option(&xtol_rel_),
-         "stop a start when a step changes every variable by less than this, relatively (>= 0)")
-        ("ftol_rel", reachgrasp::option(&ftol_rel_),
-         "stop a start when a step changes the objective by less than this, relatively (>= 0)");
-  }
-  std::optional<reachgrasp::OptionProblem> validate() const override {
-    if (!algorithm_named(algorithm_)) {
-      const int id = static_cast<int>(nlopt_algorithm_from_string(algorithm_.c_str()));
-      const std::string why = id >= 0 ? "'" + algorithm_ +
-                                            "' is an NLopt algorithm this solver does not offer (global, "
-                                            "stochastic, without bounds, needing a subsidiary optimizer, or "
-                                            "unreliable here)"
-                                      : "unknown NLopt algorithm '" + algorithm_ + "'";
-      return reachgrasp::OptionProblem{"algorithm", why + "; expected one of: " + algorithm_list()};
-    }
-    if (auto problem = MultiStartIkSolver::validate()) return problem;
-    if (!(std::isfinite(xtol_rel_) && xtol_rel_ >= 0.0))
-      return reachgrasp::OptionProblem{"xtol_rel", "expected a finite number >= 0"};
-    if (!(std::isfinite(ftol_rel_) && ftol_rel_ >= 0.0))
-      return reachgrasp::OptionProblem{"ftol_rel", "expected a finite number >= 0"};
-    return std::nullopt;
+  NloptIk() : MultiStartIkSolver(1000, "objective evaluations per start, at most (>= 1)") {
+    options_
+        .add<std::string>("algorithm", &algorithm_, "NLopt algorithm name, one of: " + algorithm_list(),
+                          [](const std::string& name) -> std::optional<std::string> {
+                            if (algorithm_named(name)) return std::nullopt;
+                            const int id = static_cast<int>(nlopt_algorithm_from_string(name.c_str()));
+                            const std::string why =
+                                id >= 0 ? "'" + name +
+                                              "' is an NLopt algorithm this solver does not offer (global, "
+                                              "stochastic, without bounds, needing a subsidiary optimizer, or "
+                                              "unreliable here)"
+                                        : "unknown NLopt algorithm '" + name + "'";
+                            return why + "; expected one of: " + algorithm_list();
+                          })
+        .add("xtol_rel", &xtol_rel_,
+             "stop a start when a step changes every variable by less than this, relatively (>= 0)",
+             reachgrasp::at_least(0.0))
+        .add("ftol_rel", &ftol_rel_,
+             "stop a start when a step changes the objective by less than this, relatively (>= 0)",
+             reachgrasp::at_least(0.0));
   }
   std::string capabilities() const override {
     return MultiStartIkSolver::capabilities() + "; the LN_ algorithms use no Jacobian";

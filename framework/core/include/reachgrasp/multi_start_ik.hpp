@@ -32,15 +32,13 @@ class MultiStartIkSolver : public IkSolver {
     std::string termination;    // shown in the message of the result
   };
 
-  // Adds max_iterations and starts.
-  void declare_options(boost::program_options::options_description& options) override;
-  std::optional<OptionProblem> validate() const override;
   std::string capabilities() const override;
   // Any hand with variables and fingers.
   Capability supports(const Hand& hand) const override;
 
  protected:
-  // The default of max_iterations and what it counts ("... per start, at most (>= 1)").
+  // Adds the options max_iterations (its default, and what it counts: "... per start, at
+  // most (>= 1)") and starts.
   MultiStartIkSolver(int max_iterations, std::string max_iterations_description);
 
   // One local solve from `start` (size variable_count(), within the bounds). It may
@@ -57,7 +55,6 @@ class MultiStartIkSolver : public IkSolver {
  private:
   int max_iterations_;
   int starts_ = 0;
-  std::string max_iterations_description_;
 };
 
 }  // namespace reachgrasp

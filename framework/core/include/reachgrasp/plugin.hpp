@@ -2,8 +2,10 @@
 // What every plugin is: a descriptor, options, and a validity check (DESIGN §2).
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace boost::program_options {
 class options_description;
@@ -42,17 +44,44 @@ struct OptionProblem {
   std::string message;
 };
 
+// A plugin's options, each declared once: its key, the field it sets (whose value is
+// the default), a one-line description with units, and the values it accepts. add() is
+// defined in options.hpp, with the usual conditions (at_least, above, ...).
+class OptionTable {
+ public:
+  // Why a value is refused ("expected a finite number >= 0"), or nothing.
+  template <class T>
+  using Accepts = std::function<std::optional<std::string>(const T&)>;
+
+  template <class T>
+  OptionTable& add(const char* key, T* field, std::string description, Accepts<T> accepts = {});
+  // Binds every key to its field (Boost.Program_options), in the order added.
+  void declare(boost::program_options::options_description& options) const;
+  // The first key, in the order added, whose value is refused.
+  std::optional<OptionProblem> problem() const;
+
+ private:
+  struct Entry {
+    std::function<void(boost::program_options::options_description&)> declare;
+    std::function<std::optional<OptionProblem>()> check;
+  };
+  std::vector<Entry> entries_;
+};
+
 // Base of every plugin interface. A plugin's options are the keys of its section in an
-// experiment file (other than `plugin`): declare_options() binds them to the plugin's
-// fields with Boost.Program_options (po::value(&field)->default_value(...)); the
-// experiment reader stores and notifies them, then calls validate().
+// experiment file (other than `plugin`): a plugin adds each to options_ in its
+// constructor, once. The experiment reader has declare_options() bind them, stores and
+// notifies them, then calls validate().
 class Plugin {
  public:
   virtual ~Plugin();
+  Plugin(const Plugin&) = delete;  // options_ points into the plugin's own fields
+  Plugin& operator=(const Plugin&) = delete;
 
-  // Adds this plugin's keys. Each needs a default and a one-line description with units.
+  // Adds this plugin's keys: options_'s (override to declare them otherwise).
   virtual void declare_options(boost::program_options::options_description& options);
-  // A problem with the current option values, or none. Called after the options are set.
+  // A problem with the current option values, or none: options_'s. Called after the
+  // options are set.
   virtual std::optional<OptionProblem> validate() const;
   // One line on what the plugin can handle (shown by `reachgrasp plugins`); empty: anything.
   virtual std::string capabilities() const;
@@ -62,6 +91,8 @@ class Plugin {
 
  protected:
   Plugin() = default;
+
+  OptionTable options_;
 
  private:
   friend void set_plugin_descriptor(Plugin&, const PluginDescriptor&);

@@ -21,9 +21,6 @@ class BoxSampler : public Plugin {
   static constexpr const char* kKind = "sampler";
   ~BoxSampler() override;
 
-  void declare_options(boost::program_options::options_description& options) override;
-  std::optional<OptionProblem> validate() const override;
-
   std::size_t samples() const { return samples_; }
 
   // Replaces `out` with at most samples() grasps, each inside `box` (fewer only when the
@@ -31,6 +28,8 @@ class BoxSampler : public Plugin {
   void sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const;
 
  protected:
+  BoxSampler();  // adds `samples`
+
   // out is empty on entry; add min(samples(), box.grasp_count()) grasps of the box.
   virtual void do_sample(const RegionSet& box, RandomEngine& random, std::vector<Grasp>& out) const = 0;
 
