@@ -11,7 +11,8 @@
 namespace reachgrasp {
 
 // A set of independent contact regions around a force-closure seed grasp, as a box
-// of grasp space: region i is the circular interval of contacts for finger i.
+// of grasp space (a RegionSet): region i holds the contacts of finger i (on a contour,
+// a circular interval).
 //
 // Guarantee (when status == force_closure): every grasp that takes one contact from
 // each region is force closure with Ferrari–Canny ε >= guaranteed_quality.
