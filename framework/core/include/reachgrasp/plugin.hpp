@@ -53,6 +53,7 @@ class OptionTable {
   template <class T>
   using Accepts = std::function<std::optional<std::string>(const T&)>;
 
+  // key: a string literal; field: a member of the plugin (both outlive the table).
   template <class T>
   OptionTable& add(const char* key, T* field, std::string description, Accepts<T> accepts = {});
   // Binds every key to its field (Boost.Program_options), in the order added.
