@@ -62,6 +62,16 @@ ContactSurface::ContactSurface(Eigen::Matrix3Xd points, Eigen::Matrix3Xd normals
   set_tangents();
 }
 
+void ContactSurface::gather(const Grasp& grasp, FingerPoints& points, FingerPoints& normals) const {
+  const auto n = static_cast<Eigen::Index>(grasp.size());
+  points.resize(3, n);
+  normals.resize(3, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    points.col(i) = point(grasp[static_cast<std::size_t>(i)]);
+    normals.col(i) = normal(grasp[static_cast<std::size_t>(i)]);
+  }
+}
+
 Eigen::Vector3d ContactSurface::bitangent(std::size_t k) const { return normal(k).cross(tangent(k)); }
 
 void ContactSurface::set_tangents() {

@@ -48,13 +48,7 @@ namespace {
 
 // contact_targets into `targets`, reusing its storage.
 void fill_contact_targets(const Object& object, const Grasp& grasp, ContactTargets& targets) {
-  const auto n = static_cast<Eigen::Index>(grasp.size());
-  targets.points.resize(3, n);
-  targets.normals.resize(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    targets.points.col(i) << object.point(grasp[static_cast<std::size_t>(i)]), 0.0;
-    targets.normals.col(i) << object.normal(grasp[static_cast<std::size_t>(i)]), 0.0;
-  }
+  object.surface().gather(grasp, targets.points, targets.normals);
 }
 
 }  // namespace

@@ -57,14 +57,7 @@ GraspWrenches WrenchModel::grasp_wrenches(const Grasp& grasp) const {
 
 GraspContacts WrenchModel::grasp_contacts(const Grasp& grasp) const {
   GraspContacts out;
-  const ContactSurface& surface = object_->surface();
-  const auto n = static_cast<Eigen::Index>(grasp.size());
-  out.points.resize(3, n);
-  out.normals.resize(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    out.points.col(i) = surface.point(grasp[static_cast<std::size_t>(i)]);
-    out.normals.col(i) = surface.normal(grasp[static_cast<std::size_t>(i)]);
-  }
+  object_->surface().gather(grasp, out.points, out.normals);
   out.friction = friction_;
   out.torque_scale = object_->torque_scale();
   return out;

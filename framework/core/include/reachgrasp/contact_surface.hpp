@@ -10,7 +10,13 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/grasp.hpp"
+
 namespace reachgrasp {
+
+// Per-finger 3-D points or vectors in the object frame, one column per finger. Fixed
+// capacity: no heap allocation. Planar contacts have z = 0.
+using FingerPoints = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxFingers>;
 
 class ContactSurface {
  public:
@@ -34,6 +40,8 @@ class ContactSurface {
   auto normal(std::size_t k) const { return normals_.col(static_cast<Eigen::Index>(k)); }
   auto tangent(std::size_t k) const { return tangents_.col(static_cast<Eigen::Index>(k)); }
   Eigen::Vector3d bitangent(std::size_t k) const;
+  // The points and normals of a grasp's contacts (each < size()), column i finger i's.
+  void gather(const Grasp& grasp, FingerPoints& points, FingerPoints& normals) const;
   std::span<const std::uint32_t> neighbours(std::size_t k) const {
     return {adjacency_.data() + first_[k], adjacency_.data() + first_[k + 1]};
   }

@@ -9,14 +9,11 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/contact_surface.hpp"
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/plugin.hpp"
 
 namespace reachgrasp {
-
-// Per-finger 3-D points or vectors in the object frame, one column per finger. Fixed
-// capacity: no heap allocation. Planar contacts have z = 0.
-using FingerPoints = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxFingers>;
 
 // Where the fingertips should go: contact i is for finger i (finger order).
 struct ContactTargets {

@@ -49,9 +49,8 @@ void primitive_wrenches(const ContactSurface& surface, std::size_t k, const Fric
 // The contacts of a grasp, as a force-closure test sees them beside their primitive
 // wrenches: column i is finger i's contact. Fixed capacity, no heap allocation.
 struct GraspContacts {
-  using Columns = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxFingers>;
-  Columns points;             // in the object frame (z = 0 on a planar object)
-  Columns normals;            // unit, pointing into the object
+  FingerPoints points;        // in the object frame (z = 0 on a planar object)
+  FingerPoints normals;       // unit, pointing into the object
   double friction = 0.0;      // Coulomb μ of every contact (before the kMaxFriction cap)
   double torque_scale = 1.0;  // ρ: a primitive wrench's torque is τ/ρ
 };
