@@ -10,7 +10,8 @@ scripts/install-packages.sh g++ cmake make ccache \
   libboost-dev libboost-program-options-dev libboost-filesystem-dev \
   libeigen3-dev libqhull-dev nlohmann-json3-dev libsqlite3-dev \
   libglpk-dev libceres-dev libnlopt-cxx-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev \
+  liburdfdom-dev libassimp-dev
 
 echo "== configuring $BUILD_DIR ($BUILD_TYPE)"
 # CMAKE_EXTRA_ARGS: more configure arguments, e.g. "-DREACHGRASP_SANITIZE=ON" (scripts/sanitize.sh).

@@ -21,6 +21,7 @@
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/plugin_loader.hpp"
+#include "urdf_hands.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -29,14 +30,16 @@ struct HandCase {
   std::string name;
   std::filesystem::path directory;  // of its library
   std::vector<double> free_span;    // see conformance::random_configuration
+  std::string urdf_hand = {};       // for the urdf plugin: the hand under hands/
 };
 
-void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name << (c.urdf_hand.empty() ? "" : " " + c.urdf_hand); }
 
 const HandCase kHands[] = {
     {"two_finger_opening", REACHGRASP_PLUGIN_DIR, {10.0, 10.0, M_PI}},
     {"sah", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}},
     {"free_fingertips", std::string(REACHGRASP_BINARY_DIR) + "/test_plugins", {10.0}},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "sah"},
 };
 
 constexpr int kConfigurations = 20;
@@ -46,9 +49,13 @@ class HandConformance : public ::testing::TestWithParam<HandCase> {
   void SetUp() override {
     if (!conformance::plugin_built("hand", GetParam().name, GetParam().directory))
       GTEST_SKIP() << "hand plugin '" << GetParam().name << "' is not built";
-    hand_ = loader_.load<Hand>(GetParam().name);
-    const auto problem = configure_plugin_options(*hand_, {});
-    ASSERT_FALSE(problem) << problem->key << ": " << problem->message;
+    if (!GetParam().urdf_hand.empty()) {
+      hand_ = testing::load_urdf_hand(loader_, GetParam().urdf_hand);
+    } else {
+      hand_ = loader_.load<Hand>(GetParam().name);
+      const auto problem = configure_plugin_options(*hand_, {});
+      ASSERT_FALSE(problem) << problem->key << ": " << problem->message;
+    }
     hand_->variable_bounds(lower_, upper_);
   }
 
@@ -178,7 +185,7 @@ TEST_P(HandConformance, AClosedFormReachesAConfigurationsOwnFingertips) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Hands, HandConformance, ::testing::ValuesIn(kHands),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& info) { return info.param.name + (info.param.urdf_hand.empty() ? "" : "_" + info.param.urdf_hand); });
 
 }  // namespace
 }  // namespace reachgrasp

@@ -38,6 +38,9 @@ double config_number(const json& r, const char* key) {
 // prism of the reported thickness (sah_reference.hpp).
 ref::Measures recompute(const json& r, ref::Configuration& c) {
   const json& hand = r["grasp"]["hand"];
+  // The exact thumb frame: the SAH's URDF (hands/sah) or hands/sah with rigid_thumb.
+  const json& keys = r["config"]["hand"];
+  c.rigid_thumb = keys.value("plugin", "") == "urdf" || keys.value("rigid_thumb", "") == "true";
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) c.wrist(i, j) = hand["wrist"][i][j];
   for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];
@@ -137,6 +140,31 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
+                         ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
+
+// The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
+// hands/sah walks to: the same status and contacts as hands/sah with the same exact
+// thumb frame (rigid_thumb; with sah.md's printed one, ex5 ends 1-4 points away), and a
+// grasp this test's own geometry finds executable.
+class UrdfSahExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(UrdfSahExample, GivesTheStatusAndContactsOfHandsSah) {
+  const RunOutcome urdf = run_experiment(
+      paper_experiment(GetParam()), {"--set", "hand.plugin=urdf", "--set", "hand.include=../../hands/sah/hand.ini"},
+      GetParam() + "_urdf");
+  ASSERT_EQ(urdf.command.exit_code, 0) << urdf.command.err << urdf.command.out;
+  const RunOutcome sah = run_experiment(paper_experiment(GetParam()), {"--set", "hand.rigid_thumb=true"}, GetParam());
+  ASSERT_EQ(sah.command.exit_code, 0) << sah.command.err << sah.command.out;
+  EXPECT_EQ(urdf.result["status"], sah.result["status"]);
+  EXPECT_EQ(urdf.result["grasp"]["contacts"], sah.result["grasp"]["contacts"]);
+  EXPECT_EQ(urdf.result["search"]["icrs"].size(), sah.result["search"]["icrs"].size());
+  expect_executable(urdf.result);
+  std::cout << "[ urdf ] " << GetParam() << ": " << urdf.result["search"]["icrs"].size() << " ICRS, search "
+            << urdf.result["timing"]["search"].get<double>() << " s (hands/sah "
+            << sah.result["timing"]["search"].get<double>() << " s)" << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, UrdfSahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
 
 // An object the hand cannot hold: not found, exit 1, within the limits of its file.

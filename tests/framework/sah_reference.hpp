@@ -41,18 +41,22 @@ struct Configuration {
   Matrix4d wrist = Matrix4d::Identity();  // object from palm
   std::array<double, 13> joints{};        // sah.md's reference order, rad
   std::array<double, 8> tips{};           // tip1, tip2 per finger, rad
+  // The thumb base's sin/cos 35°: sah.md's printed 0.57358, 0.81915 (false), or exact.
+  bool rigid_thumb = false;
 };
 
 inline Matrix3d rx(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitX()).toRotationMatrix(); }
 inline Matrix3d rz(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitZ()).toRotationMatrix(); }
 
 // sah.md "Finger base frames" (palm frame): columns x = d, y = z × x, z = a.
-inline void base_frame(int finger, double thumb_rot, Matrix3d& frame, Vector3d& origin) {
+inline void base_frame(int finger, double thumb_rot, bool rigid_thumb, Matrix3d& frame, Vector3d& origin) {
   if (finger == 0) {
     const double c = std::cos(thumb_rot), s = std::sin(thumb_rot);
-    frame.col(0) << 0.57358 * s, 0.57358 * c, 0.81915;
+    const double s35 = rigid_thumb ? std::sin(35.0 * M_PI / 180.0) : 0.57358;
+    const double c35 = rigid_thumb ? std::cos(35.0 * M_PI / 180.0) : 0.81915;
+    frame.col(0) << s35 * s, s35 * c, c35;
     frame.col(1) << -c, s, 0.0;
-    frame.col(2) << -0.81915 * s, -0.81915 * c, 0.57358;
+    frame.col(2) << -c35 * s, -c35 * c, s35;
     origin << -3.0 - 6.0 * c + 86.9 * s, 27.1 + 6.0 * s + 86.9 * c, 97.0;
     return;
   }
@@ -76,7 +80,7 @@ inline std::array<Finger, 4> fingers(const Configuration& c) {
   for (int i = 0; i < 4; ++i) {
     Matrix3d frame;
     Vector3d origin;
-    base_frame(i, c.joints[0], frame, origin);
+    base_frame(i, c.joints[0], c.rigid_thumb, frame, origin);
     const int j = i == 0 ? 1 : 1 + 3 * i;  // abduction joint of finger i (thumb: after thumb_rot)
     const double abduction = c.joints[j], f1 = c.joints[j + 1], f2 = c.joints[j + 2];
     const Matrix3d r1 = rz(abduction) * rx(M_PI / 2) * rz(f1);

@@ -83,6 +83,53 @@ void apply_override(const std::string& text, std::vector<RawEntry>& entries) {
   entries.push_back(std::move(entry));
 }
 
+bool is_plugin_section(const std::string& section) {
+  return section == "hand" || section == "fc_test" || section == "sampler" || section == "ik";
+}
+
+// Directories of the keys read from include files, by section (PluginContext).
+using IncludeDirectories = std::map<std::string, std::map<std::string, std::string>>;
+
+// A plugin section's `include = FILE` (relative to the experiment file): FILE's
+// `key = value` lines (no sections) join the section's keys, except those the section
+// or a --set gives itself. The include entry is replaced by them; `config` records it.
+void expand_includes(std::vector<RawEntry>& entries, const fs::path& experiment, IncludeDirectories& directories,
+                     std::vector<ConfigEntry>& config) {
+  std::vector<RawEntry> included;
+  for (auto entry = entries.begin(); entry != entries.end();) {
+    if (entry->key != "include") {
+      ++entry;
+      continue;
+    }
+    if (!is_plugin_section(entry->section))
+      throw InputError(entry->origin + ": [" + entry->section + "] include: only plugin sections ([hand], [fc_test], "
+                       "[sampler], [ik]) take an include file");
+    const fs::path file = fs::path(entry->value).is_absolute() ? fs::path(entry->value)
+                                                               : experiment.parent_path() / entry->value;
+    const auto refuse_section = [&](const std::string& section, const std::string& origin) {
+      throw InputError(origin + ": [" + section + "]: an include file holds the keys of one section, without headers");
+    };
+    std::vector<RawEntry> lines;
+    try {
+      lines = text::read_key_values(text::read_text_file(file, "include file", 1 << 20), file.string(), refuse_section);
+    } catch (const InputError& error) {
+      throw InputError(entry->origin + ": [" + entry->section + "] include = " + entry->value + ": " + error.what());
+    }
+    for (RawEntry& line : lines) {
+      if (line.key == "include") throw InputError(line.origin + ": an include file cannot include another");
+      const auto given = [&](const RawEntry& e) { return e.section == entry->section && e.key == line.key; };
+      if (std::any_of(entries.begin(), entries.end(), given) || std::any_of(included.begin(), included.end(), given))
+        continue;
+      line.section = entry->section;
+      directories[line.section][line.key] = file.parent_path().string();
+      included.push_back(std::move(line));
+    }
+    config.push_back({entry->section, "include", entry->value, entry->origin});
+    entry = entries.erase(entry);
+  }
+  entries.insert(entries.end(), included.begin(), included.end());
+}
+
 template <class T>
 bool holds(const po::value_semantic* semantic) {
   return dynamic_cast<const po::typed_value<T>*>(semantic) != nullptr;
@@ -186,7 +233,8 @@ std::string location_of(const std::vector<ConfigEntry>& config, const std::strin
 template <class Interface>
 PluginPtr<Interface> configure_plugin(const std::string& section, const char* default_name,
                                       const std::vector<RawEntry>& entries, const std::string& file,
-                                      const PluginLoader& loader, std::vector<ConfigEntry>& config) {
+                                      const IncludeDirectories& includes, const PluginLoader& loader,
+                                      std::vector<ConfigEntry>& config) {
   std::string name = default_name ? default_name : "";
   std::string origin = file;
   for (const RawEntry& entry : entries)
@@ -216,6 +264,11 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   if (const auto problem =
           detail::call_plugin(Interface::kKind, *plugin, "validate", [&] { return plugin->validate(); }))
     throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
+  PluginContext context{fs::path(file).parent_path().string(), {}};
+  if (const auto found = includes.find(section); found != includes.end()) context.include_directories = found->second;
+  if (const auto problem =
+          detail::call_plugin(Interface::kKind, *plugin, "configure", [&] { return plugin->configure(context); }))
+    throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   return plugin;
 }
 
@@ -226,8 +279,8 @@ void require(bool ok, const std::vector<ConfigEntry>& config, const std::string&
 
 }  // namespace
 
-std::optional<OptionProblem> configure_plugin_options(Plugin& plugin,
-                                                      const std::map<std::string, std::string>& values) {
+std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values,
+                                                      const PluginContext& context) {
   po::options_description options;
   detail::call_plugin(plugin.descriptor().kind, plugin, "declare_options", [&] { plugin.declare_options(options); });
   po::variables_map stored;
@@ -236,7 +289,9 @@ std::optional<OptionProblem> configure_plugin_options(Plugin& plugin,
       return OptionProblem{key, std::move(problem->message)};
   po::store(po::parsed_options(&options), stored);  // the defaults of keys not given
   po::notify(stored);
-  return detail::call_plugin(plugin.descriptor().kind, plugin, "validate", [&] { return plugin.validate(); });
+  if (auto problem = detail::call_plugin(plugin.descriptor().kind, plugin, "validate", [&] { return plugin.validate(); }))
+    return problem;
+  return detail::call_plugin(plugin.descriptor().kind, plugin, "configure", [&] { return plugin.configure(context); });
 }
 
 std::string Experiment::where(const std::string& section, const std::string& key) const {
@@ -289,6 +344,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   Experiment experiment;
   experiment.file = file;
   std::vector<ConfigEntry>& config = experiment.config;
+  IncludeDirectories includes;
+  expand_includes(entries, file, includes, config);
 
   // [object]
   ObjectSpec& spec = experiment.object_spec;
@@ -328,10 +385,10 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
             "a finite friction coefficient >= 0");
   }
   // Plugins.
-  experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, loader, config);
-  experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", "qhull", entries, name, loader, config);
-  experiment.sampler = configure_plugin<BoxSampler>("sampler", "grid", entries, name, loader, config);
-  experiment.ik = configure_plugin<IkSolver>("ik", "closed_form", entries, name, loader, config);
+  experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, includes, loader, config);
+  experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", "qhull", entries, name, includes, loader, config);
+  experiment.sampler = configure_plugin<BoxSampler>("sampler", "grid", entries, name, includes, loader, config);
+  experiment.ik = configure_plugin<IkSolver>("ik", "closed_form", entries, name, includes, loader, config);
   // [search]
   SearchOptions& search = experiment.search;
   search.interrupt = stop.interrupt();

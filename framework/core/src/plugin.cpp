@@ -27,6 +27,7 @@ const PluginDescriptor Plugin::kUnnamed{kPluginAbiVersion, "", "unnamed", ""};
 Plugin::~Plugin() = default;
 void Plugin::declare_options(po::options_description& options) { options_.declare(options); }
 std::optional<OptionProblem> Plugin::validate() const { return options_.problem(); }
+std::optional<OptionProblem> Plugin::configure(const PluginContext&) { return std::nullopt; }
 
 void OptionTable::declare(po::options_description& options) const {
   for (const Entry& entry : entries_) entry.declare(options);

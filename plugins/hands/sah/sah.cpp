@@ -32,7 +32,9 @@
 //
 // The thumb base frame uses sah.md's numbers as printed (0.57358, 0.81915 for sin/cos
 // 35°), as the FK vectors do; that frame is orthonormal only to ~4e-7, so the normal is
-// normalised explicitly (it differs from (contact - centre)/10 by less than 1e-6).
+// normalised explicitly (it differs from (contact - centre)/10 by less than 1e-6). With
+// rigid_thumb = true it is the exact rotation, as the SAH written as a URDF
+// (hands/sah/sah.urdf) has it.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -47,6 +49,7 @@
 #include <Eigen/Geometry>
 
 #include "reachgrasp/hand.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
 namespace {
@@ -119,8 +122,11 @@ const std::array<BaseFrame, 3>& finger_bases() {  // index, middle, ring
   return bases;
 }
 
-BaseFrame thumb_base(double theta) {
-  constexpr double s35 = 0.57358, c35 = 0.81915;  // as printed in sah.md
+// sin and cos of the thumb base's 35° tilt: as printed in sah.md (the FK vectors use
+// these), or exact (option rigid_thumb).
+constexpr double kPrintedSin35 = 0.57358, kPrintedCos35 = 0.81915;
+
+BaseFrame thumb_base(double theta, double s35, double c35) {
   const double c = std::cos(theta), s = std::sin(theta);
   BaseFrame base;
   base.rotation.col(0) << s35 * s, s35 * c, c35;
@@ -134,8 +140,10 @@ BaseFrame thumb_base(double theta) {
   return base;
 }
 
-BaseFrame base_of(Index finger, double thumb_rot) {
-  return finger == 0 ? thumb_base(thumb_rot) : finger_bases()[static_cast<std::size_t>(finger - 1)];
+BaseFrame base_of(Index finger, double thumb_rot, bool rigid_thumb) {
+  if (finger != 0) return finger_bases()[static_cast<std::size_t>(finger - 1)];
+  if (rigid_thumb) return thumb_base(thumb_rot, std::sin(35.0 * kDeg), std::cos(35.0 * kDeg));
+  return thumb_base(thumb_rot, kPrintedSin35, kPrintedCos35);
 }
 
 Matrix3d rot_z(double a) {
@@ -255,6 +263,12 @@ const char* const kJointNames[13] = {"thumb_rot",  "thumb_abd", "thumb_f1",  "th
 
 class SahHand final : public reachgrasp::Hand {
  public:
+  SahHand() {
+    options_.add("rigid_thumb", &rigid_thumb_,
+                 "thumb base frame: false, sah.md's printed sin/cos 35° (0.57358, 0.81915), as its FK vectors; "
+                 "true, the exact rotation (a rigid frame, as a URDF gives; fingertips move < 6e-4 mm)");
+  }
+
   std::string capabilities() const override {
     return "4 fingertips with normals; q (27) = wrist translation (3, mm), Z-Y-X Euler angles (3, rad), "
            "13 joints, 8 tip angles; no closed form";
@@ -483,11 +497,13 @@ class SahHand final : public reachgrasp::Hand {
     if (q.size() != kVariables)
       throw std::invalid_argument("sah: expected 27 variables, got " + std::to_string(q.size()));
   }
-  static void finger_state_of(const Eigen::VectorXd& q, Index finger, bool with_jacobian, FingerState& out) {
+  void finger_state_of(const Eigen::VectorXd& q, Index finger, bool with_jacobian, FingerState& out) const {
     const Index j = abduction_index(finger);
-    finger_state(base_of(finger, q[kFirstJoint]), q[j], q[j + 1], q[j + 2], q[kFirstTip + 2 * finger],
+    finger_state(base_of(finger, q[kFirstJoint], rigid_thumb_), q[j], q[j + 1], q[j + 2], q[kFirstTip + 2 * finger],
                  q[kFirstTip + 2 * finger + 1], with_jacobian, out);
   }
+
+  bool rigid_thumb_ = false;
 };
 
 }  // namespace

@@ -63,10 +63,12 @@ Experiment load_experiment(const std::filesystem::path& file, const std::vector<
                            const PluginLoader& loader, const StopToken& stop = {});
 
 // Sets a plugin's options from `values` (key -> text) as the experiment reader sets a
-// section's (the defaults of the keys not given, then validate()): for plugins made
-// outside an experiment (tests, programs). The problem of an unknown key, a value of the
-// wrong type or a value validate() refuses, or none.
-std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values);
+// section's (the defaults of the keys not given, then validate(), then configure() with
+// `context`): for plugins made outside an experiment (tests, programs). The problem of an
+// unknown key, a value of the wrong type, a value validate() refuses or a file
+// configure() refuses, or none.
+std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values,
+                                                      const PluginContext& context = {});
 
 // Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
 SearchResult run_search(const Experiment& experiment);

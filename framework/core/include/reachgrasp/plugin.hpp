@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +21,7 @@ namespace reachgrasp {
 // 4: Hand's entry points are non-virtual, its hooks the protected do_ members.
 // 5: ForceClosureTest::do_evaluate receives the contacts (GraspContacts); samplers take a
 //    RegionSet (contact regions of any kind) instead of a GraspBox of intervals.
-inline constexpr std::uint32_t kPluginAbiVersion = 5;
+inline constexpr std::uint32_t kPluginAbiVersion = 6;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {
@@ -69,10 +70,25 @@ class OptionTable {
   std::vector<Entry> entries_;
 };
 
+// What a plugin's set-up may need beyond its options.
+struct PluginContext {
+  // The directory relative file names in the plugin's options are resolved against: the
+  // experiment file's ("" : the working directory) ...
+  std::string directory;
+  // ... or, for a key read from a section's include file, that file's.
+  std::map<std::string, std::string> include_directories;  // key -> directory
+
+  // The directory a relative file name given by `key` is relative to.
+  const std::string& directory_of(const std::string& key) const {
+    const auto found = include_directories.find(key);
+    return found == include_directories.end() ? directory : found->second;
+  }
+};
+
 // Base of every plugin interface. A plugin's options are the keys of its section in an
 // experiment file (other than `plugin`): a plugin adds each to options_ in its
 // constructor, once. The experiment reader has declare_options() bind them, stores and
-// notifies them, then calls validate().
+// notifies them, calls validate(), then configure().
 class Plugin {
  public:
   virtual ~Plugin();
@@ -84,6 +100,11 @@ class Plugin {
   // A problem with the current option values, or none: options_'s. Called after the
   // options are set.
   virtual std::optional<OptionProblem> validate() const;
+  // Set-up once the options are valid: a plugin that reads files of its own (a hand's
+  // URDF) reads them here, resolving relative names against context.directory. A
+  // problem names the key whose file is at fault and says where in it (the element).
+  // Default: nothing to do.
+  virtual std::optional<OptionProblem> configure(const PluginContext& context);
   // One line on what the plugin can handle (shown by `reachgrasp plugins`); empty: anything.
   virtual std::string capabilities() const;
 

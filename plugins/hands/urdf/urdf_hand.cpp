@@ -1,0 +1,230 @@
+// A hand read from a URDF: any tree of revolute, continuous, prismatic and fixed joints
+// (with <mimic> couplings), its fingertips named in the experiment's [hand] section. The
+// kinematics, variables and bodies are urdf_model.hpp's; this file reads the keys.
+//
+// [hand] keys (lengths of the spec in the URDF's units, like the file; angles in degrees):
+//   urdf            the file, relative to the experiment file (or to the include file
+//                   that sets it: hands/<hand>/hand.ini beside the URDF holds these keys)
+//   scale           object units per URDF length unit (1000: a URDF in metres, objects in mm)
+//   fingers         finger names, space-separated, in finger order
+//   tip_links       one link per finger: the link its fingertip sphere is fixed to
+//   tip_radius      the fingertip sphere's radius; 0: the tip link's own collision sphere
+//   tip_offset      the sphere centre in the tip link ("x y z")
+//   tip_normal      the contact direction at zero contact angles in the tip link: an axis
+//                   (x, -y, ...) or "x y z"
+//   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
+//                   virtual angles per finger placing the contact on the sphere:
+//                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
+//   wrist           "free" (6 variables), or the fixed object-from-root pose
+//                   "x y z yaw pitch roll" (object units; Z-Y-X Euler angles)
+//   postures        "" (derived from the joint ranges), or starting joint values,
+//                   ','-separated postures of space-separated values in variable order
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "reachgrasp/hand.hpp"
+#include "reachgrasp/options.hpp"
+#include "reachgrasp/plugin_export.hpp"
+#include "spec_error.hpp"
+#include "urdf_model.hpp"
+
+namespace {
+
+using reachgrasp::OptionProblem;
+using reachgrasp::urdf_hand::SpecError;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The numbers of a space-separated list (throws SpecError for `key` on anything else).
+std::vector<double> numbers(const std::string& key, const std::string& text) {
+  std::istringstream in(text);
+  std::vector<double> values;
+  for (std::string word; in >> word;) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size() || !std::isfinite(value))
+      throw SpecError(key, "expected numbers, got '" + word + "' in '" + text + "'");
+    values.push_back(value);
+  }
+  return values;
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, separator);) parts.push_back(part);
+  return parts;
+}
+
+// An axis: x, y, z, -x, -y, -z, or three numbers (not all zero), as a unit vector.
+Eigen::Vector3d axis(const std::string& key, const std::string& text) {
+  const std::vector<std::string> w = words(text);
+  if (w.size() == 1) {
+    const std::string& name = w[0];
+    const bool negative = name.size() == 2 && name[0] == '-';
+    const char letter = name.empty() ? '?' : name.back();
+    if ((name.size() == 1 || negative) && letter >= 'x' && letter <= 'z')
+      return (negative ? -1.0 : 1.0) * Eigen::Vector3d::Unit(letter - 'x');
+  }
+  const std::vector<double> v = numbers(key, text);
+  if (v.size() != 3 || Eigen::Vector3d(v[0], v[1], v[2]).norm() == 0.0)
+    throw SpecError(key, "expected an axis (x, -y, ...) or three numbers not all zero, got '" + text + "'");
+  return Eigen::Vector3d(v[0], v[1], v[2]).normalized();
+}
+
+class UrdfHand final : public reachgrasp::Hand {
+ public:
+  UrdfHand() {
+    using reachgrasp::above;
+    options_.add("urdf", &urdf_, "the hand's URDF file, relative to the experiment file (required)")
+        .add("scale", &scale_, "object units per URDF length unit (1000: URDF in metres, objects in mm)", above(0.0))
+        .add("fingers", &fingers_, "finger names, space-separated, in finger order (required)")
+        .add("tip_links", &tip_links_, "per finger, the link its fingertip sphere is fixed to (required)")
+        .add("tip_radius", &tip_radius_,
+             "fingertip sphere radius (URDF units); 0: the tip link's own collision sphere", reachgrasp::at_least(0.0))
+        .add("tip_offset", &tip_offset_, "fingertip sphere centre in the tip link, 'x y z' (URDF units)")
+        .add("tip_normal", &tip_normal_, "contact direction at zero contact angles, tip link frame: x, -y, ... or 'x y z'")
+        .add("contact_angles", &contact_angles_,
+             "'' (none), or 'AXIS lower upper, AXIS lower upper' (degrees): two virtual angles placing the contact "
+             "on the fingertip sphere")
+        .add("wrist", &wrist_, "'free', or the fixed object-from-root pose 'x y z yaw pitch roll' (object units, degrees)")
+        .add("postures", &postures_,
+             "'' (derived from the joint ranges), or starting joint values: ','-separated postures of space-separated "
+             "values in variable order (degrees; URDF units for prismatic joints)");
+  }
+
+  std::string capabilities() const override {
+    if (!model_) return "any URDF hand: revolute, continuous, prismatic, fixed and mimic joints; sphere fingertips";
+    return std::to_string(model_->finger_count()) + " fingertips with normals; q (" +
+           std::to_string(model_->variable_count()) + ") from " + urdf_ + "; no closed form";
+  }
+
+  std::optional<OptionProblem> validate() const override {
+    if (auto problem = options_.problem()) return problem;
+    try {
+      (void)spec({});
+    } catch (const SpecError& error) {
+      return OptionProblem{error.key, error.what()};
+    }
+    return std::nullopt;
+  }
+
+  std::optional<OptionProblem> configure(const reachgrasp::PluginContext& context) override {
+    try {
+      model_.emplace(spec(context.directory_of("urdf")));
+    } catch (const SpecError& error) {
+      return OptionProblem{error.key, error.what()};
+    }
+    return std::nullopt;
+  }
+
+ protected:
+  std::size_t do_finger_count() const override { return model().finger_count(); }
+  std::vector<std::string> do_finger_names() const override { return model().finger_names(); }
+  std::size_t do_variable_count() const override { return model().variable_count(); }
+  void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override {
+    model().variable_bounds(lower, upper);
+  }
+  std::vector<Eigen::VectorXd> do_starting_postures(const reachgrasp::ContactTargets& targets) const override {
+    return model().starting_postures(targets);
+  }
+  bool do_has_fingertip_normals() const override { return true; }
+  void do_forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
+                             bool with_jacobian) const override {
+    model().forward_kinematics(q, out, with_jacobian);
+  }
+  reachgrasp::HandConfiguration do_describe(const Eigen::VectorXd& q) const override { return model().describe(q); }
+  std::vector<reachgrasp::CollisionBody> do_collision_bodies() const override { return model().collision_bodies(); }
+  void do_body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
+    model().body_poses(q, out, with_jacobian);
+  }
+
+ private:
+  const reachgrasp::urdf_hand::Model& model() const {
+    if (!model_) throw std::logic_error("urdf: the hand is not configured (no URDF read)");
+    return *model_;
+  }
+
+  // The keys as a Spec, the URDF's path resolved against `directory`; throws SpecError.
+  reachgrasp::urdf_hand::Spec spec(const std::string& directory) const {
+    reachgrasp::urdf_hand::Spec s;
+    if (urdf_.empty()) throw SpecError("urdf", "required: the hand's URDF file");
+    const std::filesystem::path file(urdf_);
+    s.urdf = (file.is_absolute() || directory.empty() ? file : std::filesystem::path(directory) / file).string();
+    s.scale = scale_;
+    s.fingers = words(fingers_);
+    if (s.fingers.empty()) throw SpecError("fingers", "required: the finger names, space-separated");
+    s.tip_links = words(tip_links_);
+    if (s.tip_links.size() != s.fingers.size())
+      throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(s.fingers.size()) +
+                                       " fingers), got " + std::to_string(s.tip_links.size()));
+    s.tip_radius = tip_radius_;
+    const std::vector<double> offset = numbers("tip_offset", tip_offset_);
+    if (offset.size() != 3) throw SpecError("tip_offset", "expected 'x y z', got '" + tip_offset_ + "'");
+    s.tip_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+    s.tip_normal = axis("tip_normal", tip_normal_);
+    if (!words(contact_angles_).empty()) {
+      const std::vector<std::string> angles = split(contact_angles_, ',');
+      if (angles.size() != 2)
+        throw SpecError("contact_angles", "expected 'AXIS lower upper, AXIS lower upper', got '" + contact_angles_ + "'");
+      s.contact_angles = true;
+      for (std::size_t k = 0; k < 2; ++k) {
+        std::vector<std::string> w = words(angles[k]);
+        if (w.size() != 3 && w.size() != 5)
+          throw SpecError("contact_angles", "expected 'AXIS lower upper', got '" + angles[k] + "'");
+        const std::vector<double> limits = numbers("contact_angles", w[w.size() - 2] + " " + w.back());
+        w.resize(w.size() - 2);
+        std::string axis_text;
+        for (const std::string& word : w) axis_text += word + " ";
+        s.angle_axes[k] = axis("contact_angles", axis_text);
+        if (!(limits[0] <= limits[1]))
+          throw SpecError("contact_angles", "angle " + std::to_string(k + 1) + ": lower above upper in '" + angles[k] + "'");
+        s.angle_limits[k][0] = limits[0] * kDeg;
+        s.angle_limits[k][1] = limits[1] * kDeg;
+      }
+    }
+    if (wrist_ != "free") {
+      const std::vector<double> pose = numbers("wrist", wrist_);
+      if (pose.size() != 6) throw SpecError("wrist", "expected 'free' or 'x y z yaw pitch roll', got '" + wrist_ + "'");
+      Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
+      w.translation() = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+      w.linear() = (Eigen::AngleAxisd(pose[3] * kDeg, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(pose[4] * kDeg, Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(pose[5] * kDeg, Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+      s.wrist = w;
+    }
+    if (!words(postures_).empty())
+      for (const std::string& posture : split(postures_, ',')) {
+        const std::vector<double> values = numbers("postures", posture);
+        s.postures.push_back(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
+      }
+    return s;
+  }
+
+  std::string urdf_, fingers_, tip_links_, tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_, wrist_ = "free",
+                                                                   postures_;
+  double scale_ = 1.0, tip_radius_ = 0.0;
+  std::optional<reachgrasp::urdf_hand::Model> model_;
+};
+
+}  // namespace
+
+REACHGRASP_PLUGIN(hand, urdf, "a hand read from a URDF (urdfdom): any revolute, prismatic and mimic joints; sphere "
+                              "fingertips named in [hand]", UrdfHand)

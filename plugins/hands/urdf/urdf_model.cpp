@@ -1,0 +1,643 @@
+#include "urdf_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "spec_error.hpp"
+
+namespace reachgrasp::urdf_hand {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::Index;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// urdfdom reports through console_bridge's one global handler; a parse keeps what it says.
+class CapturedLog final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    text_ += (text_.empty() ? "" : "; ") + text;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+urdf::ModelInterfaceSharedPtr parse(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SpecError("urdf", file + ": cannot be read");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  static std::mutex mutex;  // the handler is global
+  const std::lock_guard lock(mutex);
+  CapturedLog log;
+  console_bridge::useOutputHandler(&log);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml.str());
+  } catch (const std::exception& error) {
+    console_bridge::restorePreviousOutputHandler();
+    throw SpecError("urdf", file + ": not a valid URDF: " + error.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) throw SpecError("urdf", file + ": not a valid URDF: " + (log.text().empty() ? "urdfdom refused it" : log.text()));
+  return model;
+}
+
+Eigen::Isometry3d isometry(const urdf::Pose& pose, double scale) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const urdf::Rotation& r = pose.rotation;
+  t.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  t.translation() = scale * Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+// R = Rz(a) Ry(b) Rx(c).
+Matrix3d euler_zyx(double a, double b, double c) {
+  return (Eigen::AngleAxisd(a, Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Vector3d::UnitY()) *
+          Eigen::AngleAxisd(c, Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// Z-Y-X Euler angles (a, b, c) of a rotation, b in [-pi/2, pi/2]; at gimbal lock a = 0.
+Vector3d euler_zyx_of(const Matrix3d& r) {
+  const double cb = std::hypot(r(0, 0), r(1, 0));
+  const double b = std::atan2(-r(2, 0), cb);
+  if (cb < 1e-12) return {0.0, b, std::atan2(-r(1, 2), r(1, 1))};
+  return {std::atan2(r(1, 0), r(0, 0)), b, std::atan2(r(2, 1), r(2, 2))};
+}
+
+std::string in_quotes(const std::string& name) { return "'" + name + "'"; }
+
+// The vertices (3 x N, in the mesh file's units) of a collision mesh, named as the URDF
+// names it (relative to the URDF's directory); throws SpecError naming `element`.
+Eigen::Matrix3Xd read_mesh(const std::string& name, const fs::path& directory, const std::string& element) {
+  if (name.rfind("package://", 0) == 0)
+    throw SpecError("urdf", element + ": mesh '" + name +
+                                "': package:// names are not resolved; give the file relative to the URDF");
+  const std::string prefix = "file://";
+  const fs::path file = name.rfind(prefix, 0) == 0 ? fs::path(name.substr(prefix.size())) : directory / name;
+  std::error_code error;
+  if (!fs::is_regular_file(file, error))
+    throw SpecError("urdf", element + ": collision mesh '" + name + "' (" + file.string() + "): no such file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate);
+  if (scene == nullptr)
+    throw SpecError("urdf", element + ": collision mesh " + file.string() + ": " + importer.GetErrorString());
+  std::vector<Vector3d> points;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
+      const aiVector3D& p = scene->mMeshes[m]->mVertices[v];
+      const Vector3d point(p.x, p.y, p.z);
+      if (!point.allFinite())
+        throw SpecError("urdf", element + ": collision mesh " + file.string() + ": vertex " + std::to_string(v + 1) +
+                                    " is not finite");
+      points.push_back(point);
+    }
+  if (points.empty()) throw SpecError("urdf", element + ": collision mesh " + file.string() + ": no vertices");
+  Eigen::Matrix3Xd vertices(3, static_cast<Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) vertices.col(static_cast<Index>(k)) = points[k];
+  return vertices;
+}
+
+}  // namespace
+
+Model::Model(const Spec& spec)
+    : file_(spec.urdf),
+      finger_names_(spec.fingers),
+      fixed_wrist_(spec.wrist),
+      contact_angles_(spec.contact_angles),
+      scale_(spec.scale),
+      tip_normal_(spec.tip_normal) {
+  const double scale = spec.scale;
+  angle_axes_[0] = spec.angle_axes[0];
+  angle_axes_[1] = spec.angle_axes[1];
+  for (int k = 0; k < 2; ++k)
+    for (int e = 0; e < 2; ++e) angle_limits_[k][e] = spec.angle_limits[k][e];
+  const urdf::ModelInterfaceSharedPtr model = parse(file_);
+  const std::string where = file_ + ": ";
+
+  // Every joint's limits, whether or not a finger uses it.
+  for (const auto& [name, joint] : model->joints_)
+    if (joint->limits && joint->type != urdf::Joint::CONTINUOUS && joint->limits->lower > joint->limits->upper)
+      throw SpecError("urdf", where + "joint " + in_quotes(name) + ": <limit lower=\"" +
+                                  std::to_string(joint->limits->lower) + "\" upper=\"" +
+                                  std::to_string(joint->limits->upper) + "\">: lower is above upper");
+
+  // The tree, parents before children.
+  std::map<std::string, int> link_index;
+  std::vector<urdf::LinkConstSharedPtr> stack = {model->getRoot()};
+  std::vector<urdf::LinkConstSharedPtr> urdf_links;
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    const int index = static_cast<int>(links_.size());
+    link_index[link->name] = index;
+    Link out;
+    out.name = link->name;
+    if (const urdf::JointConstSharedPtr& parent = link->parent_joint) {
+      Joint joint;
+      joint.name = parent->name;
+      joint.parent = link_index.at(parent->parent_link_name);
+      joint.child = index;
+      joint.origin = isometry(parent->parent_to_joint_origin_transform, scale);
+      joint.axis = Vector3d(parent->axis.x, parent->axis.y, parent->axis.z);
+      switch (parent->type) {
+        case urdf::Joint::FIXED: joint.type = JointType::fixed; break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: joint.type = JointType::revolute; break;
+        case urdf::Joint::PRISMATIC: joint.type = JointType::prismatic; break;
+        default:
+          throw SpecError("urdf", where + "joint " + in_quotes(parent->name) +
+                                      ": type not supported (revolute, continuous, prismatic and fixed are)");
+      }
+      if (joint.type != JointType::fixed) {
+        if (!(joint.axis.norm() > 1e-12) || !joint.axis.allFinite())
+          throw SpecError("urdf", where + "joint " + in_quotes(parent->name) + ": <axis> is zero");
+        joint.axis.normalize();
+      }
+      out.parent_joint = static_cast<int>(joints_.size());
+      out.movable = links_[static_cast<std::size_t>(joint.parent)].movable;
+      if (joint.type != JointType::fixed) out.movable.push_back(out.parent_joint);
+      joints_.push_back(std::move(joint));
+    }
+    links_.push_back(std::move(out));
+    urdf_links.push_back(link);
+    // Children in reverse, so that they come out in the file's (urdfdom's) order.
+    for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child) stack.push_back(*child);
+  }
+
+  // Fingers: their tip links and spheres.
+  if (spec.fingers.empty() || spec.fingers.size() != spec.tip_links.size())
+    throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(spec.fingers.size()) +
+                                     " fingers, " + std::to_string(spec.tip_links.size()) + " tip links)");
+  std::set<int> tips;
+  for (std::size_t f = 0; f < spec.fingers.size(); ++f) {
+    const std::string& tip = spec.tip_links[f];
+    const auto found = link_index.find(tip);
+    if (found == link_index.end())
+      throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) + ": " + file_ +
+                                       " has no such link");
+    if (!tips.insert(found->second).second)
+      throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) +
+                                       " is another finger's tip too");
+    if (links_[static_cast<std::size_t>(found->second)].movable.empty())
+      throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) +
+                                       ": no movable joint between the root link " + in_quotes(links_[0].name) +
+                                       " and it (the chain does not reach the tip)");
+    Fingertip fingertip;
+    fingertip.link = found->second;
+    if (spec.tip_radius > 0.0) {
+      fingertip.centre = scale * spec.tip_offset;
+      fingertip.radius = scale * spec.tip_radius;
+    } else {
+      const urdf::LinkConstSharedPtr& link = urdf_links[static_cast<std::size_t>(found->second)];
+      int spheres = 0;
+      for (const urdf::CollisionSharedPtr& collision : link->collision_array)
+        if (collision && collision->geometry && collision->geometry->type == urdf::Geometry::SPHERE) {
+          ++spheres;
+          fingertip.centre = isometry(collision->origin, scale).translation();
+          fingertip.radius = scale * static_cast<const urdf::Sphere&>(*collision->geometry).radius;
+        }
+      if (spheres != 1)
+        throw SpecError("tip_radius", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) + " has " +
+                                          std::to_string(spheres) +
+                                          " collision spheres; give tip_radius (and tip_offset) for its fingertip");
+      if (!(fingertip.radius > 0.0))
+        throw SpecError("urdf", where + "link " + in_quotes(tip) + ": its collision sphere has radius 0");
+    }
+    fingers_.push_back(fingertip);
+  }
+
+  // Variables: the wrist, then the independent joints in the order the chains meet
+  // them, then the contact angles.
+  wrist_count_ = fixed_wrist_ ? 0 : 6;
+  std::map<std::string, int> joint_index;
+  for (std::size_t j = 0; j < joints_.size(); ++j) joint_index[joints_[j].name] = static_cast<int>(j);
+  std::vector<double> lower, upper;
+  const auto variable_of = [&](int master) {
+    Joint& joint = joints_[static_cast<std::size_t>(master)];
+    if (joint.variable < 0) {
+      joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
+      variable_names_.push_back(joint.name);
+      const urdf::JointConstSharedPtr& source = model->joints_.at(joint.name);
+      const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
+      lower.push_back(bounded ? source->limits->lower : -std::numeric_limits<double>::infinity());
+      upper.push_back(bounded ? source->limits->upper : std::numeric_limits<double>::infinity());
+    }
+    return joint.variable;
+  };
+  for (const Fingertip& finger : fingers_)
+    for (const int j : links_[static_cast<std::size_t>(finger.link)].movable) {
+      Joint& joint = joints_[static_cast<std::size_t>(j)];
+      if (joint.variable >= 0) continue;
+      // Follow the mimics to the joint that is free: value = multiplier master + offset.
+      double multiplier = 1.0, offset = 0.0;
+      int current = j;
+      std::set<int> seen = {j};
+      for (;;) {
+        const urdf::JointConstSharedPtr& source = model->joints_.at(joints_[static_cast<std::size_t>(current)].name);
+        if (!source->mimic) break;
+        const auto master = joint_index.find(source->mimic->joint_name);
+        if (master == joint_index.end())
+          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
+                                      source->mimic->joint_name + "\">: the file has no such joint");
+        if (joints_[static_cast<std::size_t>(master->second)].type == JointType::fixed)
+          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
+                                      source->mimic->joint_name + "\">: that joint is fixed");
+        if (!seen.insert(master->second).second)
+          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
+                                      source->mimic->joint_name + "\">: the mimics form a cycle");
+        offset += multiplier * source->mimic->offset;
+        multiplier *= source->mimic->multiplier;
+        current = master->second;
+      }
+      const int variable = variable_of(current);
+      if (current != j) {
+        joint.variable = variable;
+        joint.multiplier = multiplier;
+        joint.offset = offset;
+      }
+    }
+  joint_count_ = variable_names_.size();
+  joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
+  joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
+  variable_count_ = wrist_count_ + joint_count_ + (contact_angles_ ? 2 * fingers_.size() : 0);
+
+  // Collision bodies. A link belongs to the finger whose chain alone holds it (else, as
+  // its parent; the root and links shared by several chains are the palm). Per finger,
+  // its links' bodies from the root outwards, its fingertip sphere last (which stands for
+  // the tip link's own collision geometry); then the palm's.
+  std::vector<int> finger_of(links_.size(), -1);
+  {
+    std::vector<std::set<int>> holders(links_.size());
+    for (std::size_t f = 0; f < fingers_.size(); ++f)
+      for (int l = fingers_[f].link; l >= 0;) {
+        holders[static_cast<std::size_t>(l)].insert(static_cast<int>(f));
+        const int pj = links_[static_cast<std::size_t>(l)].parent_joint;
+        l = pj < 0 ? -1 : joints_[static_cast<std::size_t>(pj)].parent;
+      }
+    for (std::size_t l = 1; l < links_.size(); ++l) {
+      const auto& h = holders[l];
+      if (h.size() == 1) finger_of[l] = *h.begin();
+      else if (h.empty()) finger_of[l] = finger_of[static_cast<std::size_t>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent)];
+    }
+  }
+  const auto add_bodies_of = [&](std::size_t l, int finger) {
+    const urdf::LinkConstSharedPtr& link = urdf_links[l];
+    int number = 0;
+    for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
+      ++number;
+      if (!collision || !collision->geometry) continue;
+      const Eigen::Isometry3d origin = isometry(collision->origin, scale);
+      const std::string element = where + "link " + in_quotes(link->name) + ", <collision> " + std::to_string(number);
+      CollisionBody spec_body;
+      spec_body.name = link->name + (link->collision_array.size() > 1 ? "#" + std::to_string(number) : "");
+      spec_body.finger = finger;
+      Body body;
+      body.link = static_cast<int>(l);
+      body.rotation = origin.linear();
+      switch (collision->geometry->type) {
+        case urdf::Geometry::SPHERE:
+          spec_body.shape = BodyShape::sphere;
+          spec_body.radius = scale * static_cast<const urdf::Sphere&>(*collision->geometry).radius;
+          body.a = body.b = origin.translation();
+          break;
+        case urdf::Geometry::CYLINDER: {
+          // The capsule over the cylinder's axis: it holds the cylinder (and a half-sphere
+          // beyond each end).
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision->geometry);
+          spec_body.shape = BodyShape::capsule;
+          spec_body.radius = scale * cylinder.radius;
+          body.a = origin * Vector3d(0.0, 0.0, -0.5 * scale * cylinder.length);
+          body.b = origin * Vector3d(0.0, 0.0, 0.5 * scale * cylinder.length);
+          break;
+        }
+        case urdf::Geometry::BOX: {
+          if (finger >= 0)
+            throw SpecError("urdf", element + ": a box on a finger link is not supported yet (only on the palm)");
+          const urdf::Vector3& dim = static_cast<const urdf::Box&>(*collision->geometry).dim;
+          spec_body.shape = BodyShape::box;
+          spec_body.half_extents = 0.5 * scale * Vector3d(dim.x, dim.y, dim.z);
+          body.a = body.b = origin.translation();
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          // For now the palm's mesh is taken as the box that bounds its vertices (in the
+          // collision frame): it holds the mesh. (Meshes on fingers: not yet.)
+          const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
+          const Eigen::Matrix3Xd vertices =
+              read_mesh(mesh.filename, fs::path(file_).parent_path(), element).array().colwise() *
+              (scale * Eigen::Array3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
+          if (finger >= 0)
+            throw SpecError("urdf", element + ": a mesh on a finger link is not supported yet (only on the palm)");
+          const Vector3d low = vertices.rowwise().minCoeff(), high = vertices.rowwise().maxCoeff();
+          spec_body.shape = BodyShape::box;
+          spec_body.half_extents = 0.5 * (high - low);
+          body.a = body.b = origin * (0.5 * (low + high));
+          break;
+        }
+        default: throw SpecError("urdf", element + ": unknown geometry");
+      }
+      body_specs_.push_back(std::move(spec_body));
+      bodies_.push_back(body);
+    }
+  };
+  for (std::size_t f = 0; f < fingers_.size(); ++f) {
+    for (std::size_t l = 0; l < links_.size(); ++l)
+      if (finger_of[l] == static_cast<int>(f) && static_cast<int>(l) != fingers_[f].link) add_bodies_of(l, static_cast<int>(f));
+    CollisionBody tip;
+    tip.name = spec.fingers[f] + "_tip";
+    tip.shape = BodyShape::sphere;
+    tip.finger = static_cast<int>(f);
+    tip.fingertip = true;
+    tip.radius = fingers_[f].radius;
+    body_specs_.push_back(tip);
+    bodies_.push_back({fingers_[f].link, fingers_[f].centre, fingers_[f].centre, Matrix3d::Identity()});
+  }
+  for (std::size_t l = 0; l < links_.size(); ++l)
+    if (finger_of[l] < 0) add_bodies_of(l, -1);
+
+  // Postures: the spec's, or mid-range and fractions of every range.
+  std::vector<bool> joint_is_revolute(joint_count_, false);
+  for (const Joint& joint : joints_)
+    if (joint.variable >= 0 && joint.type == JointType::revolute &&
+        joint.name == variable_names_[static_cast<std::size_t>(joint.variable) - wrist_count_])
+      joint_is_revolute[static_cast<std::size_t>(joint.variable) - wrist_count_] = true;
+  postures_ = spec.postures;
+  for (std::size_t p = 0; p < postures_.size(); ++p) {
+    const std::string which = "posture " + std::to_string(p + 1);
+    if (postures_[p].size() != static_cast<Index>(joint_count_))
+      throw SpecError("postures", which + ": expected " + std::to_string(joint_count_) + " joint values, got " +
+                                      std::to_string(postures_[p].size()));
+    for (Index j = 0; j < postures_[p].size(); ++j) {
+      if (joint_is_revolute[static_cast<std::size_t>(j)]) postures_[p][j] *= std::numbers::pi / 180.0;
+      if (!(postures_[p][j] >= joint_lower_[j] && postures_[p][j] <= joint_upper_[j]))
+        throw SpecError("postures", which + ": joint " + in_quotes(variable_names_[static_cast<std::size_t>(j)]) +
+                                        " outside its limits");
+    }
+  }
+  if (postures_.empty())
+    for (const double fraction : {0.5, 0.25, 0.75, 0.1, 0.9}) {
+      Eigen::VectorXd posture(static_cast<Index>(joint_count_));
+      for (Index j = 0; j < posture.size(); ++j)
+        posture[j] = std::isfinite(joint_lower_[j]) && std::isfinite(joint_upper_[j])
+                         ? joint_lower_[j] + fraction * (joint_upper_[j] - joint_lower_[j])
+                         : (fraction - 0.5) * std::numbers::pi;
+      postures_.push_back(posture);
+    }
+}
+
+void Model::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  lower.setConstant(static_cast<Index>(variable_count_), -inf);
+  upper.setConstant(static_cast<Index>(variable_count_), inf);
+  const auto w = static_cast<Index>(wrist_count_), n = static_cast<Index>(joint_count_);
+  lower.segment(w, n) = joint_lower_;
+  upper.segment(w, n) = joint_upper_;
+  if (contact_angles_)
+    for (Index f = 0; f < static_cast<Index>(fingers_.size()); ++f)
+      for (Index k = 0; k < 2; ++k) {
+        lower[w + n + 2 * f + k] = angle_limits_[k][0];
+        upper[w + n + 2 * f + k] = angle_limits_[k][1];
+      }
+}
+
+void Model::compute_frames(const Eigen::VectorXd& q, Frames& frames) const {
+  if (q.size() != static_cast<Index>(variable_count_))
+    throw std::invalid_argument("urdf: expected " + std::to_string(variable_count_) + " variables, got " +
+                                std::to_string(q.size()));
+  Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+  if (fixed_wrist_) {
+    root = *fixed_wrist_;
+  } else {
+    root.linear() = euler_zyx(q[3], q[4], q[5]);
+    root.translation() = q.head<3>();
+    const double ca = std::cos(q[3]), sa = std::sin(q[3]), cb = std::cos(q[4]), sb = std::sin(q[4]);
+    frames.wrist_axes[0] = Vector3d::UnitZ();
+    frames.wrist_axes[1] = Vector3d(-sa, ca, 0.0);
+    frames.wrist_axes[2] = Vector3d(ca * cb, sa * cb, -sb);
+  }
+  frames.wrist_rotation = root.linear();
+  frames.wrist_translation = root.translation();
+  frames.links.resize(links_.size());
+  frames.axes.resize(joints_.size());
+  frames.points.resize(joints_.size());
+  frames.links[0] = root;
+  for (std::size_t l = 1; l < links_.size(); ++l) {
+    const auto j = static_cast<std::size_t>(links_[l].parent_joint);
+    const Joint& joint = joints_[j];
+    const Eigen::Isometry3d at = frames.links[static_cast<std::size_t>(joint.parent)] * joint.origin;
+    frames.axes[j] = at.linear() * joint.axis;
+    frames.points[j] = at.translation();
+    if (joint.type == JointType::fixed) {
+      frames.links[l] = at;
+      continue;
+    }
+    const double value = joint.multiplier * q[joint.variable] + joint.offset;
+    if (joint.type == JointType::revolute) {
+      frames.links[l] = at * Eigen::AngleAxisd(value, joint.axis);
+    } else {
+      frames.links[l] = at * Eigen::Translation3d(scale_ * value * joint.axis);
+    }
+  }
+}
+
+template <class Rows>
+void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x, Rows rows) const {
+  if (!fixed_wrist_) {
+    rows.template leftCols<3>() += Matrix3d::Identity();
+    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes[k].cross(x - frames.wrist_translation);
+  }
+  for (const int j : links_[static_cast<std::size_t>(link)].movable) {
+    const Joint& joint = joints_[static_cast<std::size_t>(j)];
+    const Vector3d& u = frames.axes[static_cast<std::size_t>(j)];
+    if (joint.type == JointType::revolute)
+      rows.col(joint.variable) += joint.multiplier * u.cross(x - frames.points[static_cast<std::size_t>(j)]);
+    else
+      rows.col(joint.variable) += joint.multiplier * scale_ * u;
+  }
+}
+
+template <class Rows>
+void Model::add_angular_jacobian(const Frames& frames, int link, Rows rows) const {
+  if (!fixed_wrist_)
+    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes[k];
+  for (const int j : links_[static_cast<std::size_t>(link)].movable) {
+    const Joint& joint = joints_[static_cast<std::size_t>(j)];
+    if (joint.type == JointType::revolute)
+      rows.col(joint.variable) += joint.multiplier * frames.axes[static_cast<std::size_t>(j)];
+  }
+}
+
+void Model::contact_direction(double a, double b, Vector3d& u, Vector3d* du_da, Vector3d* du_db) const {
+  const Eigen::AngleAxisd first(a, angle_axes_[0]), second(b, angle_axes_[1]);
+  const Vector3d inner = second * tip_normal_;
+  u = first * inner;
+  if (du_da) *du_da = angle_axes_[0].cross(u);
+  if (du_db) *du_db = first * angle_axes_[1].cross(inner);
+}
+
+void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const {
+  Frames frames;
+  compute_frames(q, frames);
+  const auto n = static_cast<Index>(fingers_.size());
+  const auto m = static_cast<Index>(variable_count_);
+  out.positions.resize(3, n);
+  out.normals.resize(3, n);
+  if (with_jacobian) {
+    out.position_jacobian.setZero(3 * n, m);
+    out.normal_jacobian.setZero(3 * n, m);
+  }
+  const Index first_angle = static_cast<Index>(wrist_count_ + joint_count_);
+  for (Index f = 0; f < n; ++f) {
+    const Fingertip& tip = fingers_[static_cast<std::size_t>(f)];
+    const Eigen::Isometry3d& frame = frames.links[static_cast<std::size_t>(tip.link)];
+    Vector3d u, du_da, du_db;
+    if (contact_angles_)
+      contact_direction(q[first_angle + 2 * f], q[first_angle + 2 * f + 1], u, &du_da, &du_db);
+    else
+      u = tip_normal_;
+    const Vector3d normal = frame.linear() * u;
+    const Vector3d contact = frame * tip.centre + tip.radius * normal;
+    out.positions.col(f) = contact;
+    out.normals.col(f) = normal;
+    if (!with_jacobian) continue;
+    auto jp = out.position_jacobian.middleRows<3>(3 * f);
+    auto jn = out.normal_jacobian.middleRows<3>(3 * f);
+    add_point_jacobian(frames, tip.link, contact, jp);
+    // The normal turns with the link: d n = ω × n, ω the link's angular velocity.
+    Eigen::Matrix3Xd angular = Eigen::Matrix3Xd::Zero(3, m);
+    add_angular_jacobian(frames, tip.link, angular.leftCols(m));  // a view (the hook takes its rows by value)
+    for (Index k = 0; k < m; ++k) jn.col(k) = angular.col(k).cross(normal);
+    if (contact_angles_) {
+      jn.col(first_angle + 2 * f) = frame.linear() * du_da;
+      jn.col(first_angle + 2 * f + 1) = frame.linear() * du_db;
+      jp.col(first_angle + 2 * f) = tip.radius * jn.col(first_angle + 2 * f);
+      jp.col(first_angle + 2 * f + 1) = tip.radius * jn.col(first_angle + 2 * f + 1);
+    }
+  }
+}
+
+void Model::body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const {
+  Frames frames;
+  compute_frames(q, frames);
+  out.poses.resize(bodies_.size());
+  if (with_jacobian) out.jacobian.setZero(6 * static_cast<Index>(bodies_.size()), static_cast<Index>(variable_count_));
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const Body& body = bodies_[k];
+    const Eigen::Isometry3d& frame = frames.links[static_cast<std::size_t>(body.link)];
+    BodyPose& pose = out.poses[k];
+    pose.a = frame * body.a;
+    pose.b = frame * body.b;
+    pose.rotation = frame.linear() * body.rotation;
+    if (!with_jacobian) continue;
+    add_point_jacobian(frames, body.link, pose.a, out.jacobian.middleRows<3>(6 * static_cast<Index>(k)));
+    add_angular_jacobian(frames, body.link, out.jacobian.middleRows<3>(6 * static_cast<Index>(k) + 3));
+  }
+}
+
+HandConfiguration Model::describe(const Eigen::VectorXd& q) const {
+  Frames frames;
+  compute_frames(q, frames);
+  FingertipKinematics kinematics;
+  forward_kinematics(q, kinematics, false);
+  HandConfiguration hand;
+  hand.joint_names = variable_names_;
+  hand.joints.assign(q.data() + wrist_count_, q.data() + wrist_count_ + joint_count_);
+  hand.wrist = frames.links[0].matrix();
+  std::vector<double> centres;
+  std::vector<Vector3d> palm = {frames.wrist_translation};
+  for (std::size_t f = 0; f < fingers_.size(); ++f) {
+    hand.fingertips.push_back(kinematics.positions.col(static_cast<Index>(f)));
+    const Vector3d centre = frames.links[static_cast<std::size_t>(fingers_[f].link)] * fingers_[f].centre;
+    centres.insert(centres.end(), centre.data(), centre.data() + 3);
+    std::vector<Vector3d> polyline = {frames.wrist_translation};
+    for (const int j : links_[static_cast<std::size_t>(fingers_[f].link)].movable)
+      if (polyline.back() != frames.points[static_cast<std::size_t>(j)]) polyline.push_back(frames.points[static_cast<std::size_t>(j)]);
+    polyline.push_back(centre);
+    palm.push_back(polyline[1]);
+    hand.links.push_back(std::move(polyline));
+  }
+  palm.push_back(frames.wrist_translation);
+  hand.links.push_back(std::move(palm));
+  if (contact_angles_)
+    hand.extras.push_back({"tip_angles", std::vector<double>(q.data() + wrist_count_ + joint_count_,
+                                                                 q.data() + variable_count_)});
+  hand.extras.push_back({"sphere_centres", std::move(centres)});
+  hand.bodies = body_specs_;
+  BodyPoses poses;
+  body_poses(q, poses, false);
+  hand.body_poses = std::move(poses.poses);
+  return hand;
+}
+
+Eigen::VectorXd Model::with_joints(const Eigen::VectorXd& joints) const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Index>(variable_count_));
+  q.segment(static_cast<Index>(wrist_count_), static_cast<Index>(joint_count_)) = joints;
+  if (contact_angles_)
+    for (Index f = 0; f < static_cast<Index>(fingers_.size()); ++f)
+      for (Index k = 0; k < 2; ++k)
+        q[static_cast<Index>(wrist_count_ + joint_count_) + 2 * f + k] =
+            std::clamp(0.0, angle_limits_[k][0], angle_limits_[k][1]);
+  return q;
+}
+
+std::vector<Eigen::VectorXd> Model::starting_postures(const ContactTargets& targets) const {
+  const auto n = static_cast<Index>(fingers_.size());
+  if (targets.points.cols() != n) throw std::invalid_argument("urdf: expected " + std::to_string(n) + " contact targets");
+  // Each posture's contact points and sphere centres (root frame, or object frame with a
+  // fixed wrist) against the targets and the second targets p − r n.
+  Eigen::Matrix3Xd goal(3, 2 * n);
+  for (Index f = 0; f < n; ++f) {
+    goal.col(f) = targets.points.col(f);
+    goal.col(n + f) = targets.points.col(f) - fingers_[static_cast<std::size_t>(f)].radius * targets.normals.col(f);
+  }
+  std::vector<std::pair<double, Eigen::VectorXd>> fitted;
+  FingertipKinematics kinematics;
+  for (const Eigen::VectorXd& joints : postures_) {
+    Eigen::VectorXd q = with_joints(joints);
+    forward_kinematics(q, kinematics, false);
+    Eigen::Matrix3Xd points(3, 2 * n);
+    points.leftCols(n) = kinematics.positions;
+    for (Index f = 0; f < n; ++f)
+      points.col(n + f) = kinematics.positions.col(f) -
+                          fingers_[static_cast<std::size_t>(f)].radius * kinematics.normals.col(f);
+    double residual = 0.0;
+    if (fixed_wrist_) {
+      residual = (points - goal).squaredNorm();
+    } else {
+      const Eigen::Matrix4d fit = Eigen::umeyama(points, goal, false);
+      q.head<3>() = fit.topRightCorner<3, 1>();
+      q.segment<3>(3) = euler_zyx_of(fit.topLeftCorner<3, 3>());
+      residual = ((fit.topLeftCorner<3, 3>() * points).colwise() + fit.topRightCorner<3, 1>() - goal).squaredNorm();
+    }
+    fitted.emplace_back(residual, std::move(q));
+  }
+  std::stable_sort(fitted.begin(), fitted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::VectorXd> postures;
+  for (auto& [residual, q] : fitted) postures.push_back(std::move(q));
+  return postures;
+}
+
+}  // namespace reachgrasp::urdf_hand

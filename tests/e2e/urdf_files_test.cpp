@@ -1,0 +1,107 @@
+// Bad URDFs and hand specs (issue 13): each refused with exit 2, nothing written, and a
+// message that names the file and the element at fault. A small two-finger gripper is
+// the valid base; each case breaks one thing of it.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "command.hpp"
+
+namespace reachgrasp::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two fingers on a palm, each a revolute joint and a tip link with a 5 mm sphere; the
+// palm has a collision box and a collision mesh.
+std::string gripper(const std::string& left_joint_extra = "", const std::string& limit = "lower=\"-1\" upper=\"1\"",
+                    const std::string& mesh = "palm.obj") {
+  return R"(<robot name="gripper">
+  <link name="palm">
+    <collision><geometry><box size="0.02 0.06 0.02"/></geometry></collision>
+    <collision><geometry><mesh filename=")" + mesh + R"("/></geometry></collision>
+  </link>
+  <joint name="left" type="revolute"><parent link="palm"/><child link="left_link"/>
+    <origin xyz="0 0.02 0.01"/><axis xyz="1 0 0"/><limit )" + limit + R"( effort="1" velocity="1"/>)" +
+         left_joint_extra + R"(</joint>
+  <link name="left_link"/>
+  <joint name="left_tip_joint" type="fixed"><parent link="left_link"/><child link="left_tip"/><origin xyz="0 0 0.05"/></joint>
+  <link name="left_tip"><collision><geometry><sphere radius="0.005"/></geometry></collision></link>
+  <joint name="right" type="revolute"><parent link="palm"/><child link="right_link"/>
+    <origin xyz="0 -0.02 0.01"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="right_link"/>
+  <joint name="right_tip_joint" type="fixed"><parent link="right_link"/><child link="right_tip"/><origin xyz="0 0 0.05"/></joint>
+  <link name="right_tip"><collision><geometry><sphere radius="0.005"/></geometry></collision></link>
+</robot>
+)";
+}
+
+const char* kPalmMesh = "v -0.01 -0.01 0\nv 0.01 -0.01 0\nv 0 0.01 0\nv 0 0 0.01\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+
+struct Case {
+  std::string name;
+  std::string urdf;
+  std::string tip_links = "left_tip right_tip";
+  std::vector<std::string> expected;  // in the message
+};
+
+class UrdfFiles : public ::testing::TestWithParam<Case> {};
+
+TEST_P(UrdfFiles, AreRefusedNamingTheFileAndTheElement) {
+  const Case& c = GetParam();
+  const fs::path dir = scratch_directory("urdf_" + c.name);
+  std::ofstream(dir / "hand.urdf") << c.urdf;
+  std::ofstream(dir / "palm.obj") << kPalmMesh;
+  std::ofstream(dir / "nan.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\nwidth = 30\nheight = 20\npoints = 100\n"
+                                  << "[hand]\nplugin = urdf\nurdf = hand.urdf\nscale = 1000\nfingers = left right\n"
+                                  << "tip_links = " << c.tip_links << "\ntip_normal = z\n"
+                                  << "[ik]\nplugin = lm\n";
+  const CommandResult r = run_command({"run", (dir / "grip.ini").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  for (const std::string& part : c.expected) EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "nothing written";
+  fs::remove_all(dir);
+}
+
+const std::string kFile = "hand.urdf";
+
+INSTANTIATE_TEST_SUITE_P(
+    Hands, UrdfFiles,
+    ::testing::Values(
+        Case{"missing_tip_link", gripper(), "left_tip thumb_tip",
+             {"grip.ini:", "[hand] tip_links", "tip link 'thumb_tip'", kFile, "has no such link"}},
+        Case{"mimic_to_a_missing_joint", gripper("<mimic joint=\"ghost\" multiplier=\"1\"/>"), "left_tip right_tip",
+             {"[hand] urdf", kFile, "joint 'left'", "<mimic joint=\"ghost\">", "no such joint"}},
+        Case{"lower_above_upper", gripper("", "lower=\"1\" upper=\"-1\""), "left_tip right_tip",
+             {"[hand] urdf", kFile, "joint 'left'", "<limit", "lower is above upper"}},
+        Case{"cycle",
+             R"(<robot name="loop"><link name="a"/><link name="b"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)",
+             "a b", {"[hand] urdf", kFile, "not a valid URDF"}},
+        Case{"missing_collision_mesh", gripper("", "lower=\"-1\" upper=\"1\"", "meshes/gone.obj"), "left_tip right_tip",
+             {"[hand] urdf", kFile, "link 'palm', <collision> 2", "meshes/gone.obj", "no such file"}},
+        Case{"mesh_with_nan_vertices", gripper("", "lower=\"-1\" upper=\"1\"", "nan.obj"), "left_tip right_tip",
+             {"[hand] urdf", kFile, "link 'palm', <collision> 2", "nan.obj"}},
+        Case{"not_xml", "this is not a URDF", "left_tip right_tip", {"[hand] urdf", kFile, "not a valid URDF"}}),
+    [](const auto& info) { return info.param.name; });
+
+// The valid gripper loads and runs (found or not, its exit is 0 or 1, never 2).
+TEST(UrdfFiles, TheValidGripperRuns) {
+  const fs::path dir = scratch_directory("urdf_valid");
+  std::ofstream(dir / "hand.urdf") << gripper();
+  std::ofstream(dir / "palm.obj") << kPalmMesh;
+  std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\nwidth = 30\nheight = 20\npoints = 100\n"
+                                  << "[hand]\nplugin = urdf\nurdf = hand.urdf\nscale = 1000\nfingers = left right\n"
+                                  << "tip_links = left_tip right_tip\ntip_normal = z\n[ik]\nplugin = lm\n";
+  const CommandResult r = run_command({"run", (dir / "grip.ini").string(), "--out", (dir / "out").string()});
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err << r.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace reachgrasp::testing
