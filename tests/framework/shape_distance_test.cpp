@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -197,6 +198,73 @@ TEST(ShapeDistance, SegmentBoxAgreesWithBruteForceAndItsDerivativeOnRandomCases)
   EXPECT_GT(smooth, 18000);
   EXPECT_GT(meeting, 2000);
   EXPECT_LT(meeting, 18000);
+}
+
+// Whether two boxes overlap, by the separating axis theorem (the 15 axes).
+bool boxes_overlap(const Eigen::Vector3d& ca, const Eigen::Matrix3d& ra, const Eigen::Vector3d& ea,
+                   const Eigen::Vector3d& cb, const Eigen::Matrix3d& rb, const Eigen::Vector3d& eb) {
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(ra.col(i));
+    axes.push_back(rb.col(i));
+    for (int j = 0; j < 3; ++j) axes.push_back(ra.col(i).cross(rb.col(j)));
+  }
+  for (const Eigen::Vector3d& axis : axes) {
+    if (axis.norm() < 1e-9) continue;
+    const Eigen::Vector3d n = axis.normalized();
+    const double reach = (ra.transpose() * n).cwiseAbs().dot(ea) + (rb.transpose() * n).cwiseAbs().dot(eb);
+    if (std::abs(n.dot(cb - ca)) > reach) return false;
+  }
+  return true;
+}
+
+TEST(ShapeDistance, BoxBoxIsCertifiedOptimalWhenApartAndNegativeExactlyWhenTheBoxesMeet) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> extent(0.05, 1.5);
+  int apart = 0, meeting = 0, smooth = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Eigen::Vector3d ca = random_vector(random, 2), cb = random_vector(random, 2);
+    const Eigen::Vector3d ea(extent(random), extent(random), extent(random)), eb(extent(random), extent(random), extent(random));
+    const Eigen::Matrix3d ra = trial % 5 == 0 ? Eigen::Matrix3d::Identity() : random_rotation(random);
+    const Eigen::Matrix3d rb = trial % 5 == 0 ? Eigen::Matrix3d::Identity() : random_rotation(random);  // parallel faces too
+    const BoxPair r = box_box(ca, ra, ea, cb, rb, eb);
+    const double sd_a = box_signed_distance(ra.transpose() * (r.on_first - ca), ea);
+    const double sd_b = box_signed_distance(rb.transpose() * (r.on_second - cb), eb);
+    ASSERT_LE(sd_a, 1e-12) << "on the first box";
+    ASSERT_LE(sd_b, 1e-12) << "on the second box";
+    ASSERT_EQ(r.distance <= 0.0, boxes_overlap(ca, ra, ea, cb, rb, eb)) << "trial " << trial << ": " << r.distance;
+    if (r.distance > 0.0) {
+      ++apart;
+      ASSERT_NEAR((r.on_first - r.on_second).norm(), r.distance, 1e-12);
+      // Optimality: along n, the first box's points are all beyond on_first and the second
+      // box's all short of on_second (for boxes, min n·x = n·c − Σ |n·axis_j| e_j).
+      const Eigen::Vector3d n = (r.on_first - r.on_second) / r.distance;
+      const double min_a = n.dot(ca) - (ra.transpose() * n).cwiseAbs().dot(ea);
+      const double max_b = n.dot(cb) + (rb.transpose() * n).cwiseAbs().dot(eb);
+      ASSERT_NEAR(n.dot(r.on_first), min_a, 1e-9) << "trial " << trial;
+      ASSERT_NEAR(n.dot(r.on_second), max_b, 1e-9) << "trial " << trial;
+      ASSERT_LT((r.direction - n).norm(), 1e-9);
+    } else {
+      ++meeting;
+      // Corners are edge points: none is deeper in the other box than the reported depth.
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+        ASSERT_GE(box_signed_distance(rb.transpose() * (ca + ra * s.cwiseProduct(ea) - cb), eb), r.distance - 1e-12);
+        ASSERT_GE(box_signed_distance(ra.transpose() * (cb + rb * s.cwiseProduct(eb) - ca), ea), r.distance - 1e-12);
+      }
+    }
+    // Translating the first box by v changes the distance by slope · direction·v.
+    const double step = 1e-7;
+    const Eigen::Vector3d v = step * random_vector(random, 1).normalized();
+    const double plus = box_box(ca + v, ra, ea, cb, rb, eb).distance, minus = box_box(ca - v, ra, ea, cb, rb, eb).distance;
+    if (std::abs((plus - minus) / 2 - (plus - r.distance)) < 1e-4 * step) {
+      ASSERT_NEAR((plus - minus) / (2 * step), r.slope * r.direction.dot(v) / step, 1e-6) << "trial " << trial;
+      ++smooth;
+    }
+  }
+  EXPECT_GT(apart, 2000);
+  EXPECT_GT(meeting, 2000);
+  EXPECT_GT(smooth, 15000);
 }
 
 }  // namespace

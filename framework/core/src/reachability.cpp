@@ -41,9 +41,31 @@ Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, co
   throw std::logic_error("unknown body shape");
 }
 
-// Closest points of two round bodies' cores (spheres and capsules).
-SegmentPair core_distance(const BodyPose& first, const BodyPose& second) {
-  return segment_segment(first.a, first.b, second.a, second.b);
+// The closest points of two bodies' cores (a sphere's centre, a capsule's axis, a box),
+// signed as segment_box and box_box sign them; their clearance is distance − radii.
+struct CorePair {
+  double distance;
+  Vector3d on_first, on_second;
+  Vector3d direction;  // translating the first body along it increases distance, at rate slope
+  double slope;        // 0: coincident round cores, no direction to separate them along
+};
+CorePair core_distance(const CollisionBody& first, const BodyPose& a, const CollisionBody& second, const BodyPose& b) {
+  const bool first_box = first.shape == BodyShape::box, second_box = second.shape == BodyShape::box;
+  if (first_box && second_box) {
+    const BoxPair r = box_box(a.a, a.rotation, first.half_extents, b.a, b.rotation, second.half_extents);
+    return {r.distance, r.on_first, r.on_second, r.direction, r.slope};
+  }
+  if (second_box) {
+    const SegmentBox r = segment_box(a.a, a.b, b.a, b.rotation, second.half_extents);
+    return {r.distance, r.on_segment, r.on_box, r.direction, r.slope};
+  }
+  if (first_box) {
+    const SegmentBox r = segment_box(b.a, b.b, a.a, a.rotation, first.half_extents);
+    return {r.distance, r.on_box, r.on_segment, -r.direction, r.slope};
+  }
+  const SegmentPair r = segment_segment(a.a, a.b, b.a, b.b);
+  if (!(r.distance > 0.0)) return {r.distance, r.on_first, r.on_second, Vector3d::Zero(), 0.0};
+  return {r.distance, r.on_first, r.on_second, (r.on_first - r.on_second) / r.distance, 1.0};
 }
 
 // A sphere that contains a body: its centre and radius (object units).
@@ -145,13 +167,8 @@ void Reachability::validate_bodies() {
   if (bodies_.empty()) return;
   // Hand::collision_bodies() has checked the hand's contract (one fingertip sphere a
   // finger, sizes); what remains is this criterion's own limit.
-  for (std::size_t k = 0; k < bodies_.size(); ++k) {
-    const CollisionBody& body = bodies_[k];
-    if (body.finger >= 0 && body.shape == BodyShape::box)
-      throw PluginError(std::string("hand '") + hand_.name() + "': body '" + body.name +
-                        "': boxes are supported for the palm only");
-    if (body.fingertip) fingertip_body_[static_cast<std::size_t>(body.finger)] = static_cast<std::ptrdiff_t>(k);
-  }
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    if (bodies_[k].fingertip) fingertip_body_[static_cast<std::size_t>(bodies_[k].finger)] = static_cast<std::ptrdiff_t>(k);
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     for (std::size_t l = k + 1; l < bodies_.size(); ++l) {
       const CollisionBody &a = bodies_[k], &b = bodies_[l];
@@ -273,7 +290,8 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
     bool ok = true;
     for (const BodyPair& pair : pairs) {
       const CollisionBody &a = bodies_[pair.first], &b = bodies_[pair.second];
-      const double clearance = core_distance(poses[pair.first], poses[pair.second]).distance - a.radius - b.radius;
+      const double clearance =
+          core_distance(a, poses[pair.first], b, poses[pair.second]).distance - a.radius - b.radius;
       for (const CollisionBody* body : {&a, &b}) {
         FingerReach& finger = report.fingers[static_cast<std::size_t>(body->finger)];
         finger.finger_clearance = fmin_nan(finger.finger_clearance, clearance);
@@ -435,11 +453,11 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
         residuals[row++] = 0.0;
         continue;
       }
-      const SegmentPair closest = core_distance(bodies.poses[pair.first], bodies.poses[pair.second]);
+      const CorePair closest = core_distance(bodies_[pair.first], bodies.poses[pair.first], bodies_[pair.second],
+                                             bodies.poses[pair.second]);
       const double clearance = closest.distance - bodies_[pair.first].radius - bodies_[pair.second].radius;
       hinge(margin - clearance, [&](JacobianRow out) {
-        if (!(closest.distance > 0.0)) return;  // coincident cores: no direction to separate them along
-        const Vector3d direction = (closest.on_first - closest.on_second) / closest.distance;
+        const Vector3d direction = closest.slope * closest.direction;
         add_point_gradient(bodies, pair.first, closest.on_first, direction, -weight, out);
         add_point_gradient(bodies, pair.second, closest.on_second, direction, weight, out);
       });

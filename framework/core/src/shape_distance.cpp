@@ -149,4 +149,40 @@ SegmentBox segment_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
   return out;
 }
 
+BoxPair box_box(const Eigen::Vector3d& first_centre, const Eigen::Matrix3d& first_rotation,
+                const Eigen::Vector3d& first_half_extents, const Eigen::Vector3d& second_centre,
+                const Eigen::Matrix3d& second_rotation, const Eigen::Vector3d& second_half_extents) {
+  BoxPair best{std::numeric_limits<double>::infinity(), first_centre, second_centre, Eigen::Vector3d::UnitX(), 0.0};
+  // The 12 edges of a box: along each axis j, the 4 with the other two coordinates at ±.
+  const auto edges_against = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
+                                 const Eigen::Vector3d& half, const Eigen::Vector3d& other_centre,
+                                 const Eigen::Matrix3d& other_rotation, const Eigen::Vector3d& other_half,
+                                 bool edges_of_first) {
+    for (int j = 0; j < 3; ++j)
+      for (int corner = 0; corner < 4; ++corner) {
+        Eigen::Vector3d y = Eigen::Vector3d::Zero();
+        y[(j + 1) % 3] = (corner & 1 ? 1.0 : -1.0) * half[(j + 1) % 3];
+        y[(j + 2) % 3] = (corner & 2 ? 1.0 : -1.0) * half[(j + 2) % 3];
+        y[j] = -half[j];
+        const Eigen::Vector3d a = centre + rotation * y;
+        y[j] = half[j];
+        const Eigen::Vector3d b = centre + rotation * y;
+        const SegmentBox edge = segment_box(a, b, other_centre, other_rotation, other_half);
+        if (!(edge.distance < best.distance)) continue;
+        best.distance = edge.distance;
+        best.slope = edge.slope;
+        if (edges_of_first) {
+          best.on_first = edge.on_segment, best.on_second = edge.on_box, best.direction = edge.direction;
+        } else {
+          best.on_first = edge.on_box, best.on_second = edge.on_segment, best.direction = -edge.direction;
+        }
+      }
+  };
+  edges_against(first_centre, first_rotation, first_half_extents, second_centre, second_rotation,
+                second_half_extents, true);
+  edges_against(second_centre, second_rotation, second_half_extents, first_centre, first_rotation,
+                first_half_extents, false);
+  return best;
+}
+
 }  // namespace reachgrasp

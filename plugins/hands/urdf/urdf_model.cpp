@@ -334,8 +334,6 @@ Model::Model(const Spec& spec)
           break;
         }
         case urdf::Geometry::BOX: {
-          if (finger >= 0)
-            throw SpecError("urdf", element + ": a box on a finger link is not supported yet (only on the palm)");
           const urdf::Vector3& dim = static_cast<const urdf::Box&>(*collision->geometry).dim;
           spec_body.shape = BodyShape::box;
           spec_body.half_extents = 0.5 * scale * Vector3d(dim.x, dim.y, dim.z);
@@ -343,14 +341,12 @@ Model::Model(const Spec& spec)
           break;
         }
         case urdf::Geometry::MESH: {
-          // For now the palm's mesh is taken as the box that bounds its vertices (in the
-          // collision frame): it holds the mesh. (Meshes on fingers: not yet.)
+          // A mesh is taken as the box that bounds its vertices in the collision frame: it
+          // holds the mesh (exact mesh distances are not computed).
           const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
           const Eigen::Matrix3Xd vertices =
               read_mesh(mesh.filename, fs::path(file_).parent_path(), element).array().colwise() *
               (scale * Eigen::Array3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
-          if (finger >= 0)
-            throw SpecError("urdf", element + ": a mesh on a finger link is not supported yet (only on the palm)");
           const Vector3d low = vertices.rowwise().minCoeff(), high = vertices.rowwise().maxCoeff();
           spec_body.shape = BodyShape::box;
           spec_body.half_extents = 0.5 * (high - low);

@@ -103,7 +103,7 @@ struct ReachWorkspace {
 class Reachability {
  public:
   // Throws std::logic_error if the hand's bodies are malformed (a finger with no or two
-  // fingertip bodies, a fingertip that is not a sphere, a finger body that is a box).
+  // fingertip bodies, a fingertip that is not a sphere).
   Reachability(const Hand& hand, const Prism* solid, ReachCriterion criterion);
 
   const Hand& hand() const { return hand_; }

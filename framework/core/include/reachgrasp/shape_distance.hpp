@@ -63,4 +63,23 @@ struct SegmentBox {
 SegmentBox segment_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& centre,
                        const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half_extents);
 
+// The signed distance between two solid oriented boxes (centre_k + rotation_k·y,
+// |y_j| <= half_extents_k(j)), as segment_box gives it for one edge: the minimum of
+// segment_box over the 12 edges of each box against the other. Separated boxes: the exact
+// distance (a closest pair of two convex polytopes always has a point on an edge of one of
+// them). Meeting boxes: minus the largest depth of a point of an edge of one box inside the
+// other (intersecting convex polytopes always have such a point), 0 when they touch.
+struct BoxPair {
+  double distance;
+  Eigen::Vector3d on_first;   // the attaining point of the first box (or of its surface)
+  Eigen::Vector3d on_second;  // the same for the second
+  // Unit: translating the first box along it (the second fixed) increases `distance`
+  // fastest, at rate `slope` (segment_box's direction for the attaining edge).
+  Eigen::Vector3d direction;
+  double slope = 1.0;
+};
+BoxPair box_box(const Eigen::Vector3d& first_centre, const Eigen::Matrix3d& first_rotation,
+                const Eigen::Vector3d& first_half_extents, const Eigen::Vector3d& second_centre,
+                const Eigen::Matrix3d& second_rotation, const Eigen::Vector3d& second_half_extents);
+
 }  // namespace reachgrasp
