@@ -66,3 +66,21 @@ set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
 if(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS)
   add_dependencies(conformance_tests reachgrasp_hand_free_fingertips)
 endif()
+
+# The URDF hands against geometry of the test's own: KDL (kdl_parser: Debian
+# libkdl-parser-dev) for their kinematics, urdfdom for their collision elements.
+find_library(KDL_PARSER_LIBRARY kdl_parser)
+find_library(OROCOS_KDL_LIBRARY orocos-kdl)
+find_package(urdfdom QUIET)
+if(KDL_PARSER_LIBRARY AND OROCOS_KDL_LIBRARY AND urdfdom_FOUND AND TARGET reachgrasp_hand_urdf)
+  add_executable(urdf_tests urdf/urdf_hands_test.cpp)
+  target_include_directories(urdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework" "${CMAKE_CURRENT_SOURCE_DIR}/e2e"
+                             /usr/include/eigen3)
+  target_link_libraries(urdf_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json urdfdom::urdfdom_model
+                        ${KDL_PARSER_LIBRARY} ${OROCOS_KDL_LIBRARY} GTest::gtest_main)
+  target_compile_definitions(urdf_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
+  add_dependencies(urdf_tests reachgrasp_cli reachgrasp_hand_urdf)
+  gtest_discover_tests(urdf_tests DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "tests/urdf: kdl_parser, orocos-kdl or urdfdom not found (libkdl-parser-dev): not built")
+endif()

@@ -15,6 +15,8 @@
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
+//   ignore_collision  links whose collision geometry is left out (the fingertip sphere
+//                   stands for a tip link's own, say)
 //   wrist           "free" (6 variables), or the fixed object-from-root pose
 //                   "x y z yaw pitch roll" (object units; Z-Y-X Euler angles)
 //   postures        "" (derived from the joint ranges), or starting joint values,
@@ -103,6 +105,9 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("contact_angles", &contact_angles_,
              "'' (none), or 'AXIS lower upper, AXIS lower upper' (degrees): two virtual angles placing the contact "
              "on the fingertip sphere")
+        .add("ignore_collision", &ignore_collision_,
+             "links whose collision geometry is left out (space-separated), e.g. a tip link whose geometry the "
+             "fingertip sphere stands for")
         .add("wrist", &wrist_, "'free', or the fixed object-from-root pose 'x y z yaw pitch roll' (object units, degrees)")
         .add("postures", &postures_,
              "'' (derived from the joint ranges), or starting joint values: ','-separated postures of space-separated "
@@ -199,6 +204,7 @@ class UrdfHand final : public reachgrasp::Hand {
         s.angle_limits[k][1] = limits[1] * kDeg;
       }
     }
+    s.ignore_collision = words(ignore_collision_);
     if (wrist_ != "free") {
       const std::vector<double> pose = numbers("wrist", wrist_);
       if (pose.size() != 6) throw SpecError("wrist", "expected 'free' or 'x y z yaw pitch roll', got '" + wrist_ + "'");
@@ -218,8 +224,8 @@ class UrdfHand final : public reachgrasp::Hand {
     return s;
   }
 
-  std::string urdf_, fingers_, tip_links_, tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_, wrist_ = "free",
-                                                                   postures_;
+  std::string urdf_, fingers_, tip_links_, tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
+      ignore_collision_, wrist_ = "free", postures_;
   double scale_ = 1.0, tip_radius_ = 0.0;
   std::optional<reachgrasp::urdf_hand::Model> model_;
 };

@@ -191,7 +191,7 @@ Model::Model(const Spec& spec)
   if (spec.fingers.empty() || spec.fingers.size() != spec.tip_links.size())
     throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(spec.fingers.size()) +
                                      " fingers, " + std::to_string(spec.tip_links.size()) + " tip links)");
-  std::set<int> tips;
+  std::set<int> tips, tip_sphere_link;
   for (std::size_t f = 0; f < spec.fingers.size(); ++f) {
     const std::string& tip = spec.tip_links[f];
     const auto found = link_index.find(tip);
@@ -207,6 +207,7 @@ Model::Model(const Spec& spec)
                                        " and it (the chain does not reach the tip)");
     Fingertip fingertip;
     fingertip.link = found->second;
+    if (spec.tip_radius <= 0.0) tip_sphere_link.insert(found->second);
     if (spec.tip_radius > 0.0) {
       fingertip.centre = scale * spec.tip_offset;
       fingertip.radius = scale * spec.tip_radius;
@@ -286,8 +287,9 @@ Model::Model(const Spec& spec)
 
   // Collision bodies. A link belongs to the finger whose chain alone holds it (else, as
   // its parent; the root and links shared by several chains are the palm). Per finger,
-  // its links' bodies from the root outwards, its fingertip sphere last (which stands for
-  // the tip link's own collision geometry); then the palm's.
+  // its links' bodies from the root outwards (the tip link's too, but the collision
+  // sphere that is its fingertip), its fingertip sphere last; then the palm's. Links in
+  // ignore_collision have none.
   std::vector<int> finger_of(links_.size(), -1);
   {
     std::vector<std::set<int>> holders(links_.size());
@@ -303,12 +305,21 @@ Model::Model(const Spec& spec)
       else if (h.empty()) finger_of[l] = finger_of[static_cast<std::size_t>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent)];
     }
   }
+  std::set<std::string> ignored;
+  for (const std::string& name : spec.ignore_collision) {
+    if (!link_index.count(name))
+      throw SpecError("ignore_collision", "link " + in_quotes(name) + ": " + file_ + " has no such link");
+    ignored.insert(name);
+  }
   const auto add_bodies_of = [&](std::size_t l, int finger) {
     const urdf::LinkConstSharedPtr& link = urdf_links[l];
+    if (ignored.count(link->name)) return;
     int number = 0;
     for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
       ++number;
       if (!collision || !collision->geometry) continue;
+      // The tip link's sphere that is the fingertip body is not a body twice.
+      if (tip_sphere_link.count(static_cast<int>(l)) && collision->geometry->type == urdf::Geometry::SPHERE) continue;
       const Eigen::Isometry3d origin = isometry(collision->origin, scale);
       const std::string element = where + "link " + in_quotes(link->name) + ", <collision> " + std::to_string(number);
       CollisionBody spec_body;
@@ -361,7 +372,7 @@ Model::Model(const Spec& spec)
   };
   for (std::size_t f = 0; f < fingers_.size(); ++f) {
     for (std::size_t l = 0; l < links_.size(); ++l)
-      if (finger_of[l] == static_cast<int>(f) && static_cast<int>(l) != fingers_[f].link) add_bodies_of(l, static_cast<int>(f));
+      if (finger_of[l] == static_cast<int>(f)) add_bodies_of(l, static_cast<int>(f));
     CollisionBody tip;
     tip.name = spec.fingers[f] + "_tip";
     tip.shape = BodyShape::sphere;

@@ -45,6 +45,7 @@ struct Spec {
   bool contact_angles = false;
   Eigen::Vector3d angle_axes[2] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};  // unit
   double angle_limits[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // rad, lower <= upper
+  std::vector<std::string> ignore_collision;            // links whose collision geometry is left out
   std::optional<Eigen::Isometry3d> wrist;               // fixed object-from-root (object units)
   // Starting joint values in variable order, degrees for revolute and continuous joints
   // and URDF units for prismatic ones; empty: derived from the ranges.

@@ -1,0 +1,289 @@
+// The Allegro and the Barrett (hands/, URDFs read by the urdf plugin) on the paper's
+// rectangle, ellipse and star (experiments/urdf/): each run is `found`, and the grasp it
+// reports is checked with geometry of this test's own. The hand's kinematics come from
+// KDL (kdl_parser builds its tree from the URDF), not from the plugin; the collision
+// geometry from the URDF's <collision> elements as urdfdom reads them, sampled on their
+// surfaces every millimetre at most; the object is the reported contour as a prism.
+// - each fingertip sphere centre (KDL, from the reported wrist and joints) within
+//   finger_tolerance of p − r n (a sphere touching the contact with the surface's normal),
+//   and no deeper in the object than penetration_tolerance;
+// - no point of a link's collision geometry in the object (links the spec ignores, whose
+//   geometry the fingertip sphere stands for, aside);
+// - no point of one finger's geometry inside another finger's, and fingertip spheres apart;
+// - the joints within the URDF's limits;
+// - the contacts force closure by the brute-force oracle.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#include <nlohmann/json.hpp>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "command.hpp"
+#include "sah_reference.hpp"
+#include "urdf_hands.hpp"
+#include "wrench_oracle.hpp"
+
+namespace reachgrasp::testing {
+namespace {
+
+using Eigen::Vector3d;
+using nlohmann::json;
+
+Eigen::Isometry3d to_eigen(const KDL::Frame& f, double scale) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) t.linear()(i, j) = f.M(i, j);
+    t.translation()[i] = scale * f.p[i];
+  }
+  return t;
+}
+
+Vector3d words_to_vector(const std::string& text) {
+  std::istringstream in(text);
+  Vector3d v = Vector3d::Zero();
+  in >> v.x() >> v.y() >> v.z();
+  return v;
+}
+
+// A collision element, sampled: points on its surface (object frame) and whether a point
+// is inside it.
+struct Shape {
+  std::vector<Vector3d> surface;
+  std::function<bool(const Vector3d&)> inside;
+};
+
+std::vector<Vector3d> obj_vertices(const std::string& file) {
+  std::ifstream in(file);
+  std::vector<Vector3d> out;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("v ", 0) == 0) out.push_back(words_to_vector(line.substr(2)));
+  return out;
+}
+
+// The shape of one <collision> at link frame `link` (object units), sampled every
+// `spacing` at most.
+Shape sample(const urdf::Collision& collision, const Eigen::Isometry3d& link, double scale, const std::string& directory,
+             double spacing = 1.0) {
+  const urdf::Pose& o = collision.origin;
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  frame.linear() = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z).toRotationMatrix();
+  frame.translation() = scale * Vector3d(o.position.x, o.position.y, o.position.z);
+  const Eigen::Isometry3d to_object = link * frame;
+  Shape shape;
+  const auto steps = [&](double length) { return std::max(1, static_cast<int>(std::ceil(length / spacing))); };
+  switch (collision.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const urdf::Vector3& d = static_cast<const urdf::Box&>(*collision.geometry).dim;
+      const Vector3d e = 0.5 * scale * Vector3d(d.x, d.y, d.z);
+      const int n[3] = {steps(2 * e.x()), steps(2 * e.y()), steps(2 * e.z())};
+      for (int i = 0; i <= n[0]; ++i)
+        for (int j = 0; j <= n[1]; ++j)
+          for (int k = 0; k <= n[2]; ++k) {
+            if (i % n[0] && j % n[1] && k % n[2]) continue;  // the surface only
+            const Vector3d y(-e.x() + 2 * e.x() * i / n[0], -e.y() + 2 * e.y() * j / n[1], -e.z() + 2 * e.z() * k / n[2]);
+            shape.surface.push_back(to_object * y);
+          }
+      shape.inside = [to_object, e](const Vector3d& x) {
+        return ((to_object.inverse() * x).cwiseAbs() - e).maxCoeff() < -1e-9;
+      };
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(*collision.geometry);
+      const double r = scale * c.radius, h = 0.5 * scale * c.length;
+      const int around = steps(2 * M_PI * r), along = steps(2 * h);
+      for (int i = 0; i < around; ++i)
+        for (int j = 0; j <= along; ++j) {
+          const double a = 2 * M_PI * i / around;
+          for (const double rr : {r, 0.5 * r, 0.0})
+            if (rr == r || j == 0 || j == along)
+              shape.surface.push_back(to_object * Vector3d(rr * std::cos(a), rr * std::sin(a), -h + 2 * h * j / along));
+        }
+      shape.inside = [to_object, r, h](const Vector3d& x) {
+        const Vector3d y = to_object.inverse() * x;
+        return std::abs(y.z()) < h - 1e-9 && y.head<2>().norm() < r - 1e-9;
+      };
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const double r = scale * static_cast<const urdf::Sphere&>(*collision.geometry).radius;
+      const int n = steps(M_PI * r);
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j < 2 * n; ++j) {
+          const double t = M_PI * i / n, p = M_PI * j / n;
+          shape.surface.push_back(to_object * Vector3d(r * std::sin(t) * std::cos(p), r * std::sin(t) * std::sin(p),
+                                                       r * std::cos(t)));
+        }
+      const Vector3d centre = to_object.translation();
+      shape.inside = [centre, r](const Vector3d& x) { return (x - centre).norm() < r - 1e-9; };
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(*collision.geometry);
+      for (const Vector3d& v : obj_vertices(directory + "/" + m.filename))
+        shape.surface.push_back(to_object * (scale * v.cwiseProduct(Vector3d(m.scale.x, m.scale.y, m.scale.z))));
+      shape.inside = [](const Vector3d&) { return false; };  // vertices only: not a solid here
+      break;
+    }
+    default: ADD_FAILURE() << "unexpected geometry";
+  }
+  return shape;
+}
+
+struct HandCase {
+  std::string hand, shape;
+};
+void PrintTo(const HandCase& c, std::ostream* os) { *os << c.hand << "_" << c.shape; }
+
+class UrdfHand : public ::testing::TestWithParam<HandCase> {};
+
+TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
+  const HandCase& c = GetParam();
+  const std::string name = c.hand + "_" + c.shape;
+  const RunOutcome run =
+      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/urdf/" + name + ".ini", {}, name);
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  const json& grasp = r["grasp"];
+  const json& reported = grasp["hand"];
+
+  // The spec (the test's input) and the hand as KDL and urdfdom read its URDF.
+  const std::map<std::string, std::string> keys = urdf_hand_keys(c.hand);
+  const std::string directory = hand_directory(c.hand);
+  const std::string urdf_file = directory + "/" + keys.at("urdf");
+  const double scale = std::stod(keys.at("scale"));
+  const double radius = scale * std::stod(keys.at("tip_radius"));
+  const Vector3d offset = words_to_vector(keys.at("tip_offset"));
+  std::vector<std::string> tips, ignored;
+  {
+    std::istringstream t(keys.at("tip_links")), g(keys.count("ignore_collision") ? keys.at("ignore_collision") : "");
+    for (std::string w; t >> w;) tips.push_back(w);
+    for (std::string w; g >> w;) ignored.push_back(w);
+  }
+  KDL::Tree tree;
+  ASSERT_TRUE(kdl_parser::treeFromFile(urdf_file, tree));
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
+  ASSERT_TRUE(model);
+  const std::string root = tree.getRootSegment()->first;
+
+  std::map<std::string, double> joints;
+  for (std::size_t j = 0; j < reported["joint_names"].size(); ++j) {
+    const std::string joint = reported["joint_names"][j];
+    const double value = reported["joints"][j];
+    joints[joint] = value;
+    const auto& limits = model->getJoint(joint)->limits;
+    EXPECT_GE(value, limits->lower - 1e-9) << joint;
+    EXPECT_LE(value, limits->upper + 1e-9) << joint;
+  }
+  Eigen::Isometry3d wrist;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) wrist.matrix()(i, j) = reported["wrist"][i][j];
+  // A link's frame in the object (object units), by KDL.
+  const auto frame_of = [&](const std::string& link) {
+    KDL::Chain chain;
+    EXPECT_TRUE(tree.getChain(root, link, chain)) << link;
+    KDL::JntArray q(chain.getNrOfJoints());
+    for (unsigned s = 0, k = 0; s < chain.getNrOfSegments(); ++s)
+      if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed)
+        q(k++) = joints.at(chain.getSegment(s).getJoint().getName());
+    KDL::Frame f;
+    KDL::ChainFkSolverPos_recursive(chain).JntToCart(q, f);
+    return wrist * to_eigen(f, scale);
+  };
+
+  sah::Solid solid;
+  for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
+  solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+  const json& criterion = r["config"]["search"];
+  const double finger_tolerance = std::stod(criterion["finger_tolerance"].get<std::string>());
+  const double penetration_tolerance = std::stod(criterion["penetration_tolerance"].get<std::string>());
+
+  // Fingertips.
+  std::vector<Vector3d> centres;
+  for (std::size_t i = 0; i < tips.size(); ++i) {
+    const std::size_t k = grasp["contacts"][i];
+    const Vector3d p(r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0);
+    const Vector3d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0);
+    const Vector3d centre = frame_of(tips[i]) * (scale * offset);
+    EXPECT_LE((centre - (p - radius * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
+    EXPECT_GE(solid.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
+    centres.push_back(centre);
+  }
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t j = i + 1; j < centres.size(); ++j)
+      EXPECT_GE((centres[i] - centres[j]).norm(), 2 * radius - 1e-9) << tips[i] << " and " << tips[j] << " intersect";
+
+  // Links: which finger each belongs to (the one tip chain that holds it; else the palm).
+  std::map<std::string, std::set<std::size_t>> holders;
+  for (std::size_t f = 0; f < tips.size(); ++f)
+    for (urdf::LinkConstSharedPtr link = model->getLink(tips[f]); link; link = link->getParent())
+      holders[link->name].insert(f);
+  std::map<std::string, std::vector<Shape>> shapes;  // by link
+  std::map<std::string, int> finger_of;
+  for (const auto& [link_name, link] : model->links_) {
+    if (std::find(ignored.begin(), ignored.end(), link_name) != ignored.end()) continue;
+    int finger = -1;
+    for (urdf::LinkConstSharedPtr l = link; l; l = l->getParent())
+      if (holders.count(l->name)) {
+        finger = holders[l->name].size() == 1 ? static_cast<int>(*holders[l->name].begin()) : -1;
+        break;
+      }
+    finger_of[link_name] = finger;
+    for (const urdf::CollisionSharedPtr& collision : link->collision_array)
+      shapes[link_name].push_back(sample(*collision, frame_of(link_name), scale, directory));
+  }
+  int sampled = 0;
+  for (const auto& [link, list] : shapes)
+    for (const Shape& shape : list)
+      for (const Vector3d& x : shape.surface) {
+        ++sampled;
+        ASSERT_GE(solid.signed_distance(x), -1e-6) << "link " << link << " is in the object at " << x.transpose();
+      }
+  for (const auto& [a, list_a] : shapes)
+    for (const auto& [b, list_b] : shapes) {
+      if (finger_of[a] < 0 || finger_of[b] < 0 || finger_of[a] == finger_of[b]) continue;
+      for (const Shape& sa : list_a)
+        for (const Shape& sb : list_b)
+          for (const Vector3d& x : sa.surface) ASSERT_FALSE(sb.inside(x)) << "link " << a << " is inside link " << b;
+    }
+  EXPECT_GT(sampled, 1000);
+
+  // Force closure, by the oracle.
+  const double mu = r["contact"]["friction"];
+  const double rho = r["object"]["torque_scale"];
+  Eigen::Matrix3Xd wrenches(3, 2 * static_cast<Eigen::Index>(tips.size()));
+  for (std::size_t i = 0; i < tips.size(); ++i) {
+    const std::size_t k = grasp["contacts"][i];
+    const Eigen::Vector2d p(r["object"]["points"][k][0], r["object"]["points"][k][1]);
+    const Eigen::Vector2d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1]);
+    const Eigen::Vector2d t(n.y(), -n.x());
+    for (int e = 0; e < 2; ++e) {
+      const Eigen::Vector2d f = (n + (e == 0 ? mu : -mu) * t).normalized();
+      wrenches.col(2 * static_cast<Eigen::Index>(i) + e) << f, (p.x() * f.y() - p.y() * f.x()) / rho;
+    }
+  }
+  EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
+  std::cout << "[ urdf ] " << name << ": " << r["search"]["icrs"].size() << " ICRS, search "
+            << r["timing"]["search"].get<double>() << " s, " << sampled << " surface samples checked" << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
+                         ::testing::Values(HandCase{"allegro", "rectangle"}, HandCase{"allegro", "ellipse"},
+                                           HandCase{"allegro", "star"}, HandCase{"barrett", "rectangle"},
+                                           HandCase{"barrett", "ellipse"}, HandCase{"barrett", "star"}),
+                         [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
+
+}  // namespace
+}  // namespace reachgrasp::testing
