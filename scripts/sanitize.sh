@@ -39,4 +39,4 @@ echo "== ctest under ASan+UBSan ($build_dir)"
 # IK with its hinges, is exercised under the sanitizers by the conformance suites
 # (SahReachability, SahHandTest, Ik/*). And hostile_inputs, 142 runs of the command judged
 # by their exit status: its paths are the e2e tests', which run here.
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs'
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.'

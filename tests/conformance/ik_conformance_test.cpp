@@ -34,6 +34,7 @@
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/reachability.hpp"
+#include "urdf_hands.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -46,6 +47,7 @@ struct HandCase {
   // k-th unbounded variable uniform in ±free_span[k] (the last value repeats).
   std::vector<double> free_span;
   double tolerance;  // on R (object units) for the round trips
+  std::string urdf_hand = {};  // for the urdf plugin: the hand under hands/
 };
 
 const HandCase kHands[] = {
@@ -53,9 +55,14 @@ const HandCase kHands[] = {
     {"two_finger_opening", {10.0, 10.0, std::numbers::pi}, 1e-6},
     // q = wrist translation (mm), wrist Z-Y-X Euler angles, then bounded joints and tips.
     {"sah", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2},
+    // The URDF hands (hands/): the same wrist variables, then their joints and tip angles.
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "sah"},
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "allegro"},
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "barrett"},
 };
 
-void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name; }
+std::string case_name(const HandCase& c) { return c.name + (c.urdf_hand.empty() ? "" : "_" + c.urdf_hand); }
+void PrintTo(const HandCase& c, std::ostream* os) { *os << case_name(c); }
 
 constexpr int kRoundTrips = 200;
 constexpr double kRequiredSuccess = 0.99;
@@ -91,9 +98,13 @@ class IkConformance : public ::testing::TestWithParam<Param> {
     if (!plugin_built("hand", hand_case.name))
       GTEST_SKIP() << "hand plugin '" << hand_case.name << "' is not built (no library in " << REACHGRASP_PLUGIN_DIR
                    << ")";
-    hand_ = loader_.load<Hand>(hand_case.name);
-    const auto hand_problem = configure_plugin_options(*hand_, {});
-    ASSERT_FALSE(hand_problem) << hand_problem->key << ": " << hand_problem->message;
+    if (!hand_case.urdf_hand.empty()) {
+      hand_ = testing::load_urdf_hand(loader_, hand_case.urdf_hand);
+    } else {
+      hand_ = loader_.load<Hand>(hand_case.name);
+      const auto hand_problem = configure_plugin_options(*hand_, {});
+      ASSERT_FALSE(hand_problem) << hand_problem->key << ": " << hand_problem->message;
+    }
     solver_ = make_solver({});
     const Capability capability = solver_->supports(*hand_);
     ASSERT_TRUE(capability.supported) << capability.reason;
@@ -159,7 +170,7 @@ class IkConformance : public ::testing::TestWithParam<Param> {
 };
 
 std::string param_name(const ::testing::TestParamInfo<Param>& info) {
-  return std::get<0>(info.param) + "_" + std::get<1>(info.param).name;
+  return std::get<0>(info.param) + "_" + case_name(std::get<1>(info.param));
 }
 
 // FK -> IK round trips from random reachable configurations, no warm start: the solver
@@ -193,7 +204,7 @@ TEST_P(IkConformance, RoundTripsFromRandomReachableConfigurations) {
   }
   const double rate = static_cast<double>(solved) / kRoundTrips;
   const double normal_rate = solved ? static_cast<double>(normals_matched) / solved : 0.0;
-  std::cout << "[ ik ] " << solver_name() << " on " << hand_case().name << ": solved " << solved << " / "
+  std::cout << "[ ik ] " << solver_name() << " on " << case_name(hand_case()) << ": solved " << solved << " / "
             << kRoundTrips << " (" << 100.0 * rate << " %), median iterations " << median(iterations)
             << ", median " << median(microseconds) << " us per solve";
   if (!failed_costs.empty()) std::cout << ", median R of the unsolved " << median(failed_costs);
@@ -396,7 +407,7 @@ TEST_P(IkConformance, AgreesWithTheClosedForm) {
   }
   EXPECT_GT(above, 100);
   EXPECT_GT(below, 100);
-  std::cout << "[ ik ] " << solver_name() << " on " << hand_case().name
+  std::cout << "[ ik ] " << solver_name() << " on " << case_name(hand_case())
             << ": largest |R - R_closed_form| = " << worst << std::endl;
 }
 

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "command.hpp"
 
@@ -50,6 +51,48 @@ TEST(InputFiles, AnObjectDataFileThatIsADeviceIsRefused) {
   const CommandResult r = run_command({"run", (dir / "device.ini").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("/dev/zero: is not a regular file"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+// A plugin section's include file: its keys join the section's; the section's own and a
+// --set win; a header in it, an include outside a plugin section or a missing file is
+// bad input naming it.
+TEST(InputFiles, IncludeFilesGiveASectionTheKeysItDoesNotGiveItself) {
+  const fs::path dir = scratch_directory("input_include");
+  std::ofstream(dir / "hand.ini") << "# the hand's keys\nmax_opening = 2\n";
+  const std::string base = "[object]\nshape = rectangle\nwidth = 12\nheight = 6\npoints = 40\n[hand]\n"
+                           "plugin = two_finger_opening\ninclude = hand.ini\n";
+  std::ofstream(dir / "a.ini") << base;
+  std::ofstream(dir / "b.ini") << base << "max_opening = 3\n";
+  const auto opening = [&](const std::string& file, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", (dir / file).string(), "--out", (dir / ("out_" + file)).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandResult r = run_command(args);
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+    const auto result = nlohmann::json::parse(read_file(dir / ("out_" + file) / "result.json"));
+    return result["config"]["hand"]["max_opening"].get<std::string>();
+  };
+  EXPECT_EQ(opening("a.ini", {}), "2");
+  EXPECT_EQ(opening("b.ini", {}), "3");
+  EXPECT_EQ(opening("a.ini", {"--set", "hand.max_opening=4"}), "4");
+
+  std::ofstream(dir / "headed.ini") << "[hand]\nmax_opening = 2\n";
+  std::ofstream(dir / "c.ini") << "[object]\nshape = rectangle\ninclude = hand.ini\n[hand]\nplugin = two_finger_opening\n";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{"--set", "hand.include=missing.ini"}, "include = missing.ini: "},
+      {{"--set", "hand.include=headed.ini"}, "an include file holds the keys of one section, without headers"},
+  };
+  for (const auto& [extra, message] : bad) {
+    std::vector<std::string> args = {"run", (dir / "a.ini").string(), "--out", (dir / "bad").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandResult r = run_command(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  const CommandResult r = run_command({"run", (dir / "c.ini").string(), "--out", (dir / "bad").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("c.ini:3: [object] include: only plugin sections"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad")) << "nothing written";
   fs::remove_all(dir);
 }
 

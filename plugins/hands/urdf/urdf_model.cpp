@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -404,15 +405,36 @@ Model::Model(const Spec& spec)
                                         " outside its limits");
     }
   }
-  if (postures_.empty())
-    for (const double fraction : {0.5, 0.25, 0.75, 0.1, 0.9}) {
-      Eigen::VectorXd posture(static_cast<Index>(joint_count_));
-      for (Index j = 0; j < posture.size(); ++j)
-        posture[j] = std::isfinite(joint_lower_[j]) && std::isfinite(joint_upper_[j])
-                         ? joint_lower_[j] + fraction * (joint_upper_[j] - joint_lower_[j])
-                         : (fraction - 0.5) * std::numbers::pi;
-      postures_.push_back(posture);
+  if (postures_.empty()) derive_postures();
+}
+
+// Mid-range, then the 15 configurations farthest apart (each the farthest, in range-
+// normalised joint space, from those chosen) among 256 drawn uniformly within the ranges
+// with a fixed seed: starts that cover the joint space, the same for every run.
+void Model::derive_postures() {
+  const auto n = static_cast<Index>(joint_count_);
+  Eigen::VectorXd low(n), span(n);
+  for (Index j = 0; j < n; ++j) {
+    const bool bounded = std::isfinite(joint_lower_[j]) && std::isfinite(joint_upper_[j]);
+    low[j] = bounded ? joint_lower_[j] : -std::numbers::pi;
+    span[j] = bounded ? joint_upper_[j] - joint_lower_[j] : 2.0 * std::numbers::pi;
+  }
+  std::mt19937_64 random(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::VectorXd> candidates(256, Eigen::VectorXd(n));  // range fractions
+  for (Eigen::VectorXd& c : candidates)
+    for (Index j = 0; j < n; ++j) c[j] = unit(random);
+  std::vector<Eigen::VectorXd> chosen = {Eigen::VectorXd::Constant(n, 0.5)};
+  std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
+  while (chosen.size() < 16) {
+    std::size_t farthest = 0;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      nearest[c] = std::min(nearest[c], (candidates[c] - chosen.back()).squaredNorm());
+      if (nearest[c] > nearest[farthest]) farthest = c;
     }
+    chosen.push_back(candidates[farthest]);
+  }
+  for (const Eigen::VectorXd& fraction : chosen) postures_.push_back(low + span.cwiseProduct(fraction));
 }
 
 void Model::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {

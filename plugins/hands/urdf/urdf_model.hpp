@@ -67,8 +67,9 @@ class Model {
   const std::vector<CollisionBody>& collision_bodies() const { return body_specs_; }
   void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
   HandConfiguration describe(const Eigen::VectorXd& q) const;
-  // The postures (spec's, or derived: mid-range and a few fractions of every joint's
-  // range) each with the wrist that best fits its fingertips to the targets, best first.
+  // The postures (spec's, or derived: mid-range and 15 configurations spread over the
+  // joint ranges) each with the wrist that best fits its fingertips to the targets, best
+  // first.
   std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const;
 
  private:
@@ -120,6 +121,7 @@ class Model {
   // Joint values (the variables between the wrist and the contact angles) -> q with the
   // wrist at identity and contact angles 0.
   Eigen::VectorXd with_joints(const Eigen::VectorXd& joints) const;
+  void derive_postures();
 
   std::string file_;
   std::vector<Link> links_;     // parents before children (links_[0] the root)
