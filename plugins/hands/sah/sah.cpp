@@ -48,6 +48,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
@@ -217,22 +218,6 @@ void finger_state(const BaseFrame& base, double abd, double f1, double f2, doubl
   out.d_normal = (Matrix3d::Identity() - out.normal * out.normal.transpose()) * dm_palm / m_norm;
 }
 
-// R = Rz(a) Ry(b) Rx(c).
-Matrix3d euler_zyx(double a, double b, double c) {
-  return (Eigen::AngleAxisd(a, Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Vector3d::UnitY()) *
-          Eigen::AngleAxisd(c, Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-// Z-Y-X Euler angles (a, b, c) of a rotation matrix, b in [-pi/2, pi/2]; at gimbal lock
-// a = 0.
-Vector3d euler_zyx_of(const Matrix3d& r) {
-  const double cb = std::hypot(r(0, 0), r(1, 0));
-  const double b = std::atan2(-r(2, 0), cb);
-  if (cb < 1e-12) return {0.0, b, std::atan2(-r(1, 2), r(1, 1))};
-  return {std::atan2(r(1, 0), r(0, 0)), b, std::atan2(r(2, 1), r(2, 2))};
-}
-
 // Starting joint postures (degrees), in the reference joint order
 //   thumb_rot, thumb_abd, thumb_f1, thumb_f2, index_abd, index_f1, index_f2,
 //   middle_abd, middle_f1, middle_f2, ring_abd, ring_f1, ring_f2,
@@ -321,7 +306,7 @@ class SahHand final : public reachgrasp::Hand {
       }
       const Eigen::Matrix4d fit = Eigen::umeyama(palm, goal, false);
       q.head<3>() = fit.topRightCorner<3, 1>();
-      q.segment<3>(3) = euler_zyx_of(fit.topLeftCorner<3, 3>());
+      q.segment<3>(3) = reachgrasp::euler_zyx_of(fit.topLeftCorner<3, 3>());
       const double residual =
           ((fit.topLeftCorner<3, 3>() * palm).colwise() + fit.topRightCorner<3, 1>() - goal).squaredNorm();
       fitted.emplace_back(residual, std::move(q));
@@ -336,7 +321,7 @@ class SahHand final : public reachgrasp::Hand {
   void do_forward_kinematics(const Eigen::VectorXd& q, reachgrasp::FingertipKinematics& out,
                           bool with_jacobian) const override {
     check_size(q);
-    const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
+    const Matrix3d r = reachgrasp::euler_zyx(q[3], q[4], q[5]);
     const Vector3d t = q.head<3>();
     out.positions.resize(3, kFingers);
     out.normals.resize(3, kFingers);
@@ -345,8 +330,8 @@ class SahHand final : public reachgrasp::Hand {
       out.normal_jacobian.setZero(3 * kFingers, kVariables);
     }
     // World axes of the Euler rotations: d R / d q[3+k] = [w_k]x R.
-    const double ca = std::cos(q[3]), sa = std::sin(q[3]), cb = std::cos(q[4]), sb = std::sin(q[4]);
-    const Vector3d w_axes[3] = {Vector3d::UnitZ(), Vector3d(-sa, ca, 0.0), Vector3d(ca * cb, sa * cb, -sb)};
+    const reachgrasp::EulerAxes wrist_axes = reachgrasp::euler_zyx_axes(q[3], q[4]);
+    const Vector3d* const w_axes = wrist_axes.w;
     FingerState state;
     for (Index i = 0; i < kFingers; ++i) {
       finger_state_of(q, i, with_jacobian, state);
@@ -396,14 +381,14 @@ class SahHand final : public reachgrasp::Hand {
   // object frame); flexion 2 turns both the middle and the distal joint (1:1 coupling).
   void do_body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
     check_size(q);
-    const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
+    const Matrix3d r = reachgrasp::euler_zyx(q[3], q[4], q[5]);
     const Vector3d t = q.head<3>();
     const auto to_object = [&](const Vector3d& p) -> Vector3d { return r * p + t; };
     constexpr std::size_t kBodies = 18;
     out.poses.resize(kBodies);
     if (with_jacobian) out.jacobian.setZero(6 * static_cast<Index>(kBodies), kVariables);
-    const double ca = std::cos(q[3]), sa = std::sin(q[3]), cb = std::cos(q[4]), sb = std::sin(q[4]);
-    const Vector3d w_axes[3] = {Vector3d::UnitZ(), Vector3d(-sa, ca, 0.0), Vector3d(ca * cb, sa * cb, -sb)};
+    const reachgrasp::EulerAxes wrist_axes = reachgrasp::euler_zyx_axes(q[3], q[4]);
+    const Vector3d* const w_axes = wrist_axes.w;
 
     std::size_t body = 0;
     // One body: a capsule a–b (a sphere when a = b) given in the palm frame, moved by the
@@ -463,7 +448,7 @@ class SahHand final : public reachgrasp::Hand {
     reachgrasp::HandConfiguration hand;
     hand.joint_names.assign(std::begin(kJointNames), std::end(kJointNames));
     hand.joints.assign(q.data() + kFirstJoint, q.data() + kFirstJoint + 13);
-    const Matrix3d r = euler_zyx(q[3], q[4], q[5]);
+    const Matrix3d r = reachgrasp::euler_zyx(q[3], q[4], q[5]);
     const Vector3d t = q.head<3>();
     Eigen::Matrix4d wrist = Eigen::Matrix4d::Identity();
     wrist.topLeftCorner<3, 3>() = r;

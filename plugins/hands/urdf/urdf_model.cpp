@@ -20,6 +20,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "reachgrasp/free_wrist.hpp"
 #include "spec_error.hpp"
 
 namespace reachgrasp::urdf_hand {
@@ -71,21 +72,6 @@ Eigen::Isometry3d isometry(const urdf::Pose& pose, double scale) {
   t.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
   t.translation() = scale * Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return t;
-}
-
-// R = Rz(a) Ry(b) Rx(c).
-Matrix3d euler_zyx(double a, double b, double c) {
-  return (Eigen::AngleAxisd(a, Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Vector3d::UnitY()) *
-          Eigen::AngleAxisd(c, Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-// Z-Y-X Euler angles (a, b, c) of a rotation, b in [-pi/2, pi/2]; at gimbal lock a = 0.
-Vector3d euler_zyx_of(const Matrix3d& r) {
-  const double cb = std::hypot(r(0, 0), r(1, 0));
-  const double b = std::atan2(-r(2, 0), cb);
-  if (cb < 1e-12) return {0.0, b, std::atan2(-r(1, 2), r(1, 1))};
-  return {std::atan2(r(1, 0), r(0, 0)), b, std::atan2(r(2, 1), r(2, 2))};
 }
 
 std::string in_quotes(const std::string& name) { return "'" + name + "'"; }
@@ -462,10 +448,7 @@ void Model::compute_frames(const Eigen::VectorXd& q, Frames& frames) const {
   } else {
     root.linear() = euler_zyx(q[3], q[4], q[5]);
     root.translation() = q.head<3>();
-    const double ca = std::cos(q[3]), sa = std::sin(q[3]), cb = std::cos(q[4]), sb = std::sin(q[4]);
-    frames.wrist_axes[0] = Vector3d::UnitZ();
-    frames.wrist_axes[1] = Vector3d(-sa, ca, 0.0);
-    frames.wrist_axes[2] = Vector3d(ca * cb, sa * cb, -sb);
+    frames.wrist_axes = euler_zyx_axes(q[3], q[4]);
   }
   frames.wrist_rotation = root.linear();
   frames.wrist_translation = root.translation();
@@ -496,7 +479,7 @@ template <class Rows>
 void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x, Rows rows) const {
   if (!fixed_wrist_) {
     rows.template leftCols<3>() += Matrix3d::Identity();
-    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes[k].cross(x - frames.wrist_translation);
+    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes.w[k].cross(x - frames.wrist_translation);
   }
   for (const int j : links_[static_cast<std::size_t>(link)].movable) {
     const Joint& joint = joints_[static_cast<std::size_t>(j)];
@@ -511,7 +494,7 @@ void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x
 template <class Rows>
 void Model::add_angular_jacobian(const Frames& frames, int link, Rows rows) const {
   if (!fixed_wrist_)
-    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes[k];
+    for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes.w[k];
   for (const int j : links_[static_cast<std::size_t>(link)].movable) {
     const Joint& joint = joints_[static_cast<std::size_t>(j)];
     if (joint.type == JointType::revolute)

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/hand.hpp"
 
 namespace reachgrasp::urdf_hand {
@@ -104,7 +105,7 @@ class Model {
     std::vector<Eigen::Vector3d> axes, points;  // by joint
     Eigen::Matrix3d wrist_rotation;
     Eigen::Vector3d wrist_translation;
-    Eigen::Vector3d wrist_axes[3];  // d R / d q[3+k] = [w_k]x R
+    EulerAxes wrist_axes;  // d R / d q[3+k] = [w_k]x R
   };
 
   void compute_frames(const Eigen::VectorXd& q, Frames& frames) const;
