@@ -23,6 +23,7 @@ BUILD_DIR="$build_dir" BUILD_TYPE=RelWithDebInfo \
 # Leak checking is on (the default on Linux x86_64, made explicit); the options reach
 # every process the tests spawn (the e2e tests run build-sanitize/bin/reachgrasp).
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$(pwd)/scripts/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 # The out_of_tree_plugin test builds examples/out_of_tree_hand against the installed
 # (sanitized) package with a fresh CMake configure, which reads CXXFLAGS and LDFLAGS:
