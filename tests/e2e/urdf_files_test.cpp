@@ -90,6 +90,17 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"not_xml", "this is not a URDF", "left_tip right_tip", {"[hand] urdf", kFile, "not a valid URDF"}}),
     [](const auto& info) { return info.param.name; });
 
+// A device or a pipe named as the URDF is refused at once, not read for ever.
+TEST(UrdfFiles, ADeviceIsNotAUrdf) {
+  const fs::path dir = scratch_directory("urdf_device");
+  std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\n[hand]\nplugin = urdf\nurdf = /dev/zero\n"
+                                  << "fingers = a\ntip_links = a\n";
+  const CommandResult r = run_command({"run", (dir / "grip.ini").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("/dev/zero: no such file, or not a regular file"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 // The valid gripper loads and runs (found or not, its exit is 0 or 1, never 2).
 TEST(UrdfFiles, TheValidGripperRuns) {
   const fs::path dir = scratch_directory("urdf_valid");

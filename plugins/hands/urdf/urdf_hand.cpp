@@ -120,16 +120,7 @@ class UrdfHand final : public reachgrasp::Hand {
            std::to_string(model_->variable_count()) + ") from " + urdf_ + "; no closed form";
   }
 
-  std::optional<OptionProblem> validate() const override {
-    if (auto problem = options_.problem()) return problem;
-    try {
-      (void)spec({});
-    } catch (const SpecError& error) {
-      return OptionProblem{error.key, error.what()};
-    }
-    return std::nullopt;
-  }
-
+  // The keys and the URDF together: a problem with either names its key.
   std::optional<OptionProblem> configure(const reachgrasp::PluginContext& context) override {
     try {
       model_.emplace(spec(context.directory_of("urdf")));

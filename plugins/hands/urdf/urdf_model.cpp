@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -45,7 +46,17 @@ class CapturedLog final : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// The files a hand reads: regular files (not a device or a pipe) of bounded size.
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20, kMaxMeshBytes = 256u << 20;
+void check_file(const fs::path& file, std::uintmax_t limit, const std::string& what) {
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) throw SpecError("urdf", what + ": no such file, or not a regular file");
+  if (const std::uintmax_t size = fs::file_size(file, error); error || size > limit)
+    throw SpecError("urdf", what + ": more than the " + std::to_string(limit) + " bytes allowed");
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& file) {
+  check_file(file, kMaxUrdfBytes, file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SpecError("urdf", file + ": cannot be read");
   std::stringstream xml;
@@ -84,9 +95,7 @@ Eigen::Matrix3Xd read_mesh(const std::string& name, const fs::path& directory, c
                                 "': package:// names are not resolved; give the file relative to the URDF");
   const std::string prefix = "file://";
   const fs::path file = name.rfind(prefix, 0) == 0 ? fs::path(name.substr(prefix.size())) : directory / name;
-  std::error_code error;
-  if (!fs::is_regular_file(file, error))
-    throw SpecError("urdf", element + ": collision mesh '" + name + "' (" + file.string() + "): no such file");
+  check_file(file, kMaxMeshBytes, element + ": collision mesh '" + name + "' (" + file.string() + ")");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate);
   if (scene == nullptr)

@@ -21,6 +21,7 @@ namespace reachgrasp {
 // 4: Hand's entry points are non-virtual, its hooks the protected do_ members.
 // 5: ForceClosureTest::do_evaluate receives the contacts (GraspContacts); samplers take a
 //    RegionSet (contact regions of any kind) instead of a GraspBox of intervals.
+// 6: Plugin::configure, a plugin's own files read once its options are valid (PluginContext).
 inline constexpr std::uint32_t kPluginAbiVersion = 6;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
@@ -101,7 +102,7 @@ class Plugin {
   // options are set.
   virtual std::optional<OptionProblem> validate() const;
   // Set-up once the options are valid: a plugin that reads files of its own (a hand's
-  // URDF) reads them here, resolving relative names against context.directory. A
+  // URDF) reads them here, resolving relative names against context.directory_of(key). A
   // problem names the key whose file is at fault and says where in it (the element).
   // Default: nothing to do.
   virtual std::optional<OptionProblem> configure(const PluginContext& context);
