@@ -40,6 +40,8 @@ const HandCase kHands[] = {
     {"sah", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}},
     {"free_fingertips", std::string(REACHGRASP_BINARY_DIR) + "/test_plugins", {10.0}},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "sah"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "allegro"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett"},
 };
 
 constexpr int kConfigurations = 20;

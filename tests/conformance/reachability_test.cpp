@@ -20,7 +20,9 @@
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/reachability.hpp"
 #include "reachgrasp/search.hpp"
+#include "conformance.hpp"
 #include "sah_reference.hpp"
+#include "urdf_hands.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -325,6 +327,77 @@ TEST_F(SahReachability, ResidualJacobianMatchesFiniteDifferences) {
     }
   }
   EXPECT_GT(compared, 40 * 20);
+}
+
+// The Allegro (hands/allegro, boxes on every finger link): the residual Jacobian, box
+// against box between fingers included, is that of the residuals (central differences),
+// near postures where fingers and object come close.
+TEST(UrdfReachability, AllegroResidualJacobianMatchesFiniteDifferences) {
+  if (!conformance::plugin_built("hand", "urdf")) GTEST_SKIP() << "hand plugin 'urdf' is not built";
+  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
+  const PluginPtr<Hand> hand = testing::load_urdf_hand(loader, "allegro");
+  ObjectSpec spec;
+  spec.shape = "rectangle";
+  spec.width = 80;
+  spec.height = 60;
+  spec.points = 400;
+  const Object object = make_object(spec);
+  const Prism solid(object.points(), 20.0);
+  ReachCriterion criterion;
+  criterion.normal_tolerance_deg = 0.5;
+  criterion.penetration_tolerance = 0.2;
+  const Reachability reachability(*hand, &solid, criterion);
+  const ContactTargets targets = contact_targets(object, Grasp{395, 29, 183, 213});
+  const std::vector<Eigen::VectorXd> postures = hand->starting_postures(targets);
+  std::mt19937_64 random(43);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  ReachWorkspace workspace;
+  const Eigen::Index rows = reachability.residual_count();
+  int compared = 0, active_hinges = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::VectorXd q = postures[static_cast<std::size_t>(trial) % postures.size()];
+    for (Eigen::Index k = 0; k < q.size(); ++k) q[k] += (k < 3 ? 4.0 : 0.15) * noise(random);
+    Eigen::VectorXd lower, upper;
+    hand->variable_bounds(lower, upper);
+    q = q.cwiseMax(lower).cwiseMin(upper);
+    Eigen::VectorXd r(rows), plus(rows), minus(rows);
+    Eigen::MatrixXd jacobian;
+    reachability.residuals(targets, q, r, &jacobian, workspace);
+    const double h = 1e-6;
+    Eigen::MatrixXd numeric(rows, q.size());
+    // Rows where a residual is not smooth at q (a hinge's kink, or a box distance where the
+    // nearest features switch: the one-sided differences disagree) are not compared.
+    std::vector<bool> kink(static_cast<std::size_t>(rows), false);
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      if (q[k] - h < lower[k] || q[k] + h > upper[k]) continue;
+      Eigen::VectorXd step = q;
+      step[k] = q[k] + h;
+      reachability.residuals(targets, step, plus, nullptr, workspace);
+      step[k] = q[k] - h;
+      reachability.residuals(targets, step, minus, nullptr, workspace);
+      numeric.col(k) = (plus - minus) / (2 * h);
+      for (Eigen::Index row = 0; row < rows; ++row) {
+        const double forward = (plus[row] - r[row]) / h, backward = (r[row] - minus[row]) / h;
+        kink[static_cast<std::size_t>(row)] = kink[static_cast<std::size_t>(row)] ||
+                                              (plus[row] == 0.0) != (r[row] == 0.0) ||
+                                              (minus[row] == 0.0) != (r[row] == 0.0) ||
+                                              std::abs(forward - backward) > 1e-4 * std::max(1.0, std::abs(forward));
+      }
+    }
+    for (Eigen::Index k = 0; k < q.size(); ++k)
+      if (q[k] - h < lower[k] || q[k] + h > upper[k]) numeric.col(k) = jacobian.col(k);  // at a bound: not compared
+    for (Eigen::Index row = 0; row < rows; ++row) {
+      if (kink[static_cast<std::size_t>(row)]) continue;
+      ++compared;
+      if (row >= reachability.objective_count() && r[row] != 0.0) ++active_hinges;
+      const double scale = std::max(1.0, numeric.row(row).norm());
+      EXPECT_LT((jacobian.row(row) - numeric.row(row)).norm(), 1e-3 * scale)
+          << "trial " << trial << ", residual " << row << "\nanalytic " << jacobian.row(row) << "\nnumeric  "
+          << numeric.row(row);
+    }
+  }
+  EXPECT_GT(compared, 40 * 20);
+  EXPECT_GT(active_hinges, 40) << "the constraints were hardly ever active";
 }
 
 }  // namespace

@@ -253,8 +253,23 @@ TEST(ShapeDistance, BoxBoxIsCertifiedOptimalWhenApartAndNegativeExactlyWhenTheBo
         ASSERT_GE(box_signed_distance(ra.transpose() * (cb + rb * s.cwiseProduct(eb) - ca), ea), r.distance - 1e-12);
       }
     }
-    // Translating the first box by v changes the distance by slope · direction·v.
+    // Turning either box about its centre by ω changes it by slope · direction · (ω × (at − c))
+    // (with the opposite sign for the second box), wherever it is smooth.
     const double step = 1e-7;
+    ASSERT_TRUE((r.at - r.on_first).norm() < 1e-15 || (r.at - r.on_second).norm() < 1e-15);
+    const Eigen::Vector3d omega = random_vector(random, 1).normalized();
+    for (int which = 0; which < 2; ++which) {
+      const auto turned = [&](double s) {
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(s, omega).toRotationMatrix();
+        return which == 0 ? box_box(ca, turn * ra, ea, cb, rb, eb).distance : box_box(ca, ra, ea, cb, turn * rb, eb).distance;
+      };
+      const double forward = (turned(step) - r.distance) / step, backward = (r.distance - turned(-step)) / step;
+      if (std::abs(forward - backward) > 1e-4) continue;  // not smooth here
+      const double predicted = (which == 0 ? 1.0 : -1.0) * r.slope *
+                               r.direction.dot(omega.cross(r.at - (which == 0 ? ca : cb)));
+      ASSERT_NEAR(0.5 * (forward + backward), predicted, 1e-5) << "trial " << trial << ", turning box " << which + 1;
+    }
+    // Translating the first box by v changes the distance by slope · direction·v.
     const Eigen::Vector3d v = step * random_vector(random, 1).normalized();
     const double plus = box_box(ca + v, ra, ea, cb, rb, eb).distance, minus = box_box(ca - v, ra, ea, cb, rb, eb).distance;
     if (std::abs((plus - minus) / 2 - (plus - r.distance)) < 1e-4 * step) {

@@ -41,11 +41,14 @@ Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, co
   throw std::logic_error("unknown body shape");
 }
 
-// The closest points of two bodies' cores (a sphere's centre, a capsule's axis, a box),
-// signed as segment_box and box_box sign them; their clearance is distance − radii.
+// The distance of two bodies' cores (a sphere's centre, a capsule's axis, a box), signed
+// as segment_box and box_box sign them; their clearance is distance − radii. Moving the
+// bodies changes it by slope · direction · (v_first(at_first) − v_second(at_second)):
+// round cores, at their closest points; with a box, both at the attaining point (apart,
+// any point on the closest pair's line gives the same; meeting, only that point does).
 struct CorePair {
   double distance;
-  Vector3d on_first, on_second;
+  Vector3d at_first, at_second;
   Vector3d direction;  // translating the first body along it increases distance, at rate slope
   double slope;        // 0: coincident round cores, no direction to separate them along
 };
@@ -53,15 +56,15 @@ CorePair core_distance(const CollisionBody& first, const BodyPose& a, const Coll
   const bool first_box = first.shape == BodyShape::box, second_box = second.shape == BodyShape::box;
   if (first_box && second_box) {
     const BoxPair r = box_box(a.a, a.rotation, first.half_extents, b.a, b.rotation, second.half_extents);
-    return {r.distance, r.on_first, r.on_second, r.direction, r.slope};
+    return {r.distance, r.at, r.at, r.direction, r.slope};
   }
   if (second_box) {
     const SegmentBox r = segment_box(a.a, a.b, b.a, b.rotation, second.half_extents);
-    return {r.distance, r.on_segment, r.on_box, r.direction, r.slope};
+    return {r.distance, r.on_segment, r.on_segment, r.direction, r.slope};
   }
   if (first_box) {
     const SegmentBox r = segment_box(b.a, b.b, a.a, a.rotation, first.half_extents);
-    return {r.distance, r.on_box, r.on_segment, -r.direction, r.slope};
+    return {r.distance, r.on_segment, r.on_segment, -r.direction, r.slope};
   }
   const SegmentPair r = segment_segment(a.a, a.b, b.a, b.b);
   if (!(r.distance > 0.0)) return {r.distance, r.on_first, r.on_second, Vector3d::Zero(), 0.0};
@@ -166,7 +169,7 @@ void Reachability::validate_bodies() {
   fingertip_body_.assign(fingers, -1);
   if (bodies_.empty()) return;
   // Hand::collision_bodies() has checked the hand's contract (one fingertip sphere a
-  // finger, sizes); what remains is this criterion's own limit.
+  // finger, sizes); what remains is where the fingertips are and which pairs to measure.
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     if (bodies_[k].fingertip) fingertip_body_[static_cast<std::size_t>(bodies_[k].finger)] = static_cast<std::ptrdiff_t>(k);
   for (std::size_t k = 0; k < bodies_.size(); ++k)
@@ -458,8 +461,8 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
       const double clearance = closest.distance - bodies_[pair.first].radius - bodies_[pair.second].radius;
       hinge(margin - clearance, [&](JacobianRow out) {
         const Vector3d direction = closest.slope * closest.direction;
-        add_point_gradient(bodies, pair.first, closest.on_first, direction, -weight, out);
-        add_point_gradient(bodies, pair.second, closest.on_second, direction, weight, out);
+        add_point_gradient(bodies, pair.first, closest.at_first, direction, -weight, out);
+        add_point_gradient(bodies, pair.second, closest.at_second, direction, weight, out);
       });
     }
   };

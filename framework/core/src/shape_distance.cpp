@@ -152,7 +152,8 @@ SegmentBox segment_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
 BoxPair box_box(const Eigen::Vector3d& first_centre, const Eigen::Matrix3d& first_rotation,
                 const Eigen::Vector3d& first_half_extents, const Eigen::Vector3d& second_centre,
                 const Eigen::Matrix3d& second_rotation, const Eigen::Vector3d& second_half_extents) {
-  BoxPair best{std::numeric_limits<double>::infinity(), first_centre, second_centre, Eigen::Vector3d::UnitX(), 0.0};
+  BoxPair best{std::numeric_limits<double>::infinity(), first_centre, second_centre, first_centre,
+               Eigen::Vector3d::UnitX(), 0.0};
   // The 12 edges of a box: along each axis j, the 4 with the other two coordinates at ±.
   const auto edges_against = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
                                  const Eigen::Vector3d& half, const Eigen::Vector3d& other_centre,
@@ -171,6 +172,7 @@ BoxPair box_box(const Eigen::Vector3d& first_centre, const Eigen::Matrix3d& firs
         if (!(edge.distance < best.distance)) continue;
         best.distance = edge.distance;
         best.slope = edge.slope;
+        best.at = edge.on_segment;
         if (edges_of_first) {
           best.on_first = edge.on_segment, best.on_second = edge.on_box, best.direction = edge.direction;
         } else {

@@ -73,6 +73,11 @@ struct BoxPair {
   double distance;
   Eigen::Vector3d on_first;   // the attaining point of the first box (or of its surface)
   Eigen::Vector3d on_second;  // the same for the second
+  // The point of the attaining edge (on_first or on_second): moving the boxes rigidly,
+  // with velocities v_first(x) and v_second(x) at a point x, changes `distance` by
+  // slope · direction · (v_first(at) − v_second(at)) to first order — both at `at`, which
+  // is what matters when they turn and the boxes meet.
+  Eigen::Vector3d at;
   // Unit: translating the first box along it (the second fixed) increases `distance`
   // fastest, at rate `slope` (segment_box's direction for the attaining edge).
   Eigen::Vector3d direction;
