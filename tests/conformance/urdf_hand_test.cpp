@@ -97,5 +97,24 @@ TEST_F(UrdfSah, CollisionBodiesMatchHandsSah) {
   }
 }
 
+// A fixed wrist (key `wrist`) is the free wrist at that pose: the same fingertips, and the
+// Jacobian's columns of the joints and tip angles.
+TEST_F(UrdfSah, AFixedWristIsTheFreeWristAtThatPose) {
+  const PluginPtr<Hand> fixed = testing::load_urdf_hand(loader_, "sah", {{"wrist", "10 -20 30 40 -25 15"}});
+  ASSERT_EQ(fixed->variable_count(), urdf_->variable_count() - 6);
+  std::mt19937_64 random(3);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd joints = conformance::random_configuration(*fixed, {M_PI}, random);
+    Eigen::VectorXd q(27);
+    q << 10.0, -20.0, 30.0, 40.0 * M_PI / 180.0, -25.0 * M_PI / 180.0, 15.0 * M_PI / 180.0, joints;
+    FingertipKinematics f, u;
+    fixed->forward_kinematics(joints, f, true);
+    urdf_->forward_kinematics(q, u, true);
+    ASSERT_LE((f.positions - u.positions).cwiseAbs().maxCoeff(), 1e-9);
+    ASSERT_LE((f.normals - u.normals).cwiseAbs().maxCoeff(), 1e-12);
+    ASSERT_LE((f.position_jacobian - u.position_jacobian.rightCols(21)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace reachgrasp

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
@@ -201,10 +202,7 @@ class UrdfHand final : public reachgrasp::Hand {
       if (pose.size() != 6) throw SpecError("wrist", "expected 'free' or 'x y z yaw pitch roll', got '" + wrist_ + "'");
       Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
       w.translation() = Eigen::Vector3d(pose[0], pose[1], pose[2]);
-      w.linear() = (Eigen::AngleAxisd(pose[3] * kDeg, Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(pose[4] * kDeg, Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(pose[5] * kDeg, Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
+      w.linear() = reachgrasp::euler_zyx(pose[3] * kDeg, pose[4] * kDeg, pose[5] * kDeg);
       s.wrist = w;
     }
     if (!words(postures_).empty())

@@ -531,6 +531,7 @@ void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& ou
     out.normal_jacobian.setZero(3 * n, m);
   }
   const Index first_angle = static_cast<Index>(wrist_count_ + joint_count_);
+  Eigen::Matrix3Xd angular;  // a tip link's angular velocity per unit of each variable
   for (Index f = 0; f < n; ++f) {
     const Fingertip& tip = fingers_[static_cast<std::size_t>(f)];
     const Eigen::Isometry3d& frame = frames.links[static_cast<std::size_t>(tip.link)];
@@ -548,7 +549,7 @@ void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& ou
     auto jn = out.normal_jacobian.middleRows<3>(3 * f);
     add_point_jacobian(frames, tip.link, contact, jp);
     // The normal turns with the link: d n = ω × n, ω the link's angular velocity.
-    Eigen::Matrix3Xd angular = Eigen::Matrix3Xd::Zero(3, m);
+    angular.setZero(3, m);
     add_angular_jacobian(frames, tip.link, angular.leftCols(m));  // a view (the hook takes its rows by value)
     for (Index k = 0; k < m; ++k) jn.col(k) = angular.col(k).cross(normal);
     if (contact_angles_) {
