@@ -87,7 +87,11 @@ INSTANTIATE_TEST_SUITE_P(
              {"[hand] urdf", kFile, "link 'palm', <collision> 2", "meshes/gone.obj", "no such file"}},
         Case{"mesh_with_nan_vertices", gripper("", "lower=\"-1\" upper=\"1\"", "nan.obj"), "left_tip right_tip",
              {"[hand] urdf", kFile, "link 'palm', <collision> 2", "nan.obj"}},
-        Case{"not_xml", "this is not a URDF", "left_tip right_tip", {"[hand] urdf", kFile, "not a valid URDF"}}),
+        Case{"not_xml", "this is not a URDF", "left_tip right_tip", {"[hand] urdf", kFile, "not a valid URDF"}},
+        Case{"a_chain_that_does_not_reach_the_tip", gripper(), "left_tip palm",
+             {"[hand] tip_links", "tip link 'palm'", "no movable joint between the root link 'palm' and it"}},
+        Case{"no_tip_for_a_finger", gripper(), "left_tip",
+             {"[hand] tip_links", "expected one tip link per finger (2 fingers), got 1"}}),
     [](const auto& info) { return info.param.name; });
 
 // A device or a pipe named as the URDF is refused at once, not read for ever.
@@ -108,9 +112,11 @@ TEST(UrdfFiles, TheValidGripperRuns) {
   std::ofstream(dir / "palm.obj") << kPalmMesh;
   std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\nwidth = 30\nheight = 20\npoints = 100\n"
                                   << "[hand]\nplugin = urdf\nurdf = hand.urdf\nscale = 1000\nfingers = left right\n"
-                                  << "tip_links = left_tip right_tip\ntip_normal = z\n[ik]\nplugin = lm\n";
+                                  << "tip_links = left_tip right_tip\ntip_normal = z\n[ik]\nplugin = lm\n"
+                                  << "[search]\nmax_evaluations = 20\n";
   const CommandResult r = run_command({"run", (dir / "grip.ini").string(), "--out", (dir / "out").string()});
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err << r.out;
+  EXPECT_TRUE(fs::exists(dir / "out" / "result.json"));
   fs::remove_all(dir);
 }
 
