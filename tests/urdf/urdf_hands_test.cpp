@@ -156,6 +156,9 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
+  // An experiment that gives its start gives one the hand cannot reach: the walk must run.
+  if (r["config"]["search"]["start"] != "random")
+    EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the given start: the walk was not exercised";
   const json& grasp = r["grasp"];
   const json& reported = grasp["hand"];
 
