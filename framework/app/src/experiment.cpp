@@ -228,6 +228,13 @@ std::string location_of(const std::vector<ConfigEntry>& config, const std::strin
   return file + ": [" + section + "] " + key;
 }
 
+// After a plugin's options are stored: its validate(), then its configure().
+std::optional<OptionProblem> validate_and_configure(Plugin& plugin, const PluginContext& context) {
+  const char* kind = plugin.descriptor().kind;
+  if (auto problem = detail::call_plugin(kind, plugin, "validate", [&] { return plugin.validate(); })) return problem;
+  return detail::call_plugin(kind, plugin, "configure", [&] { return plugin.configure(context); });
+}
+
 // Loads the plugin named by the section's `plugin` key (or the default) and stores the
 // section's other keys into the plugin's own options.
 template <class Interface>
@@ -261,13 +268,9 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   // What the plugin's own option code throws names it, as its other entry points do.
   detail::call_plugin(Interface::kKind, *plugin, "declare_options", [&] { plugin->declare_options(options); });
   store_section(section, options, entries, config);
-  if (const auto problem =
-          detail::call_plugin(Interface::kKind, *plugin, "validate", [&] { return plugin->validate(); }))
-    throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   PluginContext context{fs::path(file).parent_path().string(), {}};
   if (const auto found = includes.find(section); found != includes.end()) context.include_directories = found->second;
-  if (const auto problem =
-          detail::call_plugin(Interface::kKind, *plugin, "configure", [&] { return plugin->configure(context); }))
+  if (const auto problem = validate_and_configure(*plugin, context))
     throw InputError(location_of(config, file, section, problem->key) + ": " + problem->message);
   return plugin;
 }
@@ -289,9 +292,7 @@ std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std:
       return OptionProblem{key, std::move(problem->message)};
   po::store(po::parsed_options(&options), stored);  // the defaults of keys not given
   po::notify(stored);
-  if (auto problem = detail::call_plugin(plugin.descriptor().kind, plugin, "validate", [&] { return plugin.validate(); }))
-    return problem;
-  return detail::call_plugin(plugin.descriptor().kind, plugin, "configure", [&] { return plugin.configure(context); });
+  return validate_and_configure(plugin, context);
 }
 
 std::string Experiment::where(const std::string& section, const std::string& key) const {

@@ -232,11 +232,13 @@ Model::Model(const Spec& spec)
   std::map<std::string, int> joint_index;
   for (std::size_t j = 0; j < joints_.size(); ++j) joint_index[joints_[j].name] = static_cast<int>(j);
   std::vector<double> lower, upper;
+  std::vector<bool> variable_is_angle;  // revolute or continuous (postures are in degrees)
   const auto variable_of = [&](int master) {
     Joint& joint = joints_[static_cast<std::size_t>(master)];
     if (joint.variable < 0) {
       joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
       variable_names_.push_back(joint.name);
+      variable_is_angle.push_back(joint.type == JointType::revolute);
       const urdf::JointConstSharedPtr& source = model->joints_.at(joint.name);
       const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
       lower.push_back(bounded ? source->limits->lower : -std::numeric_limits<double>::infinity());
@@ -382,11 +384,6 @@ Model::Model(const Spec& spec)
     if (finger_of[l] < 0) add_bodies_of(l, -1);
 
   // Postures: the spec's, or mid-range and fractions of every range.
-  std::vector<bool> joint_is_revolute(joint_count_, false);
-  for (const Joint& joint : joints_)
-    if (joint.variable >= 0 && joint.type == JointType::revolute &&
-        joint.name == variable_names_[static_cast<std::size_t>(joint.variable) - wrist_count_])
-      joint_is_revolute[static_cast<std::size_t>(joint.variable) - wrist_count_] = true;
   postures_ = spec.postures;
   for (std::size_t p = 0; p < postures_.size(); ++p) {
     const std::string which = "posture " + std::to_string(p + 1);
@@ -394,7 +391,7 @@ Model::Model(const Spec& spec)
       throw SpecError("postures", which + ": expected " + std::to_string(joint_count_) + " joint values, got " +
                                       std::to_string(postures_[p].size()));
     for (Index j = 0; j < postures_[p].size(); ++j) {
-      if (joint_is_revolute[static_cast<std::size_t>(j)]) postures_[p][j] *= std::numbers::pi / 180.0;
+      if (variable_is_angle[static_cast<std::size_t>(j)]) postures_[p][j] *= std::numbers::pi / 180.0;
       if (!(postures_[p][j] >= joint_lower_[j] && postures_[p][j] <= joint_upper_[j]))
         throw SpecError("postures", which + ": joint " + in_quotes(variable_names_[static_cast<std::size_t>(j)]) +
                                         " outside its limits");
@@ -485,7 +482,7 @@ void Model::compute_frames(const Eigen::VectorXd& q, Frames& frames) const {
 }
 
 template <class Rows>
-void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x, Rows rows) const {
+void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x, Rows&& rows) const {
   if (!fixed_wrist_) {
     rows.template leftCols<3>() += Matrix3d::Identity();
     for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes.w[k].cross(x - frames.wrist_translation);
@@ -501,7 +498,7 @@ void Model::add_point_jacobian(const Frames& frames, int link, const Vector3d& x
 }
 
 template <class Rows>
-void Model::add_angular_jacobian(const Frames& frames, int link, Rows rows) const {
+void Model::add_angular_jacobian(const Frames& frames, int link, Rows&& rows) const {
   if (!fixed_wrist_)
     for (Index k = 0; k < 3; ++k) rows.col(3 + k) += frames.wrist_axes.w[k];
   for (const int j : links_[static_cast<std::size_t>(link)].movable) {
@@ -522,6 +519,11 @@ void Model::contact_direction(double a, double b, Vector3d& u, Vector3d* du_da, 
 void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const {
   Frames frames;
   compute_frames(q, frames);
+  fingertips(q, frames, out, with_jacobian);
+}
+
+void Model::fingertips(const Eigen::VectorXd& q, const Frames& frames, FingertipKinematics& out,
+                       bool with_jacobian) const {
   const auto n = static_cast<Index>(fingers_.size());
   const auto m = static_cast<Index>(variable_count_);
   out.positions.resize(3, n);
@@ -550,7 +552,7 @@ void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& ou
     add_point_jacobian(frames, tip.link, contact, jp);
     // The normal turns with the link: d n = ω × n, ω the link's angular velocity.
     angular.setZero(3, m);
-    add_angular_jacobian(frames, tip.link, angular.leftCols(m));  // a view (the hook takes its rows by value)
+    add_angular_jacobian(frames, tip.link, angular);
     for (Index k = 0; k < m; ++k) jn.col(k) = angular.col(k).cross(normal);
     if (contact_angles_) {
       jn.col(first_angle + 2 * f) = frame.linear() * du_da;
@@ -564,6 +566,10 @@ void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& ou
 void Model::body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const {
   Frames frames;
   compute_frames(q, frames);
+  bodies(frames, out, with_jacobian);
+}
+
+void Model::bodies(const Frames& frames, BodyPoses& out, bool with_jacobian) const {
   out.poses.resize(bodies_.size());
   if (with_jacobian) out.jacobian.setZero(6 * static_cast<Index>(bodies_.size()), static_cast<Index>(variable_count_));
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
@@ -583,7 +589,7 @@ HandConfiguration Model::describe(const Eigen::VectorXd& q) const {
   Frames frames;
   compute_frames(q, frames);
   FingertipKinematics kinematics;
-  forward_kinematics(q, kinematics, false);
+  fingertips(q, frames, kinematics, false);
   HandConfiguration hand;
   hand.joint_names = variable_names_;
   hand.joints.assign(q.data() + wrist_count_, q.data() + wrist_count_ + joint_count_);
@@ -609,7 +615,7 @@ HandConfiguration Model::describe(const Eigen::VectorXd& q) const {
   hand.extras.push_back({"sphere_centres", std::move(centres)});
   hand.bodies = body_specs_;
   BodyPoses poses;
-  body_poses(q, poses, false);
+  bodies(frames, poses, false);
   hand.body_poses = std::move(poses.poses);
   return hand;
 }

@@ -109,12 +109,16 @@ class Model {
   };
 
   void compute_frames(const Eigen::VectorXd& q, Frames& frames) const;
-  // Adds d x / dq of a point x fixed to `link` (world position x) into the 3 rows `rows`.
+  // forward_kinematics and body_poses at frames computed already.
+  void fingertips(const Eigen::VectorXd& q, const Frames& frames, FingertipKinematics& out, bool with_jacobian) const;
+  void bodies(const Frames& frames, BodyPoses& out, bool with_jacobian) const;
+  // Adds d x / dq of a point x fixed to `link` (world position x) into the 3 rows `rows`
+  // (a matrix or a block of one).
   template <class Rows>
-  void add_point_jacobian(const Frames& frames, int link, const Eigen::Vector3d& x, Rows rows) const;
+  void add_point_jacobian(const Frames& frames, int link, const Eigen::Vector3d& x, Rows&& rows) const;
   // Adds the angular velocity of `link` per unit of each variable into the 3 rows `rows`.
   template <class Rows>
-  void add_angular_jacobian(const Frames& frames, int link, Rows rows) const;
+  void add_angular_jacobian(const Frames& frames, int link, Rows&& rows) const;
   // The contact direction u in the tip link frame at contact angles (a, b), and its
   // derivatives.
   void contact_direction(double a, double b, Eigen::Vector3d& u, Eigen::Vector3d* du_da,
