@@ -18,15 +18,21 @@ void BM_PaperExampleSearch(benchmark::State& state, const std::string& name,
   const reachgrasp::Experiment experiment = reachgrasp::load_experiment(
       std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + name + ".ini", overrides, loader);
   reachgrasp::SearchResult result;
+  double start_selection = 0, search = 0;  // summed over the iterations
   for (auto _ : state) {
     result = reachgrasp::run_search(experiment);
     benchmark::DoNotOptimize(result.evaluations);
+    for (const reachgrasp::PhaseTiming& phase : result.timing) {
+      if (phase.phase == "start_selection") start_selection += phase.seconds;
+      if (phase.phase == "search") search += phase.seconds;
+    }
   }
   state.counters["icrs"] = static_cast<double>(result.icrs.size());
   state.counters["evaluations"] = static_cast<double>(result.evaluations);
   state.counters["starts"] = static_cast<double>(result.starts.size());
-  for (const reachgrasp::PhaseTiming& phase : result.timing)
-    if (phase.phase == "start_selection") state.counters["start_selection_s"] = phase.seconds;
+  // The mean start selection per search and its share of the search time.
+  state.counters["start_selection_s"] = start_selection / static_cast<double>(state.iterations());
+  state.counters["start_share"] = search > 0 ? start_selection / search : 0.0;
   state.SetLabel(reachgrasp::to_string(result.status));
 }
 
@@ -36,6 +42,9 @@ BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2
 // 10 starts is reachable, so the search explores each and picks the next.
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a_L2_random_restarts, std::string("ex1a_rectangle_open6.1"),
                   std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a_L2_random_restarts_facets, std::string("ex1a_rectangle_open6.1"),
+                  std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5", "fc_test.plugin=facet_enumeration"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -275,5 +275,83 @@ TEST(CertainlyNotForceClosure, RefusesOnlyWhatTheHullRefusesAndAllItLeavesOutsid
   EXPECT_GT(fc, 2000);
 }
 
+// The largest angle between neighbouring force directions of a set of planar wrenches:
+// below π iff the forces leave no closed half-plane free.
+double largest_force_gap(const GraspWrenches& w) {
+  std::vector<double> angles;
+  for (Eigen::Index c = 0; c < w.cols(); ++c) angles.push_back(std::atan2(w(1, c), w(0, c)));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  return gap;
+}
+
+// The two-finger start draws: the filled slots of the table hold distinct pairs (a
+// uniform filled slot is a uniform pair). The table holds every pair of contacts whose
+// forces span the plane, so every pair certainly_not_force_closure lets through; the pairs
+// it holds that may_close passes include every FC pair and are FC with cones 1e-4 rad
+// wider (no pair refused by more than rounding gets through). On objects with faces
+// (many equal cones), curves and corners, frictionless to a cone almost a half-plane.
+TEST(TwoFingerPairs, HoldEveryFcPairAndNothingFarFromFc) {
+  ObjectSpec star, rectangle, ellipse;
+  star.shape = "star";
+  star.points = 90;
+  rectangle.shape = "rectangle";
+  rectangle.points = 60;
+  ellipse.shape = "ellipse";
+  ellipse.points = 71;
+  for (const ObjectSpec& spec : {star, rectangle, ellipse}) {
+    const Object object = make_object(spec);
+    const std::size_t n = object.size();
+    for (double friction : {0.0, 0.1, 0.5, 2.0, 1e5}) {
+      SCOPED_TRACE(spec.shape + ", mu = " + std::to_string(friction));
+      const WrenchModel wrenches(object, friction);
+      // (μ past kMaxFriction acts as kMaxFriction: no wider cone to check against.)
+      const bool widens = friction < 1e3;
+      const WrenchModel wider(object, widens ? std::tan(std::atan(friction) + 1e-4) : friction);
+      const TwoFingerPairs pairs(wrenches);
+      ASSERT_EQ(pairs.positions(), n);
+      std::vector<char> held(n * n, 0);
+      std::uint64_t filled = 0;
+      for (std::size_t position = 0; position < n; ++position)
+        for (std::size_t offset = 0; offset < pairs.most_partners(); ++offset) {
+          const std::optional<Grasp> pair = pairs.at(position, offset);
+          if (!pair) continue;
+          ++filled;
+          ASSERT_EQ(pair->size(), 2u);
+          ASSERT_LT((*pair)[0], n);
+          ASSERT_LT((*pair)[1], n);
+          char& seen = held[(*pair)[0] * n + (*pair)[1]];
+          ASSERT_EQ(seen, 0) << "pair " << pair->to_string() << " in two slots";
+          seen = 1;
+        }
+      EXPECT_EQ(filled, pairs.size());
+      std::size_t spanning = 0, fc = 0, passed = 0;
+      for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b) {
+          const Grasp pair{a, b};
+          const GraspWrenches w = wrenches.grasp_wrenches(pair);
+          const double gap = largest_force_gap(w);
+          const bool spans = gap < M_PI - 1e-12, closes = evaluate_grasp_quality(wrenches, pair).status == FcStatus::force_closure;
+          const bool drawn = held[a * n + b] && pairs.may_close(pair);
+          spanning += spans;
+          fc += closes;
+          passed += drawn;
+          if (!certainly_not_force_closure(w)) EXPECT_TRUE(spans) << pair.to_string();
+          if (spans) EXPECT_TRUE(held[a * n + b]) << pair.to_string() << " spans but is not in the table";
+          if (held[a * n + b]) EXPECT_LT(gap, M_PI + 1e-8) << pair.to_string() << " in the table, gap " << gap;
+          if (closes) EXPECT_TRUE(drawn) << pair.to_string() << " is FC but never drawn";
+          if (drawn && widens) EXPECT_EQ(evaluate_grasp_quality(wider, pair).status, FcStatus::force_closure) << pair.to_string();
+          if (HasFailure()) return;
+        }
+      if (friction == 0.0) EXPECT_EQ(fc, 0u);
+      if (friction == 0.5) EXPECT_GT(fc, n);
+      if (friction == 1e5) EXPECT_GT(spanning, n * n / 2);
+      // Most slots are filled, so that few draws are empty.
+      if (spanning > 0) EXPECT_GT(static_cast<double>(pairs.size()), 0.3 * static_cast<double>(n * pairs.most_partners()));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace reachgrasp

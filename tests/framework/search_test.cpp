@@ -3,11 +3,14 @@
 #include "reachgrasp/search.hpp"
 
 #include <algorithm>
+#include <random>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "reachgrasp/experiment.hpp"
+#include "reachgrasp/force_closure.hpp"
+#include "reachgrasp/problem.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/wrench.hpp"
 
@@ -90,19 +93,38 @@ TEST(Search, AGivenStartThatIsNotFcIsReported) {
 }
 
 TEST(Search, RestartsFromGraspsOutsideEveryExploredBox) {
-  const SearchResult r = search(kUnreachable, {"search.max_starts=3", "search.start="});
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const Experiment experiment =
+      load_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/" + kUnreachable + ".ini",
+                      {"search.max_starts=3", "search.start="}, loader);
+  const SearchResult r = run_search(experiment);
   ASSERT_EQ(r.starts.size(), 3u);
   EXPECT_EQ(r.status, SearchStatus::exhausted);
+  const auto in_a_box_before = [&](const Grasp& g, std::size_t start) {
+    for (const IcrsRecord& record : r.icrs)
+      if (record.start < start && (record.regions.box.contains(g) || record.regions.box.contains(Grasp{g[1], g[0]})))
+        return true;
+    return false;
+  };
   for (std::size_t s = 1; s < r.starts.size(); ++s)
-    for (const IcrsRecord& record : r.icrs) {
-      if (record.start >= s) continue;
-      const Grasp& g = r.starts[s];
-      EXPECT_FALSE(record.regions.box.contains(g) || record.regions.box.contains(Grasp{g[1], g[0]}))
-          << "start " << s << " " << g.to_string() << " lies in a box of start " << record.start;
+    EXPECT_FALSE(in_a_box_before(r.starts[s], s)) << "start " << s << " " << r.starts[s].to_string() << " lies in an earlier box";
+  // Starts are chosen by quality, the best ε of start_candidates = 100 FC draws: each
+  // start's ε is above the 90th percentile of the ε of uniformly random FC grasps outside
+  // the boxes explored before it (by chance below it with probability 0.9^100 < 3e-5),
+  // never a boundary grasp of ε near 0.
+  const WrenchModel& wrenches = experiment.problem->wrenches();
+  std::mt19937_64 random(7);
+  std::uniform_int_distribution<std::size_t> contact(0, wrenches.object().size() - 1);
+  for (std::size_t s = 0; s < r.starts.size(); ++s) {
+    std::vector<double> epsilons;
+    while (epsilons.size() < 400) {
+      const Grasp g{contact(random), contact(random)};
+      const GraspQuality quality = evaluate_grasp_quality(wrenches, g);
+      if (quality.status == FcStatus::force_closure && g[0] != g[1] && !in_a_box_before(g, s)) epsilons.push_back(quality.epsilon);
     }
-  // Starts are chosen by quality: each is FC with a reasonable ε, not a boundary grasp.
-  for (const IcrsRecord& record : r.icrs)
-    if (record.regions.seed == r.starts[record.start]) EXPECT_GT(record.regions.seed_quality, 0.05);
+    std::nth_element(epsilons.begin(), epsilons.begin() + 360, epsilons.end());
+    EXPECT_GT(evaluate_grasp_quality(wrenches, r.starts[s]).epsilon, epsilons[360]) << "start " << s;
+  }
 }
 
 // restart_after: a start whose walk computes that many ICRS in a row without a grasp of

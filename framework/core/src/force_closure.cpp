@@ -1,5 +1,9 @@
 #include "reachgrasp/force_closure.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
 #include <Eigen/Geometry>
 
 #include "reachgrasp/planar_hull.hpp"
@@ -61,6 +65,54 @@ bool certainly_not_force_closure(const GraspWrenches& w) {
       if (!(above && below)) return true;
     }
   return false;
+}
+
+TwoFingerPairs::TwoFingerPairs(const WrenchModel& wrenches) : object_(&wrenches.object()) {
+  constexpr double kPi = 3.14159265358979323846;
+  const Object& object = *object_;
+  const std::size_t n = object.size();
+  // Every cone is centred on its inward normal, half-angle atan μ (WrenchModel); a pair's
+  // partners lie within `reach` of the direction opposite its centre. reach < π.
+  const double half = std::atan(std::min(wrenches.friction(), WrenchModel::kMaxFriction));
+  const double reach = 2.0 * half + 1e-9;
+  cos_ = std::max(std::cos(half) - 1e-9, 0.0);
+  std::vector<std::pair<double, std::size_t>> ring(n);
+  for (std::size_t k = 0; k < n; ++k) ring[k] = {std::atan2(object.normal(k).y(), object.normal(k).x()), k};
+  std::sort(ring.begin(), ring.end());
+  sorted_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) sorted_[i] = ring[i].second;
+  // Centre j of the ring taken twice round, so that a run past π needs no wrap.
+  const auto centre = [&](std::size_t j) { return j < n ? ring[j].first : ring[j - n].first + 2 * kPi; };
+  first_.resize(n);
+  count_.resize(n);
+  std::size_t begin = 0, end = 0;  // the run (lo, hi) of contact i; both only move forward
+  for (std::size_t i = 0; i < n; ++i) {
+    const double lo = ring[i].first + kPi - reach, hi = lo + 2 * reach;  // within [-π, 3π)
+    while (begin < 2 * n && centre(begin) <= lo) ++begin;
+    end = std::max(end, begin);
+    while (end < 2 * n && centre(end) < hi) ++end;
+    first_[i] = begin < n ? begin : begin - n;
+    count_[i] = std::min(end - begin, n);
+    size_ += count_[i];
+    most_ = std::max(most_, count_[i]);
+  }
+}
+
+std::optional<Grasp> TwoFingerPairs::at(std::size_t position, std::size_t offset) const {
+  if (offset >= count_[position]) return std::nullopt;
+  std::size_t partner = first_[position] + offset;
+  if (partner >= sorted_.size()) partner -= sorted_.size();
+  return Grasp{sorted_[position], sorted_[partner]};
+}
+
+bool TwoFingerPairs::may_close(const Grasp& pair) const {
+  // The segment d from a to b inside both cones, squeezing (d in a's cone, −d in b's) or
+  // spreading (−d in a's cone, d in b's, as fingers in a notch): |n · d| > |d| cos h at
+  // both ends, with the same sign of n_a · d and −n_b · d.
+  const Eigen::Vector2d d = object_->point(pair[1]) - object_->point(pair[0]);
+  const double along_a = object_->normal(pair[0]).dot(d), along_b = -object_->normal(pair[1]).dot(d);
+  const double least = cos_ * cos_ * d.squaredNorm();
+  return along_a * along_b > 0.0 && along_a * along_a > least && along_b * along_b > least;
 }
 
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {

@@ -280,7 +280,11 @@ class Search {
     pool_boxes_ = boxes_.size();
 
     const std::size_t fingers = hand_.finger_count();
+    if (fingers == 2 && !pairs_) pairs_.emplace(wrenches_);
+    if (pairs_ && pairs_->size() == 0) return std::nullopt;  // no two cones span the forces
     std::uniform_int_distribution<std::size_t> contact(0, object_.size() - 1);
+    std::uniform_int_distribution<std::size_t> position(0, pairs_ ? pairs_->positions() - 1 : 0),
+        offset(0, pairs_ ? pairs_->most_partners() - 1 : 0);
     const std::size_t max_draws = 200 * options_.start_candidates + 10000;
     std::size_t draw = 0;
     GraspWrenches w;
@@ -289,13 +293,21 @@ class Search {
       for (; draw < max_draws && pool_.size() < options_.start_candidates; ++draw) {
         if (draw % 256 == 0) check_time();
         Grasp grasp;
-        for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
+        if (pairs_) {  // a uniform slot of the table; an empty one counts as a draw
+          std::optional<Grasp> pair = pairs_->at(position(random_), offset(random_));
+          if (!pair) continue;
+          grasp = *pair;
+        } else {
+          for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
+        }
         // FC, outside the explored boxes, with contacts the fingertips can touch at once:
-        // the test that rejects most, for the least, first (the forces spanning the plane),
-        // the hull last.
-        wrenches_.grasp_wrenches(grasp, w);
+        // the cheapest tests first (two fingers' segment, the boxes' bit rows, the
+        // certificate), the hull last.
         ++result_.fc_calls;
-        if (certainly_not_force_closure(w) || covered(grasp, 0, boxes_.size())) continue;
+        if (pairs_ && !pairs_->may_close(grasp)) continue;
+        if (covered(grasp, 0, boxes_.size())) continue;
+        wrenches_.grasp_wrenches(grasp, w);
+        if (certainly_not_force_closure(w)) continue;
         fill_contact_targets(object_, grasp, targets);
         if (!reachability_.contacts_compatible(targets)) continue;
         const GraspQuality quality = hull_quality(PlanarHull(w));
@@ -461,6 +473,7 @@ class Search {
   };
   std::vector<Candidate> pool_;
   std::size_t pool_boxes_ = 0;
+  std::optional<TwoFingerPairs> pairs_;  // two fingers: where start draws come from, built at the first
   std::optional<Grasp> best_;
   std::size_t best_assignment_ = 0;
   std::size_t current_assignment_ = 0;

@@ -1,7 +1,10 @@
 #pragma once
 // Force closure and the Ferrari–Canny quality of a planar grasp (DESIGN §1.3).
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -44,6 +47,41 @@ GraspQuality hull_quality(const PlanarHull& hull, double tolerance = 1e-9);
 // the verdict to the hull, and for full-dimensional wrenches means the origin is not
 // outside the hull by more than rounding.
 bool certainly_not_force_closure(const GraspWrenches& w);
+
+// The two-finger grasps of a planar wrench model, for drawing starts. A table of slots
+// holds every ordered contact pair (a, b) whose friction cones can positively span the
+// plane of forces, and may_close passes every pair that is FC (Nguyen's condition: the
+// line between the contacts lies strictly inside both cones), each with a margin for
+// rounding. A uniform slot, redrawn while empty, is a uniform pair, so the draws that
+// pass may_close are uniform among its pairs; the ~90 % of all pairs (on the paper's
+// objects) that the forces or the segment refuse cost two random numbers and a few
+// products instead of a wrench certificate.
+//
+// Contact k's cone is the arc of force directions c_k ± h around its inward normal
+// (h = atan μ). Two arcs span the plane only if the angle between their centres exceeds
+// π − 2h, so b's centre lies within 2h of c_a + π: a run of the contacts sorted by c.
+// Slot (position, offset) is the offset-th contact of the run of the contact at
+// `position` in that order; the table has positions() x most_partners() slots.
+class TwoFingerPairs {
+ public:
+  explicit TwoFingerPairs(const WrenchModel& wrenches);
+  std::uint64_t size() const { return size_; }  // the pairs in the table
+  std::size_t positions() const { return sorted_.size(); }
+  std::size_t most_partners() const { return most_; }
+  // The pair in slot (position < positions(), offset < most_partners()), if any.
+  std::optional<Grasp> at(std::size_t position, std::size_t offset) const;
+  // False only for pairs that are not FC (not even within rounding).
+  bool may_close(const Grasp& pair) const;
+
+ private:
+  const Object* object_;
+  double cos_ = 1.0;                 // cos h, less the margin
+  std::vector<std::size_t> sorted_;  // contacts by cone centre, in (-π, π]
+  std::vector<std::size_t> first_;   // per position in sorted_: where its partners begin in sorted_
+  std::vector<std::size_t> count_;   // per position in sorted_: its partners
+  std::uint64_t size_ = 0;
+  std::size_t most_ = 0;
+};
 
 // FC and ε of the primitive wrenches of a grasp, by their PlanarHull.
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp,
