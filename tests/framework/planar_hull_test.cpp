@@ -326,7 +326,7 @@ TEST(TwoFingerPairs, HoldEveryFcPairAndNothingFarFromFc) {
           seen = 1;
         }
       EXPECT_EQ(filled, pairs.size());
-      std::size_t spanning = 0, fc = 0, passed = 0;
+      std::size_t spanning = 0, fc = 0;
       for (std::size_t a = 0; a < n; ++a)
         for (std::size_t b = 0; b < n; ++b) {
           const Grasp pair{a, b};
@@ -336,7 +336,6 @@ TEST(TwoFingerPairs, HoldEveryFcPairAndNothingFarFromFc) {
           const bool drawn = held[a * n + b] && pairs.may_close(pair);
           spanning += spans;
           fc += closes;
-          passed += drawn;
           if (!certainly_not_force_closure(w)) EXPECT_TRUE(spans) << pair.to_string();
           if (spans) EXPECT_TRUE(held[a * n + b]) << pair.to_string() << " spans but is not in the table";
           if (held[a * n + b]) EXPECT_LT(gap, M_PI + 1e-8) << pair.to_string() << " in the table, gap " << gap;
