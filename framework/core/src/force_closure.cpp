@@ -98,23 +98,6 @@ TwoFingerPairs::TwoFingerPairs(const WrenchModel& wrenches) : object_(&wrenches.
   }
 }
 
-std::optional<Grasp> TwoFingerPairs::at(std::size_t position, std::size_t offset) const {
-  if (offset >= count_[position]) return std::nullopt;
-  std::size_t partner = first_[position] + offset;
-  if (partner >= sorted_.size()) partner -= sorted_.size();
-  return Grasp{sorted_[position], sorted_[partner]};
-}
-
-bool TwoFingerPairs::may_close(const Grasp& pair) const {
-  // The segment d from a to b inside both cones, squeezing (d in a's cone, −d in b's) or
-  // spreading (−d in a's cone, d in b's, as fingers in a notch): |n · d| > |d| cos h at
-  // both ends, with the same sign of n_a · d and −n_b · d.
-  const Eigen::Vector2d d = object_->point(pair[1]) - object_->point(pair[0]);
-  const double along_a = object_->normal(pair[0]).dot(d), along_b = -object_->normal(pair[1]).dot(d);
-  const double least = cos_ * cos_ * d.squaredNorm();
-  return along_a * along_b > 0.0 && along_a * along_a > least && along_b * along_b > least;
-}
-
 GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& grasp, double tolerance) {
   GraspWrenches w;
   wrenches.grasp_wrenches(grasp, w);

@@ -1,6 +1,7 @@
 #include "reachgrasp/search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -75,10 +76,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kNoBox = static_cast<std::size_t>(-1);
 
-// The explored boxes, indexed for membership: per finger and contact, one bit per box
-// whose region for that finger holds the contact. A grasp lies in box b iff bit b is set
-// in the rows of all its (finger, contact) pairs, so a test against every box is an AND
-// of n rows of ⌈boxes / 64⌉ words instead of a loop over the boxes.
+// The explored boxes, indexed for membership: per finger and contact, a row with one bit
+// per box whose region for that finger holds the contact. A grasp lies in box b iff bit b
+// is set in the rows of all its (finger, contact) pairs, so a test against every box is
+// an AND of n rows of ⌈boxes / 64⌉ words instead of a loop over the boxes. Each row's
+// words are contiguous (rows of `stride_` words, which doubles as boxes are added).
 class BoxIndex {
  public:
   BoxIndex(std::size_t fingers, std::size_t ring) : fingers_(fingers), ring_(ring) {}
@@ -86,12 +88,12 @@ class BoxIndex {
   std::size_t size() const { return count_; }
   void add(const RegionSet& box) {
     const std::size_t b = count_++;
-    if (b % 64 == 0) words_.emplace_back(fingers_ * ring_, 0);
-    std::vector<std::uint64_t>& word = words_.back();
+    if (b / 64 == stride_) grow();
+    const std::uint64_t bit = std::uint64_t{1} << (b % 64);
     for (std::size_t i = 0; i < fingers_; ++i) {
       const ContactRegion& region = box.region(i);
       for (std::size_t offset = 0; offset < region.size(); ++offset)
-        word[i * ring_ + region.at(offset)] |= std::uint64_t{1} << (b % 64);
+        bits_[(i * ring_ + region.at(offset)) * stride_ + b / 64] |= bit;
     }
   }
   // Whether a box in [first, end) other than `skip` holds the grasp whose finger i takes
@@ -99,22 +101,34 @@ class BoxIndex {
   bool contains(const Grasp& grasp, const std::vector<std::size_t>* order, std::size_t first, std::size_t end,
                 std::size_t skip = static_cast<std::size_t>(-1)) const {
     end = std::min(end, count_);
+    if (first >= end) return false;
+    std::array<const std::uint64_t*, kMaxFingers> rows;
+    for (std::size_t i = 0; i < fingers_; ++i) rows[i] = &bits_[(i * ring_ + grasp[order ? (*order)[i] : i]) * stride_];
     for (std::size_t w = first / 64; w * 64 < end; ++w) {
       std::uint64_t bits = ~std::uint64_t{0};
       if (w == first / 64) bits &= ~std::uint64_t{0} << (first % 64);
       if (end < (w + 1) * 64) bits &= (std::uint64_t{1} << (end % 64)) - 1;
       if (skip / 64 == w) bits &= ~(std::uint64_t{1} << (skip % 64));
-      const std::vector<std::uint64_t>& word = words_[w];
-      for (std::size_t i = 0; i < fingers_ && bits != 0; ++i)
-        bits &= word[i * ring_ + grasp[order ? (*order)[i] : i]];
+      for (std::size_t i = 0; i < fingers_; ++i) bits &= rows[i][w];
       if (bits != 0) return true;
     }
     return false;
   }
 
  private:
+  void grow() {
+    const std::size_t stride = std::max<std::size_t>(1, 2 * stride_);
+    std::vector<std::uint64_t> bits(fingers_ * ring_ * stride, 0);
+    for (std::size_t row = 0; row < fingers_ * ring_; ++row)
+      std::copy_n(bits_.begin() + static_cast<std::ptrdiff_t>(row * stride_), stride_,
+                  bits.begin() + static_cast<std::ptrdiff_t>(row * stride));
+    bits_.swap(bits);
+    stride_ = stride;
+  }
+
   std::size_t fingers_, ring_, count_ = 0;
-  std::vector<std::vector<std::uint64_t>> words_;  // per 64 boxes: fingers x ring words
+  std::size_t stride_ = 0;           // words per row
+  std::vector<std::uint64_t> bits_;  // row (finger i, contact c) at (i * ring + c) * stride_
 };
 
 // Ends the walk early: a limit was reached or a reachable grasp found.
@@ -301,13 +315,13 @@ class Search {
           for (std::size_t i = 0; i < fingers; ++i) grasp.push_back(contact(random_));
         }
         // FC, outside the explored boxes, with contacts the fingertips can touch at once:
-        // the cheapest tests first (two fingers' segment, the boxes' bit rows, the
-        // certificate), the hull last.
+        // the cheapest tests first (the certificate: for two fingers the line between
+        // them, else certainly_not_force_closure after the boxes' bit rows), the hull last.
         ++result_.fc_calls;
         if (pairs_ && !pairs_->may_close(grasp)) continue;
         if (covered(grasp, 0, boxes_.size())) continue;
         wrenches_.grasp_wrenches(grasp, w);
-        if (certainly_not_force_closure(w)) continue;
+        if (!pairs_ && certainly_not_force_closure(w)) continue;
         fill_contact_targets(object_, grasp, targets);
         if (!reachability_.contacts_compatible(targets)) continue;
         const GraspQuality quality = hull_quality(PlanarHull(w));
