@@ -65,6 +65,10 @@ const KnownAnswer kKnownAnswers[] = {
     {"three_fingers_left_right_top", "rectangle", 0.5, {183, 83, 133}, FcStatus::force_closure},
     {"three_fingers_cannot_push_right", "rectangle", 0.5, {33, 83, 50}, FcStatus::not_force_closure},
     {"three_fingers_on_one_face", "rectangle", 0.5, {10, 33, 60}, FcStatus::degenerate},
+    // Two fingers in a notch of the star (200 points) pushing its sides apart: each force
+    // points away from the other finger, along the line between them, inside both cones
+    // at μ = 2 (ε = 0.0014). The only such grasps of the star need μ > 1.
+    {"spread_apart_in_a_notch", "star", 2.0, {7, 193}, FcStatus::force_closure},
     {"four_fingers_one_per_edge", "trapezium", 0.5, {32, 91, 132, 172}, FcStatus::force_closure},
     {"four_fingers_legs_only_low_friction", "trapezium", 0.1, {70, 80, 190, 180}, FcStatus::not_force_closure},
     // Frictionless form closure: left at y = -0.93, right at y = +0.93, bottom at

@@ -1,10 +1,11 @@
 // Nguyen's closed form for two planar frictional contacts (Nguyen 1988): the grasp is
-// FC iff the segment joining the contacts lies strictly inside both friction cones, of
-// half-angle atan μ about the inward normals. It reads the contacts (points, normals, μ)
+// FC iff the line joining the contacts lies strictly inside both friction cones, of
+// half-angle atan μ about the inward normals: the fingers squeeze along it, or spread
+// apart along it (in a notch of a non-convex object). It reads the contacts (points, normals, μ)
 // that the framework passes beside the wrenches. Wrenches whose hull is flat
 // (frictionless or coincident contacts, two contacts with one normal) are `degenerate`,
 // as for the hull test. Margin: the smaller of the two angular slacks
-// (half-angle − angle), in radians.
+// (half-angle − angle), in radians, of whichever way (squeezing or spreading) has more.
 #include <algorithm>
 #include <cmath>
 
@@ -45,8 +46,11 @@ class TwoFingerAntipodalTest final : public reachgrasp::ForceClosureTest {
     const auto angle = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
       return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
     };
-    const double margin = std::min(half_angle - angle(d, contacts->normals.col(0).head<2>()),
-                                   half_angle - angle(-d, contacts->normals.col(1).head<2>()));
+    // Squeezing (d in the first cone, −d in the second) or spreading (the other way
+    // round, as two fingers in a notch pushing its sides apart).
+    const Eigen::Vector2d n0 = contacts->normals.col(0).head<2>(), n1 = contacts->normals.col(1).head<2>();
+    const double margin = std::max(std::min(half_angle - angle(d, n0), half_angle - angle(-d, n1)),
+                                   std::min(half_angle - angle(-d, n0), half_angle - angle(d, n1)));
     return {margin > 0.0 ? FcStatus::force_closure : FcStatus::not_force_closure, margin, {}};
   }
 };
@@ -54,5 +58,5 @@ class TwoFingerAntipodalTest final : public reachgrasp::ForceClosureTest {
 }  // namespace
 
 REACHGRASP_PLUGIN(fc_test, two_finger_antipodal,
-                  "Nguyen's closed form: the contact segment inside both friction cones (2 planar contacts)",
+                  "Nguyen's closed form: the line between the contacts inside both friction cones (2 planar contacts)",
                   TwoFingerAntipodalTest)
