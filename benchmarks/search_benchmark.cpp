@@ -43,8 +43,10 @@ BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1b, std::string("ex1b_rectangle_open2
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a_L2_random_restarts, std::string("ex1a_rectangle_open6.1"),
                   std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5"})
     ->Unit(benchmark::kMillisecond);
+// The same with the exact planar FC test confirming the starts (a microsecond, qhull ~20).
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex1a_L2_random_restarts_facets, std::string("ex1a_rectangle_open6.1"),
-                  std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5", "fc_test.plugin=facet_enumeration"})
+                  std::vector<std::string>{"hand.max_opening=2", "search.start=random", "search.quality_ratio=0.5",
+                                           "fc_test.plugin=facet_enumeration"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex2, std::string("ex2_trapezium_open6.1"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperExampleSearch, ex3, std::string("ex3_sah_rectangle"))->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <numbers>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -68,7 +69,7 @@ bool certainly_not_force_closure(const GraspWrenches& w) {
 }
 
 TwoFingerPairs::TwoFingerPairs(const WrenchModel& wrenches) : object_(&wrenches.object()) {
-  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kPi = std::numbers::pi;
   const Object& object = *object_;
   const std::size_t n = object.size();
   // Every cone is centred on its inward normal, half-angle atan μ (WrenchModel); a pair's

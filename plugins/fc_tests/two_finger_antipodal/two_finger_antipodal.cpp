@@ -1,8 +1,8 @@
 // Nguyen's closed form for two planar frictional contacts (Nguyen 1988): the grasp is
 // FC iff the line joining the contacts lies strictly inside both friction cones, of
 // half-angle atan μ about the inward normals: the fingers squeeze along it, or spread
-// apart along it (in a notch of a non-convex object). It reads the contacts (points, normals, μ)
-// that the framework passes beside the wrenches. Wrenches whose hull is flat
+// apart along it (in a notch of a non-convex object). It reads the contacts (points,
+// normals, μ) that the framework passes beside the wrenches. Wrenches whose hull is flat
 // (frictionless or coincident contacts, two contacts with one normal) are `degenerate`,
 // as for the hull test. Margin: the smaller of the two angular slacks
 // (half-angle − angle), in radians, of whichever way (squeezing or spreading) has more.

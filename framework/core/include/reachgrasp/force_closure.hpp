@@ -53,9 +53,9 @@ bool certainly_not_force_closure(const GraspWrenches& w);
 // plane of forces, and may_close passes every pair that is FC (Nguyen's condition: the
 // line between the contacts lies strictly inside both cones), each with a margin for
 // rounding. A uniform slot, redrawn while empty, is a uniform pair, so the draws that
-// pass may_close are uniform among its pairs; the ~90 % of all pairs (on the paper's
-// objects) that the forces or the segment refuse cost two random numbers and a few
-// products instead of a wrench certificate.
+// pass may_close are uniform among its pairs. On the paper's four objects at μ = 0.5 the
+// table holds 23–36 % of all pairs and may_close passes 5–15 %, barely more than the FC
+// ones: the rest cost two random numbers and a few products, not a wrench certificate.
 //
 // Contact k's cone is the arc of force directions c_k ± h around its inward normal
 // (h = atan μ). Two arcs span the plane only if the angle between their centres exceeds
