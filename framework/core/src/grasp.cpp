@@ -66,7 +66,7 @@ CircularInterval CircularInterval::from_bounds(std::size_t lo, std::size_t hi, s
 }
 
 ContactRegion::ContactRegion(const CircularInterval& interval)
-    : interval_(interval), surface_size_(interval.ring_size()), ends_{interval.lo(), interval.hi()} {}
+    : interval_(interval), ends_{interval.lo(), interval.hi()}, surface_size_(interval.ring_size()) {}
 
 ContactRegion::ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives,
                              std::size_t surface_size)
