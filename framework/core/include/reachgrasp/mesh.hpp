@@ -1,0 +1,58 @@
+#pragma once
+// Closed triangle meshes as the surfaces of 3-D objects (issue 14, first slice): the
+// checks a mesh must pass, the contact surface it gives (DESIGN §1.1: points, inward
+// normals, the neighbour graph the ICR grows over), and generated primitives. Files are
+// read elsewhere (assimp, on demand); everything here is Eigen alone.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reachgrasp/contact_surface.hpp"
+
+namespace reachgrasp {
+
+// Vertices (one column each) and triangles (three vertex indices, counter-clockwise seen
+// from outside the solid they bound).
+struct TriangleMesh {
+  Eigen::Matrix3Xd vertices;
+  std::vector<std::array<std::uint32_t, 3>> faces;
+};
+
+// What keeps a mesh from bounding a solid, in words that name the vertex, face or edge
+// (indices from 0), or nullopt when it bounds one. In order: no face; a vertex not finite;
+// a face index out of range; a degenerate face (a repeated index, or an area below 1e-12
+// of the mesh's squared size); an edge of one face (the mesh is open) or of more than two
+// (not manifold); two faces that wind the same way along their common edge (inconsistent
+// orientation); a vertex that no face uses; faces wound inward (negative enclosed volume).
+std::optional<std::string> mesh_problem(const TriangleMesh& mesh);
+
+// The contact surface of a mesh that mesh_problem accepts (std::invalid_argument
+// otherwise, with its words): the vertices as points, each with the unit inward normal
+// (the negated sum of its faces' area-weighted outward normals), its neighbours the
+// vertices it shares an edge with.
+ContactSurface mesh_surface(const TriangleMesh& mesh);
+
+// Generated primitives, centred on the origin, closed and wound outward; `around` and
+// `along` count the segments round the z axis and along it (>= 3 and >= 2).
+//
+// The superquadric (|x/a|^(2/e2) + |y/b|^(2/e2))^(e2/e1) + |z/c|^(2/e1) = 1 of semi-axes
+// `radii` = (a, b, c) and exponents e1 (along z) and e2 (round it), both in (0, 2]: from
+// its parametrisation x = a cos^e1(η) cos^e2(ω), y = b cos^e1(η) sin^e2(ω), z = c sin^e1(η)
+// (signed powers), η over `along` rings between the poles, ω over `around` meridians.
+// e1 = e2 = 1 is the ellipsoid, with equal radii the sphere.
+TriangleMesh superquadric_mesh(const Eigen::Vector3d& radii, double e1, double e2, std::size_t around,
+                               std::size_t along);
+TriangleMesh sphere_mesh(double radius, std::size_t around, std::size_t along);
+// A cylinder of the z axis: radius, height, `around` segments, `along` rings of the side
+// (>= 1), each cap a fan round its centre.
+TriangleMesh cylinder_mesh(double radius, double height, std::size_t around, std::size_t along);
+// A box of edge lengths `size`, each face a grid of `per_edge` x `per_edge` squares split
+// into triangles (>= 1); the faces share their edges' vertices.
+TriangleMesh box_mesh(const Eigen::Vector3d& size, std::size_t per_edge);
+
+}  // namespace reachgrasp

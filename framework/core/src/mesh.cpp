@@ -1,0 +1,219 @@
+#include "reachgrasp/mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+namespace reachgrasp {
+namespace {
+
+using Eigen::Index;
+using Eigen::Vector3d;
+
+Vector3d vertex(const TriangleMesh& mesh, std::uint32_t k) { return mesh.vertices.col(static_cast<Index>(k)); }
+
+// Twice the area, along the outward normal of a counter-clockwise face.
+Vector3d area_normal(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& f) {
+  return (vertex(mesh, f[1]) - vertex(mesh, f[0])).cross(vertex(mesh, f[2]) - vertex(mesh, f[0]));
+}
+
+std::string edge_name(std::uint32_t a, std::uint32_t b) {
+  return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
+}
+
+// Per undirected edge (lower index first): its faces, and how many of them run it from
+// the lower index to the higher.
+struct EdgeUse {
+  int faces = 0, upward = 0;
+};
+
+// Closes a generated convex mesh centred on the origin: each face wound so that its
+// normal points away from the origin.
+TriangleMesh outward(TriangleMesh mesh) {
+  for (auto& f : mesh.faces) {
+    const Vector3d centroid = (vertex(mesh, f[0]) + vertex(mesh, f[1]) + vertex(mesh, f[2])) / 3.0;
+    if (area_normal(mesh, f).dot(centroid) < 0.0) std::swap(f[1], f[2]);
+  }
+  return mesh;
+}
+
+void require(bool condition, const char* what) {
+  if (!condition) throw std::invalid_argument(what);
+}
+
+double signed_power(double x, double e) { return std::copysign(std::pow(std::abs(x), e), x); }
+
+}  // namespace
+
+std::optional<std::string> mesh_problem(const TriangleMesh& mesh) {
+  const auto count = static_cast<std::size_t>(mesh.vertices.cols());
+  if (mesh.faces.empty()) return "no face";
+  for (std::size_t k = 0; k < count; ++k)
+    if (!mesh.vertices.col(static_cast<Index>(k)).allFinite()) return "vertex " + std::to_string(k) + " is not finite";
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (const std::uint32_t k : mesh.faces[f])
+      if (k >= count)
+        return "face " + std::to_string(f) + ": vertex " + std::to_string(k) + " out of range (" +
+               std::to_string(count) + " vertices)";
+  const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edges;
+  std::vector<char> used(count, 0);
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto& face = mesh.faces[f];
+    if (face[0] == face[1] || face[1] == face[2] || face[0] == face[2] ||
+        !(0.5 * area_normal(mesh, face).norm() > 1e-12 * size * size))
+      return "face " + std::to_string(f) + " (" + std::to_string(face[0]) + ", " + std::to_string(face[1]) + ", " +
+             std::to_string(face[2]) + ") is degenerate: a repeated vertex or no area";
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = face[e], b = face[(e + 1) % 3];
+      EdgeUse& use = edges[{std::min(a, b), std::max(a, b)}];
+      ++use.faces;
+      use.upward += a < b;
+      used[a] = 1;
+    }
+  }
+  for (const auto& [edge, use] : edges) {
+    if (use.faces == 1) return "open: " + edge_name(edge.first, edge.second) + " has one face";
+    if (use.faces > 2)
+      return "not manifold: " + edge_name(edge.first, edge.second) + " has " + std::to_string(use.faces) + " faces";
+    if (use.upward != 1)
+      return "inconsistent orientation: the two faces of " + edge_name(edge.first, edge.second) +
+             " wind the same way along it";
+  }
+  for (std::size_t k = 0; k < count; ++k)
+    if (!used[k]) return "vertex " + std::to_string(k) + " is in no face";
+  double volume = 0.0;  // six times the enclosed volume
+  for (const auto& face : mesh.faces) volume += vertex(mesh, face[0]).dot(vertex(mesh, face[1]).cross(vertex(mesh, face[2])));
+  if (!(volume > 0.0)) return "faces wound inward (the enclosed volume is not positive): reverse them";
+  return std::nullopt;
+}
+
+ContactSurface mesh_surface(const TriangleMesh& mesh) {
+  if (const auto problem = mesh_problem(mesh)) throw std::invalid_argument("mesh: " + *problem);
+  const Index n = mesh.vertices.cols();
+  Eigen::Matrix3Xd normals = Eigen::Matrix3Xd::Zero(3, n);
+  std::vector<std::vector<std::uint32_t>> neighbours(static_cast<std::size_t>(n));
+  for (const auto& face : mesh.faces) {
+    const Vector3d weighted = area_normal(mesh, face);
+    for (int e = 0; e < 3; ++e) {
+      normals.col(face[e]) -= weighted;
+      neighbours[face[e]].push_back(face[(e + 1) % 3]);  // each edge once per direction: both ends list it
+    }
+  }
+  for (Index k = 0; k < n; ++k) {
+    const double norm = normals.col(k).norm();
+    if (!(norm > 0.0)) throw std::invalid_argument("mesh: vertex " + std::to_string(k) + " has no normal: its faces cancel");
+    normals.col(k) /= norm;
+    auto& list = neighbours[static_cast<std::size_t>(k)];
+    std::sort(list.begin(), list.end());
+  }
+  return ContactSurface(mesh.vertices, std::move(normals), neighbours);
+}
+
+TriangleMesh superquadric_mesh(const Vector3d& radii, double e1, double e2, std::size_t around, std::size_t along) {
+  require(radii.allFinite() && radii.minCoeff() > 0.0, "superquadric_mesh: radii must be finite and > 0");
+  require(e1 > 0.0 && e1 <= 2.0 && e2 > 0.0 && e2 <= 2.0, "superquadric_mesh: exponents must be in (0, 2]");
+  require(around >= 3 && along >= 2, "superquadric_mesh: need around >= 3 and along >= 2");
+  constexpr double kPi = std::numbers::pi;
+  const std::size_t rings = along - 1;  // between the poles
+  TriangleMesh mesh;
+  mesh.vertices.resize(3, static_cast<Index>(rings * around + 2));
+  const auto at = [&](std::size_t ring, std::size_t meridian) {
+    return static_cast<std::uint32_t>(ring * around + meridian % around);
+  };
+  for (std::size_t i = 0; i < rings; ++i) {
+    const double eta = -kPi / 2 + kPi * static_cast<double>(i + 1) / static_cast<double>(along);
+    for (std::size_t j = 0; j < around; ++j) {
+      const double omega = 2 * kPi * static_cast<double>(j) / static_cast<double>(around);
+      const double ring = signed_power(std::cos(eta), e1);
+      mesh.vertices.col(at(i, j)) = Vector3d(radii.x() * ring * signed_power(std::cos(omega), e2),
+                                             radii.y() * ring * signed_power(std::sin(omega), e2),
+                                             radii.z() * signed_power(std::sin(eta), e1));
+    }
+  }
+  const auto south = static_cast<std::uint32_t>(rings * around), north = south + 1;
+  mesh.vertices.col(south) = Vector3d(0, 0, -radii.z());
+  mesh.vertices.col(north) = Vector3d(0, 0, radii.z());
+  for (std::size_t j = 0; j < around; ++j) {
+    mesh.faces.push_back({south, at(0, j + 1), at(0, j)});
+    mesh.faces.push_back({at(rings - 1, j), at(rings - 1, j + 1), north});
+    for (std::size_t i = 0; i + 1 < rings; ++i) {
+      mesh.faces.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      mesh.faces.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  }
+  return outward(std::move(mesh));
+}
+
+TriangleMesh sphere_mesh(double radius, std::size_t around, std::size_t along) {
+  return superquadric_mesh(Vector3d::Constant(radius), 1.0, 1.0, around, along);
+}
+
+TriangleMesh cylinder_mesh(double radius, double height, std::size_t around, std::size_t along) {
+  require(std::isfinite(radius) && radius > 0.0 && std::isfinite(height) && height > 0.0,
+          "cylinder_mesh: radius and height must be finite and > 0");
+  require(around >= 3 && along >= 1, "cylinder_mesh: need around >= 3 and along >= 1");
+  const std::size_t rings = along + 1;
+  TriangleMesh mesh;
+  mesh.vertices.resize(3, static_cast<Index>(rings * around + 2));
+  const auto at = [&](std::size_t ring, std::size_t j) { return static_cast<std::uint32_t>(ring * around + j % around); };
+  for (std::size_t i = 0; i < rings; ++i)
+    for (std::size_t j = 0; j < around; ++j) {
+      const double omega = 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(around);
+      mesh.vertices.col(at(i, j)) = Vector3d(radius * std::cos(omega), radius * std::sin(omega),
+                                             height * (static_cast<double>(i) / static_cast<double>(along) - 0.5));
+    }
+  const auto bottom = static_cast<std::uint32_t>(rings * around), top = bottom + 1;
+  mesh.vertices.col(bottom) = Vector3d(0, 0, -height / 2);
+  mesh.vertices.col(top) = Vector3d(0, 0, height / 2);
+  for (std::size_t j = 0; j < around; ++j) {
+    mesh.faces.push_back({bottom, at(0, j), at(0, j + 1)});
+    mesh.faces.push_back({top, at(along, j), at(along, j + 1)});
+    for (std::size_t i = 0; i < along; ++i) {
+      mesh.faces.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      mesh.faces.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  }
+  return outward(std::move(mesh));
+}
+
+TriangleMesh box_mesh(const Vector3d& size, std::size_t per_edge) {
+  require(size.allFinite() && size.minCoeff() > 0.0, "box_mesh: edge lengths must be finite and > 0");
+  require(per_edge >= 1, "box_mesh: need per_edge >= 1");
+  const auto m = static_cast<int>(per_edge);
+  // Vertices on the grid {0..m}³ of the box's surface, one per grid point, so that the
+  // faces share their edges' vertices exactly.
+  std::map<std::array<int, 3>, std::uint32_t> index;
+  std::vector<Vector3d> points;
+  const auto id = [&](std::array<int, 3> g) {
+    const auto [it, added] = index.try_emplace(g, static_cast<std::uint32_t>(points.size()));
+    if (added) points.push_back(size.cwiseProduct(Vector3d(g[0], g[1], g[2]) / m - Vector3d::Constant(0.5)));
+    return it->second;
+  };
+  TriangleMesh mesh;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const int side : {0, m})
+      for (int u = 0; u < m; ++u)
+        for (int v = 0; v < m; ++v) {
+          const auto corner = [&](int du, int dv) {
+            std::array<int, 3> g{};
+            g[axis] = side;
+            g[(axis + 1) % 3] = u + du;
+            g[(axis + 2) % 3] = v + dv;
+            return id(g);
+          };
+          const std::uint32_t a = corner(0, 0), b = corner(1, 0), c = corner(1, 1), d = corner(0, 1);
+          mesh.faces.push_back({a, b, c});
+          mesh.faces.push_back({a, c, d});
+        }
+  mesh.vertices.resize(3, static_cast<Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) mesh.vertices.col(static_cast<Index>(k)) = points[k];
+  return outward(std::move(mesh));
+}
+
+}  // namespace reachgrasp
