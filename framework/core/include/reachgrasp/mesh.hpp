@@ -48,8 +48,8 @@ ContactSurface mesh_surface(const TriangleMesh& mesh);
 TriangleMesh superquadric_mesh(const Eigen::Vector3d& radii, double e1, double e2, std::size_t around,
                                std::size_t along);
 TriangleMesh sphere_mesh(double radius, std::size_t around, std::size_t along);
-// A cylinder of the z axis: radius, height, `around` segments, `along` rings of the side
-// (>= 1), each cap a fan round its centre.
+// A cylinder of the z axis: radius, height, `around` segments round it and `along`
+// (>= 1) along its side, each cap a fan round its centre.
 TriangleMesh cylinder_mesh(double radius, double height, std::size_t around, std::size_t along);
 // A box of edge lengths `size`, each face a grid of `per_edge` x `per_edge` squares split
 // into triangles (>= 1); the faces share their edges' vertices.
