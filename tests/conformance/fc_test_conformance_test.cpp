@@ -11,6 +11,7 @@
 
 #include "reachgrasp/contact_surface.hpp"
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/mesh.hpp"
 #include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/plugin_loader.hpp"
 #include "reachgrasp/wrench.hpp"
@@ -180,7 +181,8 @@ struct SixDimensionalAnswer {
 const std::vector<SixDimensionalAnswer> kSixDimensionalAnswers = {
     // No torque about the axis through two antipodal contacts: the wrenches are flat.
     {"two_antipodal", {{0, 0, 1}, {0, 0, -1}}, 0.5, FcStatus::degenerate},
-    // Frictionless: no torque at all.
+    // Frictionless: no torque at all, however many contacts.
+    {"three_frictionless", {{1, 0, 0}, {0, 1, 0}, {-1, -1, 1}}, 0.0, FcStatus::degenerate},
     {"six_frictionless_faces", {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, 0.0,
      FcStatus::degenerate},
     // Four contacts at a tetrahedron's vertices squeeze, and their friction resists any
@@ -209,6 +211,70 @@ TEST_P(FcSixDimensionalAnswers, MatchTheExpectedStatus) {
 INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcSixDimensionalAnswers,
                          ::testing::Combine(::testing::ValuesIn(kFcPlugins), ::testing::ValuesIn(kSixDimensionalAnswers)),
                          [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
+
+// Every plugin that decides R^6 agrees on random 3-to-5-finger grasps of three closed
+// meshes (a sphere, a box and a cylinder, mesh.hpp) at three μ, 8 cone edges each, ρ the
+// farthest vertex from the centre. Grasps within 1e-6 of the FC boundary by qhull's ε are
+// skipped: there the tests may legitimately differ.
+TEST(FcSixDimensions, PluginsAgreeOnRandomGraspsOfMeshes) {
+  std::vector<std::pair<std::string, PluginPtr<ForceClosureTest>>> tests;
+  for (const std::string& name : kFcPlugins)
+    if (PluginPtr<ForceClosureTest> test = load(name); test->supports(4, 8, 6).supported) tests.emplace_back(name, std::move(test));
+  ASSERT_GE(tests.size(), 2u) << "fewer than two plugins decide R^6: nothing to compare";
+  const std::vector<std::pair<std::string, TriangleMesh>> meshes = {
+      {"sphere", sphere_mesh(1.0, 12, 6)},
+      {"box", box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 3)},
+      {"cylinder", cylinder_mesh(0.8, 2.0, 12, 2)}};
+  std::mt19937_64 random(14);
+  long compared = 0, fc = 0, near_boundary = 0;
+  std::map<std::string, long> disagreements;
+  for (const auto& [mesh_name, mesh] : meshes) {
+    const ContactSurface surface = mesh_surface(mesh);
+    const double rho = surface.points().colwise().norm().maxCoeff();
+    std::uniform_int_distribution<std::size_t> contact(0, surface.size() - 1);
+    for (double mu : {0.2, 0.5, 1.0}) {
+      const FrictionModel friction{mu, 8};
+      for (std::size_t fingers : {3u, 4u, 5u})
+        for (int trial = 0; trial < 380; ++trial) {
+          Eigen::MatrixXd wrenches(6, 0), w;
+          GraspContacts contacts;
+          contacts.points.resize(3, static_cast<Eigen::Index>(fingers));
+          contacts.normals.resize(3, static_cast<Eigen::Index>(fingers));
+          contacts.friction = mu;
+          contacts.torque_scale = rho;
+          for (std::size_t i = 0; i < fingers; ++i) {
+            const std::size_t k = contact(random);
+            primitive_wrenches(surface, k, friction, rho, w);
+            wrenches.conservativeResize(6, wrenches.cols() + w.cols());
+            wrenches.rightCols(w.cols()) = w;
+            contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(k);
+            contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(k);
+          }
+          std::vector<FcResult> results;
+          for (const auto& [name, test] : tests) results.push_back(test->evaluate(wrenches, 8, &contacts));
+          const FcResult& hull = results.front();  // qhull: margin = ε
+          if (hull.status != FcStatus::degenerate && std::abs(hull.margin) < 1e-6) {
+            ++near_boundary;
+            continue;
+          }
+          ++compared;
+          const bool closes = hull.status == FcStatus::force_closure;
+          fc += closes;
+          for (std::size_t t = 1; t < tests.size(); ++t)
+            if ((results[t].status == FcStatus::force_closure) != closes && ++disagreements[tests[t].first] <= 3)
+              ADD_FAILURE() << tests[t].first << " says " << to_string(results[t].status) << ", qhull "
+                            << to_string(hull.status) << " (ε " << hull.margin << ") on the " << mesh_name
+                            << " with μ = " << mu << ", " << fingers << " fingers";
+        }
+    }
+  }
+  for (const auto& [name, count] : disagreements) ADD_FAILURE() << name << " disagreed with qhull on " << count << " grasps";
+  EXPECT_GE(compared + near_boundary, 10000);
+  EXPECT_GT(fc, 1000);  // both answers are exercised
+  EXPECT_GT(compared - fc, 1000);
+  std::cout << "[ FC agreement, R^6 ] " << compared << " grasps compared (" << fc << " FC), " << near_boundary
+            << " within 1e-6 of the boundary skipped\n";
+}
 
 TEST(FcCapabilities, TheAntipodalTestRefusesAnythingButTwoPlanarContactsWithAReason) {
   const PluginPtr<ForceClosureTest> test = load("two_finger_antipodal");
