@@ -212,6 +212,46 @@ INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcSixDimensionalAnswers,
                          ::testing::Combine(::testing::ValuesIn(kFcPlugins), ::testing::ValuesIn(kSixDimensionalAnswers)),
                          [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
 
+// The contacts `chosen` of a surface as one plugin call sees them: 8 cone edges each,
+// torque scale ρ.
+FcResult evaluate_on(const ForceClosureTest& test, const ContactSurface& surface, const std::vector<std::size_t>& chosen,
+                     double mu, double rho = 1.0) {
+  Eigen::MatrixXd wrenches(6, 0), w;
+  GraspContacts contacts;
+  contacts.points.resize(3, static_cast<Eigen::Index>(chosen.size()));
+  contacts.normals.resize(3, static_cast<Eigen::Index>(chosen.size()));
+  contacts.friction = mu;
+  contacts.torque_scale = rho;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    primitive_wrenches(surface, chosen[i], FrictionModel{mu, 8}, rho, w);
+    wrenches.conservativeResize(6, wrenches.cols() + w.cols());
+    wrenches.rightCols(w.cols()) = w;
+    contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(chosen[i]);
+    contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(chosen[i]);
+  }
+  return test.evaluate(wrenches, 8, &contacts);
+}
+
+// Four frictional contacts at the centres of four side faces of a box (a closed mesh):
+// the normals balance the forces in the plane, friction along z lifts and turns it about
+// x and y, friction in the plane turns it about z: FC. Frictionless, the same contacts
+// cannot push along z: not FC (the wrenches are flat).
+TEST(FcSixDimensions, FourOpposedContactsOnABoxCloseWithFrictionOnly) {
+  const ContactSurface box = mesh_surface(box_mesh(Eigen::Vector3d(2, 2, 2), 2));
+  std::vector<std::size_t> centres;
+  for (const Eigen::Vector3d& centre : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                                        Eigen::Vector3d(0, -1, 0)})
+    for (std::size_t k = 0; k < box.size(); ++k)
+      if ((box.point(k) - centre).norm() < 1e-12) centres.push_back(k);
+  ASSERT_EQ(centres.size(), 4u);
+  for (const std::string& name : kFcPlugins) {
+    const PluginPtr<ForceClosureTest> test = load(name);
+    if (!test->supports(4, 8, 6).supported) continue;
+    EXPECT_EQ(evaluate_on(*test, box, centres, 0.5).status, FcStatus::force_closure) << name;
+    EXPECT_NE(evaluate_on(*test, box, centres, 0.0).status, FcStatus::force_closure) << name;
+  }
+}
+
 // Every plugin that decides R^6 agrees on random 3-to-5-finger grasps of three closed
 // meshes (a sphere, a box and a cylinder, mesh.hpp) at three μ, 8 cone edges each, ρ the
 // farthest vertex from the centre. Grasps within 1e-6 of the FC boundary by qhull's ε are
@@ -221,6 +261,7 @@ TEST(FcSixDimensions, PluginsAgreeOnRandomGraspsOfMeshes) {
   for (const std::string& name : kFcPlugins)
     if (PluginPtr<ForceClosureTest> test = load(name); test->supports(4, 8, 6).supported) tests.emplace_back(name, std::move(test));
   ASSERT_GE(tests.size(), 2u) << "fewer than two plugins decide R^6: nothing to compare";
+  ASSERT_EQ(tests.front().first, "qhull") << "the boundary is judged by qhull's ε";
   const std::vector<std::pair<std::string, TriangleMesh>> meshes = {
       {"sphere", sphere_mesh(1.0, 12, 6)},
       {"box", box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 3)},
@@ -233,25 +274,12 @@ TEST(FcSixDimensions, PluginsAgreeOnRandomGraspsOfMeshes) {
     const double rho = surface.points().colwise().norm().maxCoeff();
     std::uniform_int_distribution<std::size_t> contact(0, surface.size() - 1);
     for (double mu : {0.2, 0.5, 1.0}) {
-      const FrictionModel friction{mu, 8};
       for (std::size_t fingers : {3u, 4u, 5u})
         for (int trial = 0; trial < 380; ++trial) {
-          Eigen::MatrixXd wrenches(6, 0), w;
-          GraspContacts contacts;
-          contacts.points.resize(3, static_cast<Eigen::Index>(fingers));
-          contacts.normals.resize(3, static_cast<Eigen::Index>(fingers));
-          contacts.friction = mu;
-          contacts.torque_scale = rho;
-          for (std::size_t i = 0; i < fingers; ++i) {
-            const std::size_t k = contact(random);
-            primitive_wrenches(surface, k, friction, rho, w);
-            wrenches.conservativeResize(6, wrenches.cols() + w.cols());
-            wrenches.rightCols(w.cols()) = w;
-            contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(k);
-            contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(k);
-          }
+          std::vector<std::size_t> chosen(fingers);
+          for (std::size_t& k : chosen) k = contact(random);
           std::vector<FcResult> results;
-          for (const auto& [name, test] : tests) results.push_back(test->evaluate(wrenches, 8, &contacts));
+          for (const auto& [name, test] : tests) results.push_back(evaluate_on(*test, surface, chosen, mu, rho));
           const FcResult& hull = results.front();  // qhull: margin = ε
           if (hull.status != FcStatus::degenerate && std::abs(hull.margin) < 1e-6) {
             ++near_boundary;
