@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -138,15 +139,24 @@ ContactSurface on_sphere(const std::vector<Eigen::Vector3d>& directions) {
   return ContactSurface(points, -points, std::vector<std::vector<std::uint32_t>>(directions.size()));
 }
 
-Eigen::MatrixXd sphere_wrenches(const ContactSurface& surface, double mu) {
-  const FrictionModel friction{mu, 8};
-  Eigen::MatrixXd all(6, 0), w;
-  for (std::size_t k = 0; k < surface.size(); ++k) {
-    primitive_wrenches(surface, k, friction, 1.0, w);
-    all.conservativeResize(6, all.cols() + w.cols());
-    all.rightCols(w.cols()) = w;
+// The contacts `chosen` of a surface as one plugin call sees them: 8 cone edges each,
+// torque scale ρ.
+FcResult evaluate_on(const ForceClosureTest& test, const ContactSurface& surface, const std::vector<std::size_t>& chosen,
+                     double mu, double rho = 1.0) {
+  Eigen::MatrixXd wrenches(6, 0), w;
+  GraspContacts contacts;
+  contacts.points.resize(3, static_cast<Eigen::Index>(chosen.size()));
+  contacts.normals.resize(3, static_cast<Eigen::Index>(chosen.size()));
+  contacts.friction = mu;
+  contacts.torque_scale = rho;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    primitive_wrenches(surface, chosen[i], FrictionModel{mu, 8}, rho, w);
+    wrenches.conservativeResize(6, wrenches.cols() + w.cols());
+    wrenches.rightCols(w.cols()) = w;
+    contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(chosen[i]);
+    contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(chosen[i]);
   }
-  return all;
+  return test.evaluate(wrenches, 8, &contacts);
 }
 
 TEST(FcSixDimensions, TheConeEdgesLieOnTheFrictionConeAndCarryTheirTorque) {
@@ -199,11 +209,9 @@ TEST_P(FcSixDimensionalAnswers, MatchTheExpectedStatus) {
   const PluginPtr<ForceClosureTest> test = load(plugin_name);
   if (!test->supports(c.directions.size(), 8, 6).supported) GTEST_SKIP() << plugin_name << " does not decide R^6";
   const ContactSurface surface = on_sphere(c.directions);
-  GraspContacts contacts;
-  contacts.points = surface.points();
-  contacts.normals = surface.normals();
-  contacts.friction = c.mu;
-  const FcResult result = test->evaluate(sphere_wrenches(surface, c.mu), 8, &contacts);
+  std::vector<std::size_t> every(surface.size());
+  std::iota(every.begin(), every.end(), std::size_t{0});
+  const FcResult result = evaluate_on(*test, surface, every, c.mu);
   EXPECT_EQ(result.status, c.expected) << plugin_name << " on " << c.name << ": " << to_string(result.status) << " "
                                        << result.message;
 }
@@ -211,26 +219,6 @@ TEST_P(FcSixDimensionalAnswers, MatchTheExpectedStatus) {
 INSTANTIATE_TEST_SUITE_P(AllFcPlugins, FcSixDimensionalAnswers,
                          ::testing::Combine(::testing::ValuesIn(kFcPlugins), ::testing::ValuesIn(kSixDimensionalAnswers)),
                          [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
-
-// The contacts `chosen` of a surface as one plugin call sees them: 8 cone edges each,
-// torque scale ρ.
-FcResult evaluate_on(const ForceClosureTest& test, const ContactSurface& surface, const std::vector<std::size_t>& chosen,
-                     double mu, double rho = 1.0) {
-  Eigen::MatrixXd wrenches(6, 0), w;
-  GraspContacts contacts;
-  contacts.points.resize(3, static_cast<Eigen::Index>(chosen.size()));
-  contacts.normals.resize(3, static_cast<Eigen::Index>(chosen.size()));
-  contacts.friction = mu;
-  contacts.torque_scale = rho;
-  for (std::size_t i = 0; i < chosen.size(); ++i) {
-    primitive_wrenches(surface, chosen[i], FrictionModel{mu, 8}, rho, w);
-    wrenches.conservativeResize(6, wrenches.cols() + w.cols());
-    wrenches.rightCols(w.cols()) = w;
-    contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(chosen[i]);
-    contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(chosen[i]);
-  }
-  return test.evaluate(wrenches, 8, &contacts);
-}
 
 // Four frictional contacts at the centres of four side faces of a box (a closed mesh):
 // the normals balance the forces in the plane, friction along z lifts and turns it about

@@ -32,8 +32,8 @@ struct EdgeUse {
   int faces = 0, upward = 0;
 };
 
-// Closes a generated convex mesh centred on the origin: each face wound so that its
-// normal points away from the origin.
+// Winds each face of a generated convex mesh centred on the origin so that its normal
+// points away from the origin.
 TriangleMesh outward(TriangleMesh mesh) {
   for (auto& f : mesh.faces) {
     const Vector3d centroid = (vertex(mesh, f[0]) + vertex(mesh, f[1]) + vertex(mesh, f[2])) / 3.0;
