@@ -84,3 +84,10 @@ if(KDL_PARSER_LIBRARY AND OROCOS_KDL_LIBRARY AND urdfdom_FOUND AND TARGET reachg
 else()
   message(STATUS "tests/urdf: kdl_parser, orocos-kdl or urdfdom not found (libkdl-parser-dev): not built")
 endif()
+
+# hands/urdf's convex mesh bodies (FCL) against the core's exact box distances.
+if(TARGET reachgrasp_hand_urdf)
+  add_executable(fcl_convex_tests urdf/fcl_convex_test.cpp "${PROJECT_SOURCE_DIR}/plugins/hands/urdf/fcl_convex.cpp")
+  target_link_libraries(fcl_convex_tests PRIVATE reachgrasp reachgrasp_qhull fcl GTest::gtest_main)
+  gtest_discover_tests(fcl_convex_tests DISCOVERY_TIMEOUT 60)
+endif()

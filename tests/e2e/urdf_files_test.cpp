@@ -56,6 +56,7 @@ TEST_P(UrdfFiles, AreRefusedNamingTheFileAndTheElement) {
   std::ofstream(dir / "hand.urdf") << c.urdf;
   std::ofstream(dir / "palm.obj") << kPalmMesh;
   std::ofstream(dir / "nan.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 0.01 0.01 0\nf 1 2 3\nf 2 4 3\n";
   std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\nwidth = 30\nheight = 20\npoints = 100\n"
                                   << "[hand]\nplugin = urdf\nurdf = hand.urdf\nscale = 1000\nfingers = left right\n"
                                   << "tip_links = " << c.tip_links << "\ntip_normal = z\n"
@@ -87,6 +88,8 @@ INSTANTIATE_TEST_SUITE_P(
              {"[hand] urdf", kFile, "link 'palm', <collision> 2", "meshes/gone.obj", "no such file"}},
         Case{"mesh_with_nan_vertices", gripper("", "lower=\"-1\" upper=\"1\"", "nan.obj"), "left_tip right_tip",
              {"[hand] urdf", kFile, "link 'palm', <collision> 2", "nan.obj"}},
+        Case{"flat_collision_mesh", gripper("", "lower=\"-1\" upper=\"1\"", "flat.obj"), "left_tip right_tip",
+             {"[hand] urdf", kFile, "link 'palm', <collision> 2", "flat.obj", "bounds no solid"}},
         Case{"not_xml", "this is not a URDF", "left_tip right_tip", {"[hand] urdf", kFile, "not a valid URDF"}},
         Case{"a_chain_that_does_not_reach_the_tip", gripper(), "left_tip palm",
              {"[hand] tip_links", "tip link 'palm'", "no movable joint between the root link 'palm' and it"}},

@@ -12,6 +12,8 @@
 // - no point of one finger's geometry inside another finger's, and fingertip spheres apart;
 // - the joints within the URDF's limits;
 // - the contacts force closure by the brute-force oracle.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -63,12 +65,34 @@ struct Shape {
   std::function<bool(const Vector3d&)> inside;
 };
 
-std::vector<Vector3d> obj_vertices(const std::string& file) {
+// An OBJ file's triangles (faces fanned out from their first vertex; "v/vt/vn" indices).
+std::vector<std::array<Vector3d, 3>> obj_triangles(const std::string& file) {
   std::ifstream in(file);
-  std::vector<Vector3d> out;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("v ", 0) == 0) out.push_back(words_to_vector(line.substr(2)));
+  std::vector<Vector3d> vertices;
+  std::vector<std::array<Vector3d, 3>> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("v ", 0) == 0) vertices.push_back(words_to_vector(line.substr(2)));
+    if (line.rfind("f ", 0) != 0) continue;
+    std::istringstream words(line.substr(2));
+    std::vector<std::size_t> face;
+    for (std::string word; words >> word;) face.push_back(std::stoul(word.substr(0, word.find('/'))) - 1);
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+      out.push_back({vertices.at(face[0]), vertices.at(face[k]), vertices.at(face[k + 1])});
+  }
   return out;
+}
+
+// Whether the ray x + t·direction (t > 0) crosses the triangle (Möller–Trumbore).
+bool ray_crosses(const Vector3d& x, const Vector3d& direction, const std::array<Vector3d, 3>& t) {
+  const Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0], p = direction.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-15) return false;
+  const Vector3d s = x - t[0];
+  const double u = s.dot(p) / det;
+  if (u < 0.0 || u > 1.0) return false;
+  const Vector3d q = s.cross(e1);
+  const double v = direction.dot(q) / det;
+  return v >= 0.0 && u + v <= 1.0 && e2.dot(q) / det > 0.0;
 }
 
 // The shape of one <collision> at link frame `link` (object units), sampled every
@@ -130,10 +154,24 @@ Shape sample(const urdf::Collision& collision, const Eigen::Isometry3d& link, do
       break;
     }
     case urdf::Geometry::MESH: {
+      // The mesh's own triangles (object frame), sampled on a barycentric grid; inside: an
+      // odd number of crossings along a ray in a direction no face of these meshes holds.
       const auto& m = static_cast<const urdf::Mesh&>(*collision.geometry);
-      for (const Vector3d& v : obj_vertices(directory + "/" + m.filename))
-        shape.surface.push_back(to_object * (scale * v.cwiseProduct(Vector3d(m.scale.x, m.scale.y, m.scale.z))));
-      shape.inside = [](const Vector3d&) { return false; };  // vertices only: not a solid here
+      std::vector<std::array<Vector3d, 3>> triangles = obj_triangles(directory + "/" + m.filename);
+      for (auto& t : triangles)
+        for (Vector3d& v : t) v = to_object * (scale * v.cwiseProduct(Vector3d(m.scale.x, m.scale.y, m.scale.z)));
+      for (const auto& t : triangles) {
+        const int n = steps(std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()}));
+        for (int i = 0; i <= n; ++i)
+          for (int j = 0; i + j <= n; ++j)
+            shape.surface.push_back(t[0] + (t[1] - t[0]) * i / n + (t[2] - t[0]) * j / n);
+      }
+      shape.inside = [triangles](const Vector3d& x) {
+        const Vector3d direction = Vector3d(0.5377, 0.3112, 0.7833).normalized();
+        std::size_t crossings = 0;
+        for (const auto& t : triangles) crossings += ray_crosses(x, direction, t);
+        return crossings % 2 == 1;
+      };
       break;
     }
     default: ADD_FAILURE() << "unexpected geometry";

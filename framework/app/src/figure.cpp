@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/search.hpp"
 
@@ -260,7 +261,9 @@ class Figure {
     for (std::size_t k = 0; k < result.hand.bodies.size() && k < result.hand.body_poses.size(); ++k) {
       const CollisionBody& body = result.hand.bodies[k];
       const BodyPose& pose = result.hand.body_poses[k];
-      const double reach = body.shape == BodyShape::box ? body.half_extents.norm() : body.radius;
+      const double reach = body.shape == BodyShape::box      ? body.half_extents.norm()
+                           : body.shape == BodyShape::convex ? body.convex->radius()
+                                                             : body.radius;
       for (const Eigen::Vector3d* p : {&pose.a, &pose.b})
         for (const Vector2d& corner : {Vector2d(-1, -1), Vector2d(1, 1)}) bounds.add(p->head<2>() + reach * corner);
     }
@@ -385,6 +388,14 @@ class Figure {
           for (int bits = 0; bits < 8; ++bits)
             for (int axis = 0; axis < 3; ++axis)
               if (!(bits >> axis & 1)) line(corner(bits), corner(bits | 1 << axis), "class=\"box-edge\"");
+          body_ << "</g>\n";
+          break;
+        }
+        case BodyShape::convex: {
+          body_ << "<g " << attributes << " stroke-width=\"1\">\n";
+          const std::vector<Eigen::Vector3d>& vertices = body.convex->vertices();
+          const auto at = [&](std::uint32_t v) { return view(Eigen::Vector3d(pose.a + pose.rotation * vertices[v]).head<2>()); };
+          for (const ConvexBody::EdgeIndices& edge : body.convex->edges()) line(at(edge[0]), at(edge[1]), "class=\"convex-edge\"");
           body_ << "</g>\n";
           break;
         }

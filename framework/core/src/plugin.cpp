@@ -194,6 +194,8 @@ std::vector<CollisionBody> Hand::collision_bodies() const {
     if (!(body.radius >= 0.0) || !std::isfinite(body.radius) ||
         (body.shape == BodyShape::box && !(body.half_extents.minCoeff() > 0.0 && body.half_extents.allFinite())))
       fail(body, "has a negative or non-finite radius, or an empty box");
+    if ((body.shape == BodyShape::convex) != (body.convex != nullptr))
+      fail(body, body.convex ? "has a convex polytope but is not of shape convex" : "is convex but has no polytope");
     if (body.fingertip && (body.finger < 0 || body.shape != BodyShape::sphere))
       fail(body, "is a fingertip but not a sphere of a finger");
     if (body.fingertip) ++tips[static_cast<std::size_t>(body.finger)];
@@ -227,6 +229,8 @@ const char* to_string(BodyShape shape) {
       return "capsule";
     case BodyShape::box:
       return "box";
+    case BodyShape::convex:
+      return "convex";
   }
   return "unknown";
 }

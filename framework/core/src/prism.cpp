@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "reachgrasp/contour.hpp"
+#include "reachgrasp/convex_body.hpp"
+#include "reachgrasp/hand.hpp"
 #include "reachgrasp/shape_distance.hpp"
 
 namespace reachgrasp {
@@ -426,10 +428,13 @@ Prism::Distance Prism::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& 
 }
 
 // The state of a box query, in the object frame.
+// A box query, or a convex body's: then centre, rotation and half_extents are a box that
+// holds it, and the body's own segment query stands in for segment_box.
 struct Prism::BoxSearch {
   Eigen::Vector3d centre, half_extents;
   Eigen::Matrix3d rotation;
-  std::array<Eigen::Vector3d, 8> corners;
+  const ConvexBody* convex = nullptr;
+  const BodyPose* pose = nullptr;
   bool meets = false, deepest_on_box_segment = false;  // if so, on the segment [start, end] of the box:
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), end = Eigen::Vector3d::Zero();
   double depth = -kInfinity, separation = kInfinity, parameter = 0.0;
@@ -449,7 +454,8 @@ void Prism::box_against_prism_edges(BoxSearch& s) const {
     const double gap = (start_local.cwiseMin(end_local) - s.half_extents)
                            .cwiseMax(-s.half_extents - start_local.cwiseMax(end_local)).cwiseMax(0.0).squaredNorm();
     if (gap > 0.0 && (s.meets || gap >= s.separation * s.separation)) return;
-    const SegmentBox r = segment_box(start, end, s.centre, s.rotation, s.half_extents);
+    const SegmentBox r = s.convex ? s.convex->segment(*s.pose, start, end)
+                                  : segment_box(start, end, s.centre, s.rotation, s.half_extents);
     if (r.distance <= 0.0) {  // moving the box by v moves the point by −v in the box
       s.meets = true;
       if (-r.distance > s.depth) s.depth = -r.distance, s.deepest = {r.distance, r.on_segment, -r.direction, r.slope};
@@ -483,33 +489,25 @@ void Prism::box_against_prism_edges(BoxSearch& s) const {
       });
 }
 
-Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-                           const Eigen::Vector3d& half_extents) const {
+// The prism's edges against the polytope, then the polytope's segments (`segments` calls
+// its visitor with each segment's ends and whether it only deepens a meeting, until the
+// visitor says to stop) against the prism, then — separated — its vertices against the
+// prism's faces.
+template <class Segments, class Vertices>
+Prism::Distance Prism::polytope(BoxSearch& s, const Segments& segments, const Vertices& vertices) const {
   const double h = half_thickness_;
-  BoxSearch s{centre, half_extents, rotation, {}};
-  for (int k = 0; k < 8; ++k)
-    s.corners[k] = centre + rotation * half_extents.cwiseProduct(
-                                           Eigen::Vector3d(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0));
   box_against_prism_edges(s);
-  // The box's edges, then its axes through the centre, against the prism (segment depth).
-  std::array<std::array<Eigen::Vector3d, 2>, 15> segments;
-  for (int k = 0, edge = 0; k < 8; ++k)
-    for (int bit = 1; bit < 8; bit <<= 1)
-      if (!(k & bit)) segments[edge++] = {s.corners[k], s.corners[k | bit]};
-  for (int axis = 0; axis < 3; ++axis)
-    segments[12 + axis] = {centre - half_extents(axis) * rotation.col(axis),
-                           centre + half_extents(axis) * rotation.col(axis)};
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    const auto& [start, end] = segments[k];
-    if (k >= 12 && !s.meets) break;  // the axes only deepen a meeting
+  segments([&](const Eigen::Vector3d& start, const Eigen::Vector3d& end, bool deepens_only) {
+    if (deepens_only && !s.meets) return false;  // the axes only deepen a meeting
     const double previous = s.depth, z0 = start.z(), z1 = end.z();
     const double ceiling = h - ((z0 < 0.0) != (z1 < 0.0) ? 0.0 : std::min(std::abs(z0), std::abs(z1)));
-    if (s.meets && ceiling <= s.depth + kDepthTolerance) continue;  // its depth is at most h − min |z|
+    if (s.meets && ceiling <= s.depth + kDepthTolerance) return true;  // its depth is at most h − min |z|
     double t = 0.0;
-    if (!deepest_point(start, end, s.depth, t)) continue;
+    if (!deepest_point(start, end, s.depth, t)) return true;
     s.meets = true;
     if (s.depth > previous) s.deepest_on_box_segment = true, s.start = start, s.end = end, s.parameter = t;
-  }
+    return true;
+  });
   if (s.meets) {
     s.deepest.distance = -std::max(s.depth, 0.0);
     if (s.deepest_on_box_segment) {
@@ -520,14 +518,55 @@ Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d&
     }
     return s.deepest;
   }
-  // Separated: the corners against the prism's faces complete the closest pairs.
-  for (const Eigen::Vector3d& corner : s.corners) {
+  // Separated: the vertices against the prism's faces complete the closest pairs.
+  vertices([&](const Eigen::Vector3d& corner) {
     const double over = std::max(std::abs(corner.z()) - h, 0.0);  // with the gap to the contour's rectangle,
     const double squared_gap = squared_distance_to_rectangle(corner.head<2>(), nodes_[0].lower, nodes_[0].upper);
-    if (squared_gap + over * over >= s.separation * s.separation) continue;  // a bound on its distance
+    if (squared_gap + over * over >= s.separation * s.separation) return;  // a bound on its distance
     if (const Distance at = point(corner); at.distance < s.separation) s.separation = at.distance, s.nearest = at;
-  }
+  });
   return s.nearest;
+}
+
+Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& half_extents) const {
+  BoxSearch s{centre, half_extents, rotation};
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int k = 0; k < 8; ++k)
+    corners[k] = centre + rotation * half_extents.cwiseProduct(
+                                         Eigen::Vector3d(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0));
+  // The box's edges, then its axes through the centre.
+  std::array<std::array<Eigen::Vector3d, 2>, 15> segments;
+  for (int k = 0, edge = 0; k < 8; ++k)
+    for (int bit = 1; bit < 8; bit <<= 1)
+      if (!(k & bit)) segments[edge++] = {corners[k], corners[k | bit]};
+  for (int axis = 0; axis < 3; ++axis)
+    segments[12 + axis] = {centre - half_extents(axis) * rotation.col(axis),
+                           centre + half_extents(axis) * rotation.col(axis)};
+  return polytope(
+      s,
+      [&](const auto& visit) {
+        for (std::size_t k = 0; k < segments.size(); ++k)
+          if (!visit(segments[k][0], segments[k][1], k >= 12)) return;
+      },
+      [&](const auto& visit) {
+        for (const Eigen::Vector3d& corner : corners) visit(corner);
+      });
+}
+
+Prism::Distance Prism::convex(const ConvexBody& body, const BodyPose& pose) const {
+  BoxSearch s{pose.a + pose.rotation * body.box_centre(), body.box_half_extents(), pose.rotation, &body, &pose};
+  const auto place = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return pose.a + pose.rotation * v; };
+  const std::vector<Eigen::Vector3d>& vertices = body.vertices();
+  return polytope(
+      s,
+      [&](const auto& visit) {
+        for (const ConvexBody::EdgeIndices& edge : body.edges())
+          if (!visit(place(vertices[edge[0]]), place(vertices[edge[1]]), false)) return;
+      },
+      [&](const auto& visit) {
+        for (const Eigen::Vector3d& v : vertices) visit(place(v));
+      });
 }
 
 }  // namespace reachgrasp

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/shape_distance.hpp"
@@ -37,6 +38,7 @@ Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, co
     case BodyShape::sphere: return solid.point(pose.a);
     case BodyShape::capsule: return solid.segment(pose.a, pose.b, cutoff);
     case BodyShape::box: return solid.box(pose.a, pose.rotation, body.half_extents);
+    case BodyShape::convex: return solid.convex(*body.convex, pose);
   }
   throw std::logic_error("unknown body shape");
 }
@@ -53,6 +55,21 @@ struct CorePair {
   double slope;        // 0: coincident round cores, no direction to separate them along
 };
 CorePair core_distance(const CollisionBody& first, const BodyPose& a, const CollisionBody& second, const BodyPose& b) {
+  const auto from_pair = [](const BoxPair& r, double sign) -> CorePair {
+    return {r.distance, r.at, r.at, sign * r.direction, r.slope};
+  };
+  if (first.shape == BodyShape::convex) {
+    if (second.shape == BodyShape::convex) return from_pair(first.convex->convex(a, *second.convex, b), 1.0);
+    if (second.shape == BodyShape::box)
+      return from_pair(first.convex->box(a, b.a, b.rotation, second.half_extents), 1.0);
+    const SegmentBox r = first.convex->segment(a, b.a, b.b);  // the second's core moves the segment
+    return {r.distance, r.on_segment, r.on_segment, -r.direction, r.slope};
+  }
+  if (second.shape == BodyShape::convex) {
+    if (first.shape == BodyShape::box) return from_pair(second.convex->box(b, a.a, a.rotation, first.half_extents), -1.0);
+    const SegmentBox r = second.convex->segment(b, a.a, a.b);
+    return {r.distance, r.on_segment, r.on_segment, r.direction, r.slope};
+  }
   const bool first_box = first.shape == BodyShape::box, second_box = second.shape == BodyShape::box;
   if (first_box && second_box) {
     const BoxPair r = box_box(a.a, a.rotation, first.half_extents, b.a, b.rotation, second.half_extents);
@@ -81,6 +98,7 @@ BoundingSphere bounding_sphere(const CollisionBody& body, const BodyPose& pose) 
     case BodyShape::sphere: return {pose.a, body.radius};
     case BodyShape::capsule: return {0.5 * (pose.a + pose.b), 0.5 * (pose.b - pose.a).norm() + body.radius};
     case BodyShape::box: return {pose.a, body.half_extents.norm()};
+    case BodyShape::convex: return {pose.a, body.convex->radius()};
   }
   return {pose.a, std::numeric_limits<double>::infinity()};
 }

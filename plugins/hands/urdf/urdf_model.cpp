@@ -22,6 +22,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "reachgrasp/free_wrist.hpp"
+#include "fcl_convex.hpp"
 #include "spec_error.hpp"
 
 namespace reachgrasp::urdf_hand {
@@ -350,16 +351,20 @@ Model::Model(const Spec& spec)
           break;
         }
         case urdf::Geometry::MESH: {
-          // A mesh is taken as the box that bounds its vertices in the collision frame: it
-          // holds the mesh (exact mesh distances are not computed).
+          // A mesh is taken as its convex hull, in the collision frame: exact for a convex
+          // mesh, and for any other it holds the mesh.
           const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
           const Eigen::Matrix3Xd vertices =
               read_mesh(mesh.filename, fs::path(file_).parent_path(), element).array().colwise() *
               (scale * Eigen::Array3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
-          const Vector3d low = vertices.rowwise().minCoeff(), high = vertices.rowwise().maxCoeff();
-          spec_body.shape = BodyShape::box;
-          spec_body.half_extents = 0.5 * (high - low);
-          body.a = body.b = origin * (0.5 * (low + high));
+          spec_body.shape = BodyShape::convex;
+          try {
+            spec_body.convex = FclConvexBody::hull_of(vertices);
+          } catch (const std::invalid_argument& error) {
+            throw SpecError("urdf", element + ": collision mesh '" + mesh.filename + "' bounds no solid (" +
+                                        error.what() + ")");
+          }
+          body.a = body.b = origin.translation();
           break;
         }
         default: throw SpecError("urdf", element + ": unknown geometry");

@@ -2,6 +2,7 @@
 // The hand plugin interface: a kinematic model whose fingertips should reach contacts.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -14,6 +15,8 @@
 #include "reachgrasp/plugin.hpp"
 
 namespace reachgrasp {
+
+class ConvexBody;  // convex_body.hpp
 
 // Where the fingertips should go: contact i is for finger i (finger order).
 struct ContactTargets {
@@ -36,6 +39,7 @@ enum class BodyShape {
   sphere,   // centre a, radius
   capsule,  // the points within `radius` of the segment a–b
   box,      // centre a, axes the columns of `rotation`, half extents
+  convex,   // the polytope `convex`, its body frame at a with axes the columns of `rotation`
 };
 const char* to_string(BodyShape shape);
 
@@ -48,13 +52,14 @@ struct CollisionBody {
                                // along the fingertip normal is forward_kinematics' contact
   double radius = 0.0;         // sphere, capsule (object units, >= 0)
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box (object units, > 0)
+  std::shared_ptr<const ConvexBody> convex;                 // convex (object units), else null
 };
 
 // Where the bodies are at a configuration, object frame, in collision_bodies() order.
 struct BodyPose {
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();  // sphere and box: centre; capsule: one end
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();  // sphere and box: centre; capsule: one end; convex: body origin
   Eigen::Vector3d b = Eigen::Vector3d::Zero();  // capsule: the other end (else = a)
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // box: object-from-box rotation
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // box, convex: object-from-body rotation
 };
 struct BodyPoses {
   std::vector<BodyPose> poses;

@@ -1,6 +1,7 @@
 #pragma once
 // The solid of a planar object: its contour extruded to a prism of the object's
-// thickness, with exact distances to points, segments and boxes (hand–object collision).
+// thickness, with exact distances to points, segments, boxes and convex bodies (hand–object
+// collision).
 
 #include <cstdint>
 #include <limits>
@@ -9,6 +10,9 @@
 #include <Eigen/Core>
 
 namespace reachgrasp {
+
+class ConvexBody;  // convex_body.hpp
+struct BodyPose;   // hand.hpp
 
 // The solid P × [−h, h] in the object frame: P the closed region bounded by the contour,
 // a simple polygon in the plane z = 0, and h = thickness / 2.
@@ -95,6 +99,12 @@ class Prism {
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
                const Eigen::Vector3d& half_extents) const;
 
+  // A convex body at `pose` (convex_body.hpp), as box(): its edges for the box's (it has
+  // no axes), its vertices for the corners and its own segment query for the prism's
+  // edges, whose magnitude meeting is a penetration depth. Separated: the exact distance,
+  // to the body's tolerance.
+  Distance convex(const ConvexBody& body, const BodyPose& pose) const;
+
  private:
   struct Edge {
     Eigen::Vector2d start, end;
@@ -132,6 +142,8 @@ class Prism {
                            double& parameter) const;
   Distance separated_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double cutoff) const;
   void box_against_prism_edges(BoxSearch& search) const;
+  template <class Segments, class Vertices>
+  Distance polytope(BoxSearch& search, const Segments& segments, const Vertices& vertices) const;
 
   std::vector<Eigen::Vector2d> contour_;
   double half_thickness_;

@@ -1,0 +1,216 @@
+// hands/urdf's convex mesh bodies (fcl_convex.hpp: qhull hull, FCL distances) against the
+// project's exact box geometry, which shares no code with them: a box given as the hull of
+// its 8 corners must have segment_box's, box_box's and Prism::box's distances when apart,
+// meet what they meet, and its distances must change along the reported direction.
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "../../plugins/hands/urdf/fcl_convex.hpp"
+#include "reachgrasp/hand.hpp"
+#include "reachgrasp/prism.hpp"
+#include "reachgrasp/shape_distance.hpp"
+
+namespace reachgrasp::urdf_hand {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+constexpr double kTolerance = 1e-5;  // FCL's GJK stops at 1e-6 relative; lengths here are ~1-10
+
+struct Box {
+  Vector3d centre, half_extents;
+  Matrix3d rotation;
+};
+
+class BoxHulls : public ::testing::Test {
+ protected:
+  std::mt19937_64 random{20261215};
+  Vector3d uniform(double low, double high) {
+    std::uniform_real_distribution<double> u(low, high);
+    return {u(random), u(random), u(random)};
+  }
+  Box random_box(double spread) {
+    const Eigen::Quaterniond q(Eigen::Vector4d(uniform(-1, 1).x(), uniform(-1, 1).x(), uniform(-1, 1).x(), 1.0).normalized());
+    return {uniform(-spread, spread), uniform(0.3, 2.0), q.toRotationMatrix()};
+  }
+  // The box as a convex body: its corners (and its centre and face centres, which the hull
+  // must drop) in its own frame, placed at its pose.
+  static std::shared_ptr<const FclConvexBody> hull(const Box& box, BodyPose& pose) {
+    Eigen::Matrix3Xd points(3, 15);
+    for (int k = 0; k < 8; ++k)
+      points.col(k) = box.half_extents.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+    points.col(8).setZero();
+    for (int axis = 0; axis < 3; ++axis) {
+      points.col(9 + 2 * axis) = box.half_extents[axis] * Vector3d::Unit(axis);
+      points.col(10 + 2 * axis) = -box.half_extents[axis] * Vector3d::Unit(axis);
+    }
+    pose.a = box.centre;
+    pose.rotation = box.rotation;
+    return FclConvexBody::hull_of(points);
+  }
+};
+
+TEST_F(BoxHulls, AreTheirCornersAndTwelveEdges) {
+  BodyPose pose;
+  const auto body = hull(random_box(1.0), pose);
+  EXPECT_EQ(body->vertices().size(), 8u);
+  EXPECT_EQ(body->edges().size(), 12u);  // qhull merges each face's two triangles
+  EXPECT_THROW(FclConvexBody::hull_of(Eigen::Matrix3Xd::Random(3, 3)), std::invalid_argument);
+  Eigen::Matrix3Xd flat = Eigen::Matrix3Xd::Random(3, 20);
+  flat.row(2).setZero();
+  EXPECT_THROW(FclConvexBody::hull_of(flat), std::invalid_argument);
+}
+
+TEST_F(BoxHulls, SegmentsGetSegmentBoxDistances) {
+  int apart = 0, meeting = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Box box = random_box(0.5);
+    BodyPose pose;
+    const auto body = hull(box, pose);
+    const Vector3d a = uniform(-4, 4), b = trial % 10 == 0 ? a : Vector3d(uniform(-4, 4));
+    const SegmentBox exact = segment_box(a, b, box.centre, box.rotation, box.half_extents);
+    const SegmentBox fcl = body->segment(pose, a, b);
+    if (exact.distance > 1e-3) {
+      ++apart;
+      ASSERT_NEAR(fcl.distance, exact.distance, kTolerance) << "trial " << trial;
+      EXPECT_NEAR((fcl.on_segment - fcl.on_box).norm(), exact.distance, kTolerance);
+      EXPECT_GT(fcl.direction.dot(exact.direction), 1.0 - 1e-4) << "trial " << trial;
+    } else if (exact.distance < -1e-3) {
+      ++meeting;
+      ASSERT_LT(fcl.distance, 0.0) << "trial " << trial;
+    }
+    // Translating the segment along `direction` increases the distance at rate 1.
+    if (std::abs(exact.distance) > 1e-2) {
+      const double step = 1e-4;
+      const Vector3d shift = step * fcl.direction;
+      const double moved = body->segment(pose, a + shift, b + shift).distance;
+      EXPECT_NEAR((moved - fcl.distance) / step, 1.0, 0.05) << "trial " << trial << ", distance " << fcl.distance;
+    }
+  }
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(meeting, 100);
+}
+
+TEST_F(BoxHulls, BoxesAndHullsGetBoxBoxDistances) {
+  int apart = 0, meeting = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Box first = random_box(2.0), second = random_box(2.0);
+    BodyPose first_pose, second_pose;
+    const auto first_body = hull(first, first_pose), second_body = hull(second, second_pose);
+    const BoxPair exact = box_box(first.centre, first.rotation, first.half_extents, second.centre, second.rotation,
+                                  second.half_extents);
+    const BoxPair with_box = first_body->box(first_pose, second.centre, second.rotation, second.half_extents);
+    const BoxPair with_hull = first_body->convex(first_pose, *second_body, second_pose);
+    for (const BoxPair* fcl : {&with_box, &with_hull}) {
+      if (exact.distance > 1e-3) {
+        ASSERT_NEAR(fcl->distance, exact.distance, kTolerance) << "trial " << trial;
+        EXPECT_GT(fcl->direction.dot(exact.direction), 1.0 - 1e-4) << "trial " << trial;
+      } else if (exact.distance < -1e-3) {
+        ASSERT_LT(fcl->distance, 0.0) << "trial " << trial;
+      }
+    }
+    apart += exact.distance > 1e-3, meeting += exact.distance < -1e-3;
+    if (std::abs(exact.distance) > 1e-2) {  // moving the first box along `direction`
+      const double step = 1e-4;
+      BodyPose moved = first_pose;
+      moved.a += step * with_hull.direction;
+      const double after = first_body->convex(moved, *second_body, second_pose).distance;
+      EXPECT_NEAR((after - with_hull.distance) / step, 1.0, 0.05) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(apart, 300);
+  EXPECT_GT(meeting, 100);
+}
+
+// Around a star-shaped prism (non-convex), the hull of a box gets Prism::box's distance
+// when apart, and a depth when the box meets it.
+TEST_F(BoxHulls, PrismsGetPrismBoxDistances) {
+  std::vector<Eigen::Vector2d> star;
+  for (int k = 0; k < 200; ++k) {
+    const double phi = 2.0 * M_PI * k / 200.0, r = 6.0 / (1.0 + 0.4 * std::cos(5.0 * phi));
+    star.emplace_back(r * std::cos(phi), r * std::sin(phi));
+  }
+  const Prism prism(star, 3.0);
+  int apart = 0, meeting = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Box box = random_box(11.0);
+    BodyPose pose;
+    const auto body = hull(box, pose);
+    const Prism::Distance exact = prism.box(box.centre, box.rotation, box.half_extents);
+    const Prism::Distance fcl = prism.convex(*body, pose);
+    if (exact.distance > 1e-3) {
+      ++apart;
+      ASSERT_NEAR(fcl.distance, exact.distance, kTolerance) << "trial " << trial;
+      EXPECT_GT(fcl.direction.dot(exact.direction), 1.0 - 1e-4) << "trial " << trial;
+      EXPECT_NEAR(prism.point(fcl.witness).distance, 0.0, 2.0 * exact.distance + kTolerance);
+    } else if (exact.distance < -1e-3) {
+      ++meeting;
+      ASSERT_LT(fcl.distance, 0.0) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(apart, 300);
+  EXPECT_GT(meeting, 100);
+}
+
+// Tetrahedra around the star prism, against the prism's distance to a dense sample of
+// their surface (an upper bound within the sample spacing of the true distance), and
+// their depth changing along the reported direction at the reported slope.
+TEST_F(BoxHulls, TetrahedraGetTheDistanceOfTheirSurfaceSample) {
+  std::vector<Eigen::Vector2d> star;
+  for (int k = 0; k < 200; ++k) {
+    const double phi = 2.0 * M_PI * k / 200.0, r = 6.0 / (1.0 + 0.4 * std::cos(5.0 * phi));
+    star.emplace_back(r * std::cos(phi), r * std::sin(phi));
+  }
+  const Prism prism(star, 3.0);
+  constexpr int kSamples = 60;  // per face edge: spacing <= 4 / 60
+  int apart = 0, kinks = 0, meeting = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix3Xd corners(3, 4);
+    for (int k = 0; k < 4; ++k) corners.col(k) = uniform(-2, 2);
+    const Vector3d e1 = corners.col(1) - corners.col(0), e2 = corners.col(2) - corners.col(0),
+                   e3 = corners.col(3) - corners.col(0);
+    if (std::abs(e1.cross(e2).dot(e3)) < 1.0) continue;  // too flat
+    BodyPose pose;
+    pose.a = uniform(-10, 10);
+    pose.a.z() *= 0.3;
+    pose.rotation = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const auto body = FclConvexBody::hull_of(corners);
+    ASSERT_EQ(body->vertices().size(), 4u);
+    ASSERT_EQ(body->edges().size(), 6u);
+    const Prism::Distance fcl = prism.convex(*body, pose);
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int face = 0; face < 4; ++face) {
+      const Vector3d p = corners.col(face), q = corners.col((face + 1) % 4), r = corners.col((face + 2) % 4);
+      for (int i = 0; i <= kSamples; ++i)
+        for (int j = 0; i + j <= kSamples; ++j) {
+          const Vector3d x = p + (q - p) * i / kSamples + (r - p) * j / kSamples;
+          sampled = std::min(sampled, prism.point(pose.a + pose.rotation * x).distance);
+        }
+    }
+    if (sampled > 0.2) {
+      ++apart;
+      EXPECT_LE(fcl.distance, sampled + kTolerance) << "trial " << trial;
+      EXPECT_GE(fcl.distance, sampled - 4.0 * std::sqrt(3.0) / kSamples) << "trial " << trial;
+    }
+    if (fcl.distance < -1e-2) {
+      ++meeting;
+      const double step = 1e-5;
+      BodyPose moved = pose;
+      moved.a += step * fcl.direction;
+      const double rate = (prism.convex(*body, moved).distance - fcl.distance) / step;
+      if (std::abs(rate - fcl.slope) > 0.05) ++kinks;  // a finite step across a kink of the max
+    }
+  }
+  EXPECT_GT(apart, 30);
+  EXPECT_GT(meeting, 20);
+  EXPECT_LE(kinks, meeting / 20) << "of " << meeting;
+}
+
+}  // namespace
+}  // namespace reachgrasp::urdf_hand
