@@ -1,6 +1,7 @@
 // Conformance of every force-closure test plugin (DESIGN §1.3): known-answer grasps
 // written once, and agreement of all plugins with each other on random grasps of the
 // paper's objects. A new FC plugin joins by adding its name to kFcPlugins.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -21,7 +22,7 @@
 namespace reachgrasp {
 namespace {
 
-const std::vector<std::string> kFcPlugins = {"qhull", "lp", "two_finger_antipodal", "facet_enumeration"};
+const std::vector<std::string> kFcPlugins = {"qhull", "lp", "two_finger_antipodal", "facet_enumeration", "simplex"};
 // Plugins whose margin is the Ferrari–Canny ε itself (checked against the oracle).
 const std::set<std::string> kEpsilonMargin = {"qhull", "facet_enumeration"};
 
@@ -250,6 +251,12 @@ TEST(FcSixDimensions, PluginsAgreeOnRandomGraspsOfMeshes) {
     if (PluginPtr<ForceClosureTest> test = load(name); test->supports(4, 8, 6).supported) tests.emplace_back(name, std::move(test));
   ASSERT_GE(tests.size(), 2u) << "fewer than two plugins decide R^6: nothing to compare";
   ASSERT_EQ(tests.front().first, "qhull") << "the boundary is judged by qhull's ε";
+  const auto position = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find_if(tests.begin(), tests.end(), [&](const auto& t) { return t.first == name; }) -
+                                    tests.begin());
+  };
+  const std::size_t lp = position("lp"), simplex = position("simplex");
+  ASSERT_LT(simplex, tests.size()) << "simplex, the fast test in R^6, is not among them";
   const std::vector<std::pair<std::string, TriangleMesh>> meshes = {
       {"sphere", sphere_mesh(1.0, 12, 6)},
       {"box", box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 3)},
@@ -281,6 +288,9 @@ TEST(FcSixDimensions, PluginsAgreeOnRandomGraspsOfMeshes) {
               ADD_FAILURE() << tests[t].first << " says " << to_string(results[t].status) << ", qhull "
                             << to_string(hull.status) << " (ε " << hull.margin << ") on the " << mesh_name
                             << " with μ = " << mu << ", " << fingers << " fingers";
+          // lp and simplex solve the same LP: the same optimum d*.
+          if (closes && lp < tests.size() && simplex < tests.size())
+            EXPECT_NEAR(results[simplex].margin, results[lp].margin, 1e-9) << "on the " << mesh_name;
         }
     }
   }

@@ -16,7 +16,10 @@ class QhullForceClosureTest final : public reachgrasp::ForceClosureTest {
     options_.add("tolerance", &tolerance_, "smallest ε that counts as force closure (wrench units, >= 0)",
                  reachgrasp::at_least(0.0));
   }
-  std::string capabilities() const override { return "any number of contacts, any wrench space (qhull)"; }
+  std::string capabilities() const override {
+    return "any number of contacts, any wrench space (qhull); in R^6 milliseconds a call (4.5 ms for 4 contacts x 8 "
+           "cone edges, fc_benchmark)";
+  }
 
  protected:
   reachgrasp::FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,

@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(fc_test simplex SOURCES simplex_test.cpp)
