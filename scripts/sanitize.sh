@@ -41,5 +41,7 @@ echo "== ctest under ASan+UBSan ($build_dir)"
 # (SahReachability, SahHandTest, Ik/*). And hostile_inputs, 142 runs of the command judged
 # by their exit status: its paths are the e2e tests', which run here. And the R^6
 # agreement of the FC plugins on 10 000 mesh grasps (qhull's 6-D hulls: 44 s in Release);
-# the known R^6 answers run here through the same plugin code.
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree'
+# the known R^6 answers run here through the same plugin code. And the sampled spatial ICR
+# guarantee on three meshes (its oracle enumerates C(16, 6) hyperplanes per grasp); the
+# exhaustive one on a small mesh runs the same code here.
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree|SpatialIcr\.Sampled'

@@ -42,6 +42,45 @@ inline double brute_force_epsilon(const Eigen::Matrix3Xd& w) {
   return full_dimensional ? depth : -std::numeric_limits<double>::infinity();
 }
 
+// The same in R^6 (6 x m): every hyperplane through six of the wrenches (its normal the
+// kernel of their differences) that has all the others on one side. C(m, 6) of them: for
+// small sets (m = 16: 8008).
+inline double brute_force_epsilon_6d(const Eigen::Matrix<double, 6, Eigen::Dynamic>& w) {
+  const int m = static_cast<int>(w.cols());
+  double depth = std::numeric_limits<double>::infinity();
+  bool full_dimensional = false;
+  int pick[6];
+  const auto visit = [&] {
+    Eigen::Matrix<double, 5, 6> differences;
+    for (int r = 0; r < 5; ++r) differences.row(r) = (w.col(pick[r + 1]) - w.col(pick[0])).transpose();
+    const Eigen::FullPivLU<Eigen::Matrix<double, 5, 6>> lu(differences);
+    if (lu.rank() != 5) return;
+    Eigen::Matrix<double, 6, 1> normal = lu.kernel().col(0).normalized();
+    double offset = normal.dot(w.col(pick[0]));
+    double low = 0.0, high = 0.0;
+    for (int l = 0; l < m; ++l) {
+      const double s = normal.dot(w.col(l)) - offset;
+      low = std::min(low, s);
+      high = std::max(high, s);
+    }
+    if (low < -1e-10 && high > 1e-10) return;  // points on both sides: not supporting
+    if (high - low > 1e-10) full_dimensional = true;
+    if (high > 1e-10) normal = -normal, offset = -offset;  // outward
+    depth = std::min(depth, offset);
+  };
+  // Every 6-subset, in lexicographic order.
+  for (int k = 0; k < 6; ++k) pick[k] = k;
+  while (m >= 6) {
+    visit();
+    int k = 5;
+    while (k >= 0 && pick[k] == m - 6 + k) --k;
+    if (k < 0) break;
+    ++pick[k];
+    for (int j = k + 1; j < 6; ++j) pick[j] = pick[j - 1] + 1;
+  }
+  return full_dimensional ? depth : -std::numeric_limits<double>::infinity();
+}
+
 // Nguyen (1988): two planar frictional contacts are FC iff the segment joining them
 // lies strictly inside both friction cones (half-angle atan μ about the inward normal).
 inline bool nguyen_two_finger_fc(const Eigen::Vector2d& p1, const Eigen::Vector2d& n1, const Eigen::Vector2d& p2,

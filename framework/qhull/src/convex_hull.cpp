@@ -11,7 +11,7 @@
 
 namespace reachgrasp {
 
-ConvexHull::ConvexHull(const Eigen::Ref<const Eigen::MatrixXd>& points)
+ConvexHull::ConvexHull(const Eigen::Ref<const Eigen::MatrixXd>& points, const char* options)
     : origin_depth_(-std::numeric_limits<double>::infinity()) {
   const int dimension = static_cast<int>(points.rows());
   const int count = static_cast<int>(points.cols());
@@ -32,7 +32,7 @@ ConvexHull::ConvexHull(const Eigen::Ref<const Eigen::MatrixXd>& points)
   qhull.setErrorStream(&qhull_messages);
   qhull.setOutputStream(&qhull_messages);
   try {
-    qhull.runQhull("", dimension, count, coordinates.data(), "");
+    qhull.runQhull("", dimension, count, coordinates.data(), options);
   } catch (const orgQhull::QhullError& error) {
     // qhull writes its diagnosis to the error stream; its first line says it all.
     const std::string text = qhull_messages.str();

@@ -27,8 +27,11 @@ struct HullFacet {
 // are no facets. That is a result, never an exception.
 class ConvexHull {
  public:
-  // points: d x m, one point per column.
-  explicit ConvexHull(const Eigen::Ref<const Eigen::MatrixXd>& points);
+  // points: d x m, one point per column. options: qhull's (qhull.org/html/qh-optq.htm),
+  // "" for its defaults (which merge coplanar facets; in d >= 5 with exact pre-merges,
+  // Qx); "Q0" does not merge: about 40 % faster in R^6, its facets then may be split
+  // where the merged hull has one, and rare precision trouble ends in the message.
+  explicit ConvexHull(const Eigen::Ref<const Eigen::MatrixXd>& points, const char* options = "");
 
   bool full_dimensional() const { return full_dimensional_; }
   const std::string& message() const { return message_; }
