@@ -20,5 +20,6 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(qhull)
+add_subdirectory(mesh_io)
 add_subdirectory(app)
 add_subdirectory(cli)

@@ -85,6 +85,13 @@ else()
   message(STATUS "tests/urdf: kdl_parser, orocos-kdl or urdfdom not found (libkdl-parser-dev): not built")
 endif()
 
+# Mesh files (reachgrasp_mesh_io, assimp).
+if(TARGET reachgrasp_mesh_io)
+  add_executable(mesh_io_tests mesh_io/mesh_file_test.cpp)
+  target_link_libraries(mesh_io_tests PRIVATE reachgrasp_mesh_io GTest::gtest_main)
+  gtest_discover_tests(mesh_io_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # hands/urdf's convex mesh bodies (FCL) against the core's exact box distances.
 if(TARGET reachgrasp_hand_urdf)
   add_executable(fcl_convex_tests urdf/fcl_convex_test.cpp "${PROJECT_SOURCE_DIR}/plugins/hands/urdf/fcl_convex.cpp")

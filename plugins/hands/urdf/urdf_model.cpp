@@ -14,14 +14,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "reachgrasp/free_wrist.hpp"
+#include "reachgrasp/mesh_file.hpp"
 #include "fcl_convex.hpp"
 #include "spec_error.hpp"
 
@@ -48,7 +46,7 @@ class CapturedLog final : public console_bridge::OutputHandler {
 };
 
 // The files a hand reads: regular files (not a device or a pipe) of bounded size.
-constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20, kMaxMeshBytes = 256u << 20;
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
 void check_file(const fs::path& file, std::uintmax_t limit, const std::string& what) {
   std::error_code error;
   if (!fs::is_regular_file(file, error)) throw SpecError("urdf", what + ": no such file, or not a regular file");
@@ -96,25 +94,11 @@ Eigen::Matrix3Xd read_mesh(const std::string& name, const fs::path& directory, c
                                 "': package:// names are not resolved; give the file relative to the URDF");
   const std::string prefix = "file://";
   const fs::path file = name.rfind(prefix, 0) == 0 ? fs::path(name.substr(prefix.size())) : directory / name;
-  check_file(file, kMaxMeshBytes, element + ": collision mesh '" + name + "' (" + file.string() + ")");
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate);
-  if (scene == nullptr)
-    throw SpecError("urdf", element + ": collision mesh " + file.string() + ": " + importer.GetErrorString());
-  std::vector<Vector3d> points;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-    for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
-      const aiVector3D& p = scene->mMeshes[m]->mVertices[v];
-      const Vector3d point(p.x, p.y, p.z);
-      if (!point.allFinite())
-        throw SpecError("urdf", element + ": collision mesh " + file.string() + ": vertex " + std::to_string(v + 1) +
-                                    " is not finite");
-      points.push_back(point);
-    }
-  if (points.empty()) throw SpecError("urdf", element + ": collision mesh " + file.string() + ": no vertices");
-  Eigen::Matrix3Xd vertices(3, static_cast<Index>(points.size()));
-  for (std::size_t k = 0; k < points.size(); ++k) vertices.col(static_cast<Index>(k)) = points[k];
-  return vertices;
+  try {
+    return read_mesh_file(file).vertices;
+  } catch (const std::runtime_error& error) {
+    throw SpecError("urdf", element + ": collision mesh '" + name + "': " + error.what());
+  }
 }
 
 }  // namespace

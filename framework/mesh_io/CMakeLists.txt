@@ -1,0 +1,10 @@
+# libreachgrasp_mesh_io: triangle meshes from files (mesh_file.hpp), with assimp, loaded
+# only by what reads meshes.
+find_package(assimp QUIET)
+if(NOT assimp_FOUND)
+  message(STATUS "framework/mesh_io: assimp not found (libassimp-dev): mesh files cannot be read")
+  return()
+endif()
+add_library(reachgrasp_mesh_io SHARED src/mesh_file.cpp)
+reachgrasp_framework_library(reachgrasp_mesh_io)
+target_link_libraries(reachgrasp_mesh_io PUBLIC reachgrasp PRIVATE assimp::assimp)

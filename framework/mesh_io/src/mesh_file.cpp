@@ -1,0 +1,68 @@
+#include "reachgrasp/mesh_file.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+namespace reachgrasp {
+
+namespace fs = std::filesystem;
+
+TriangleMesh read_mesh_file(const fs::path& file, double scale) {
+  if (!(std::isfinite(scale) && scale > 0.0))
+    throw std::invalid_argument("read_mesh_file: the scale must be finite and > 0, got " + std::to_string(scale));
+  const std::string name = file.string();
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) throw std::runtime_error(name + ": no such file, or not a regular file");
+  if (const std::uintmax_t size = fs::file_size(file, error); error || size > kMaxMeshFileBytes)
+    throw std::runtime_error(name + ": more than the " + std::to_string(kMaxMeshFileBytes) + " bytes allowed");
+  Assimp::Importer importer;
+  // Positions alone: without its other components (an STL's face normals, say) a corner
+  // shared by several faces is one vertex once joined.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                          aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                                          aiComponent_TEXTURES | aiComponent_LIGHTS |
+                                                          aiComponent_CAMERAS | aiComponent_MATERIALS);
+  const aiScene* scene = importer.ReadFile(name, aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                                     aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+  if (scene == nullptr) throw std::runtime_error(name + ": " + importer.GetErrorString());
+  std::vector<Eigen::Vector3d> points;
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& part = *scene->mMeshes[m];
+    const auto first = static_cast<std::uint32_t>(points.size());
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      const Eigen::Vector3d point(p.x, p.y, p.z);
+      if (!point.allFinite())
+        throw std::runtime_error(name + ": vertex " + std::to_string(points.size() + 1) + " is not finite");
+      points.push_back(scale * point);
+    }
+    for (unsigned f = 0; f < part.mNumFaces; ++f) {
+      const aiFace& face = part.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // a point or a line
+      mesh.faces.push_back({first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
+    }
+  }
+  if (points.empty()) throw std::runtime_error(name + ": no vertices");
+  mesh.vertices.resize(3, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) mesh.vertices.col(static_cast<Eigen::Index>(k)) = points[k];
+  return mesh;
+}
+
+TriangleMesh read_closed_mesh_file(const fs::path& file, double scale) {
+  TriangleMesh mesh = read_mesh_file(file, scale);
+  if (const std::optional<std::string> problem = mesh_problem(mesh))
+    throw std::runtime_error(file.string() + ": the mesh bounds no solid: " + *problem);
+  return mesh;
+}
+
+}  // namespace reachgrasp

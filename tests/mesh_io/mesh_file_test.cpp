@@ -1,0 +1,110 @@
+// Mesh files (mesh_file.hpp, assimp): a generated box written by this test as OBJ, ASCII
+// STL and ASCII PLY reads back as the same closed solid (its vertices joined, its volume
+// by the divergence theorem), scaled; bad files are refused with words naming them.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "reachgrasp/mesh.hpp"
+#include "reachgrasp/mesh_file.hpp"
+
+namespace reachgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+double volume(const TriangleMesh& mesh) {
+  double six = 0.0;
+  for (const auto& f : mesh.faces)
+    six += mesh.vertices.col(f[0]).dot(mesh.vertices.col(f[1]).cross(mesh.vertices.col(f[2])));
+  return six / 6.0;
+}
+
+class MeshFiles : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("reachgrasp_mesh_io_" + std::to_string(::getpid()));
+  TriangleMesh box = box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 2);
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+
+  fs::path obj(const TriangleMesh& mesh, const std::string& name, const std::string& extra = "") {
+    std::ofstream out(dir / name);
+    out << extra;
+    for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+      out << "v " << mesh.vertices(0, v) << " " << mesh.vertices(1, v) << " " << mesh.vertices(2, v) << "\n";
+    for (const auto& f : mesh.faces) out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+    return dir / name;
+  }
+  fs::path stl(const TriangleMesh& mesh) {
+    std::ofstream out(dir / "box.stl");
+    out << "solid box\n";
+    for (const auto& f : mesh.faces) {
+      const Eigen::Vector3d a = mesh.vertices.col(f[0]), b = mesh.vertices.col(f[1]), c = mesh.vertices.col(f[2]);
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      out << "facet normal " << n.x() << " " << n.y() << " " << n.z() << "\nouter loop\n";
+      for (const Eigen::Vector3d& p : {a, b, c}) out << "vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+      out << "endloop\nendfacet\n";
+    }
+    out << "endsolid box\n";
+    return dir / "box.stl";
+  }
+  fs::path ply(const TriangleMesh& mesh) {
+    std::ofstream out(dir / "box.ply");
+    out << "ply\nformat ascii 1.0\nelement vertex " << mesh.vertices.cols()
+        << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << mesh.faces.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
+      out << mesh.vertices(0, v) << " " << mesh.vertices(1, v) << " " << mesh.vertices(2, v) << "\n";
+    for (const auto& f : mesh.faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+    return dir / "box.ply";
+  }
+  static std::string refusal(const fs::path& file, double scale = 1.0) {
+    try {
+      read_closed_mesh_file(file, scale);
+    } catch (const std::exception& error) {
+      return error.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(MeshFiles, ObjStlAndPlyReadBackAsTheSameClosedSolid) {
+  for (const fs::path& file : {obj(box, "box.obj"), stl(box), ply(box)}) {
+    const TriangleMesh read = read_closed_mesh_file(file, 10.0);
+    EXPECT_EQ(read.vertices.cols(), box.vertices.cols()) << file << ": the STL's corners joined";
+    EXPECT_EQ(read.faces.size(), box.faces.size()) << file;
+    EXPECT_NEAR(volume(read), 1000.0 * 3.0, 1e-3) << file << " (2 x 1.5 x 1, scaled by 10)";
+    EXPECT_FALSE(mesh_problem(read).has_value()) << file;
+  }
+}
+
+TEST_F(MeshFiles, BadFilesAreRefusedNamingThemAndWhatIsWrong) {
+  const auto expect = [&](const fs::path& file, const std::string& words) {
+    const std::string message = refusal(file);
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    EXPECT_NE(message.find(words), std::string::npos) << "'" << words << "' in: " << message;
+  };
+  expect(dir / "gone.obj", "no such file");
+  expect(dir, "not a regular file");
+  std::ofstream(dir / "empty.obj") << "";
+  expect(dir / "empty.obj", "");
+  EXPECT_FALSE(refusal(dir / "empty.obj").empty());
+  std::ofstream(dir / "nan.obj") << "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+  expect(dir / "nan.obj", "is not finite");
+  TriangleMesh open = box;
+  open.faces.pop_back();
+  expect(obj(open, "open.obj"), "open");
+  TriangleMesh inward = box;
+  for (auto& f : inward.faces) std::swap(f[1], f[2]);
+  expect(obj(inward, "inward.obj"), "inward");
+  EXPECT_THROW(read_mesh_file(obj(box, "box.obj"), 0.0), std::invalid_argument);
+  EXPECT_THROW(read_mesh_file(obj(box, "box.obj"), std::nan("")), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace reachgrasp
