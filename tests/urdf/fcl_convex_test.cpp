@@ -23,6 +23,16 @@ using Eigen::Vector3d;
 
 constexpr double kTolerance = 1e-5;  // FCL's GJK stops at 1e-6 relative; lengths here are ~1-10
 
+// A five-lobed star of 200 vertices, radius 4.3 to 10, 3 thick: non-convex.
+Prism star_prism() {
+  std::vector<Eigen::Vector2d> star;
+  for (int k = 0; k < 200; ++k) {
+    const double phi = 2.0 * M_PI * k / 200.0, r = 6.0 / (1.0 + 0.4 * std::cos(5.0 * phi));
+    star.emplace_back(r * std::cos(phi), r * std::sin(phi));
+  }
+  return Prism(star, 3.0);
+}
+
 struct Box {
   Vector3d centre, half_extents;
   Matrix3d rotation;
@@ -131,12 +141,7 @@ TEST_F(BoxHulls, BoxesAndHullsGetBoxBoxDistances) {
 // Around a star-shaped prism (non-convex), the hull of a box gets Prism::box's distance
 // when apart, and a depth when the box meets it.
 TEST_F(BoxHulls, PrismsGetPrismBoxDistances) {
-  std::vector<Eigen::Vector2d> star;
-  for (int k = 0; k < 200; ++k) {
-    const double phi = 2.0 * M_PI * k / 200.0, r = 6.0 / (1.0 + 0.4 * std::cos(5.0 * phi));
-    star.emplace_back(r * std::cos(phi), r * std::sin(phi));
-  }
-  const Prism prism(star, 3.0);
+  const Prism prism = star_prism();
   int apart = 0, meeting = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     const Box box = random_box(11.0);
@@ -162,12 +167,7 @@ TEST_F(BoxHulls, PrismsGetPrismBoxDistances) {
 // their surface (an upper bound within the sample spacing of the true distance), and
 // their depth changing along the reported direction at the reported slope.
 TEST_F(BoxHulls, TetrahedraGetTheDistanceOfTheirSurfaceSample) {
-  std::vector<Eigen::Vector2d> star;
-  for (int k = 0; k < 200; ++k) {
-    const double phi = 2.0 * M_PI * k / 200.0, r = 6.0 / (1.0 + 0.4 * std::cos(5.0 * phi));
-    star.emplace_back(r * std::cos(phi), r * std::sin(phi));
-  }
-  const Prism prism(star, 3.0);
+  const Prism prism = star_prism();
   constexpr int kSamples = 60;  // per face edge: spacing <= 4 / 60
   int apart = 0, kinks = 0, meeting = 0;
   for (int trial = 0; trial < 200; ++trial) {

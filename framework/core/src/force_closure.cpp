@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "reachgrasp/planar_hull.hpp"
 
@@ -103,6 +104,17 @@ GraspQuality evaluate_grasp_quality(const WrenchModel& wrenches, const Grasp& gr
   GraspWrenches w;
   wrenches.grasp_wrenches(grasp, w);
   return hull_quality(PlanarHull(w), tolerance);
+}
+
+std::optional<std::string> flat_wrench_set(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double rank_tolerance) {
+  const Eigen::Index dimension = wrenches.rows(), count = wrenches.cols();
+  Eigen::MatrixXd affine(dimension + 1, count);
+  affine << wrenches, Eigen::RowVectorXd::Ones(count);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(affine);
+  lu.setThreshold(rank_tolerance);
+  if (lu.rank() == dimension + 1) return std::nullopt;
+  return "the wrenches span an affine space of dimension " + std::to_string(lu.rank() - 1) + " < " +
+         std::to_string(dimension);
 }
 
 }  // namespace reachgrasp

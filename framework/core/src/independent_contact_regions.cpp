@@ -121,6 +121,18 @@ ContactRegion grow(const ContactSurface& surface, std::size_t seed, const Qualif
 
 }  // namespace
 
+bool record_seed_quality(IndependentContactRegions& icrs, const GraspQuality& quality, double quality_ratio) {
+  icrs.status = quality.status;
+  icrs.seed_quality = quality.epsilon;
+  if (quality.status != FcStatus::force_closure) {
+    icrs.message = "seed grasp " + icrs.seed.to_string() + " is " + to_string(quality.status) +
+                   (quality.message.empty() ? "" : ": " + quality.message);
+    return false;
+  }
+  icrs.guaranteed_quality = quality_ratio * icrs.seed_quality;
+  return true;
+}
+
 ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies) {
   return grow(surface, seed, qualifies);
 }
@@ -134,16 +146,8 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
   GraspWrenches seed_wrenches;
   wrenches.grasp_wrenches(seed, seed_wrenches);
   const PlanarHull hull(seed_wrenches);
-  const GraspQuality quality = hull_quality(hull, tolerance);
-  icrs.status = quality.status;
-  icrs.seed_quality = quality.epsilon;
-  if (quality.status != FcStatus::force_closure) {
-    icrs.message = "seed grasp " + seed.to_string() + " is " + to_string(quality.status) +
-                   (quality.message.empty() ? "" : ": " + quality.message);
-    return icrs;
-  }
-  const double rho = quality_ratio * icrs.seed_quality;
-  icrs.guaranteed_quality = rho;
+  if (!record_seed_quality(icrs, hull_quality(hull, tolerance), quality_ratio)) return icrs;
+  const double rho = icrs.guaranteed_quality;
 
   std::vector<ContactRegion> regions;
   regions.reserve(seed.size());

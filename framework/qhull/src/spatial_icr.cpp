@@ -36,16 +36,8 @@ IndependentContactRegions compute_spatial_independent_contact_regions(const Cont
     ConvexHull unmerged(wrenches, "Q0");
     return unmerged.full_dimensional() ? unmerged : ConvexHull(wrenches);
   }();
-  const GraspQuality quality = hull_quality(hull, tolerance);
-  icrs.status = quality.status;
-  icrs.seed_quality = quality.epsilon;
-  if (quality.status != FcStatus::force_closure) {
-    icrs.message = "seed grasp " + seed.to_string() + " is " + to_string(quality.status) +
-                   (quality.message.empty() ? "" : ": " + quality.message);
-    return icrs;
-  }
-  const double rho = quality_ratio * icrs.seed_quality;
-  icrs.guaranteed_quality = rho;
+  if (!record_seed_quality(icrs, hull_quality(hull, tolerance), quality_ratio)) return icrs;
+  const double rho = icrs.guaranteed_quality;
 
   // Per primitive wrench of the seed, the facets through it (a wrench that is no hull
   // vertex has none).

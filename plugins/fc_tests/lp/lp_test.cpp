@@ -10,12 +10,13 @@
 // One GLPK problem per call: no state is shared between calls or threads.
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
-#include <Eigen/LU>
 #include <glpk.h>
 
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/force_closure.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
@@ -46,14 +47,8 @@ class LpForceClosureTest final : public reachgrasp::ForceClosureTest {
     const int count = static_cast<int>(wrenches.cols());
     // A flat hull (affine rank < dimension, which includes rank W < dimension) cannot
     // hold the origin strictly inside: degenerate, as the hull test reports it.
-    Eigen::MatrixXd affine(dimension + 1, count);
-    affine << wrenches, Eigen::RowVectorXd::Ones(count);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(affine);
-    lu.setThreshold(rank_tolerance_);
-    if (lu.rank() < dimension + 1)
-      return {FcStatus::degenerate, 0.0,
-              "the wrenches span an affine space of dimension " + std::to_string(lu.rank() - 1) + " < " +
-                  std::to_string(dimension)};
+    if (std::optional<std::string> flat = reachgrasp::flat_wrench_set(wrenches, rank_tolerance_))
+      return {FcStatus::degenerate, 0.0, *flat};
 
     std::unique_ptr<glp_prob, ProblemDeleter> lp(glp_create_prob());
     glp_set_obj_dir(lp.get(), GLP_MAX);

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include <Eigen/LU>
 
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/force_closure.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
@@ -188,15 +190,8 @@ class SimplexForceClosureTest final : public reachgrasp::ForceClosureTest {
  protected:
   FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
                        const reachgrasp::GraspContacts*) const override {
-    const auto dimension = wrenches.rows(), count = wrenches.cols();
-    Eigen::MatrixXd affine(dimension + 1, count);
-    affine << wrenches, Eigen::RowVectorXd::Ones(count);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(affine);
-    lu.setThreshold(rank_tolerance_);
-    if (lu.rank() < dimension + 1)
-      return {FcStatus::degenerate, 0.0,
-              "the wrenches span an affine space of dimension " + std::to_string(lu.rank() - 1) + " < " +
-                  std::to_string(dimension)};
+    if (std::optional<std::string> flat = reachgrasp::flat_wrench_set(wrenches, rank_tolerance_))
+      return {FcStatus::degenerate, 0.0, *flat};
     Simplex simplex(wrenches, wrenches.cwiseAbs().maxCoeff());
     const bool feasible = simplex.feasible();
     const double margin = feasible ? simplex.maximise_t() : -1.0;

@@ -37,6 +37,12 @@ GraspQuality hull_quality(bool full_dimensional, double origin_depth, const std:
                           double tolerance = 1e-9);
 GraspQuality hull_quality(const PlanarHull& hull, double tolerance = 1e-9);
 
+// Why a wrench set (d x m, one wrench per column) is flat — its affine rank, [W; 1ᵀ]'s
+// rank by a fully pivoted LU at relative threshold rank_tolerance, is below d + 1, so
+// its hull holds no interior point — or nullopt. What the tests that decide FC without
+// a hull (`lp`, `simplex`) call degenerate, as a hull test does.
+std::optional<std::string> flat_wrench_set(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, double rank_tolerance);
+
 // Whether a line or a plane through the origin leaves every planar wrench on one closed
 // side, which proves the grasp is not FC (the origin is not interior to their hull),
 // without a hull: the force parts against the lines along the forces, then the wrenches

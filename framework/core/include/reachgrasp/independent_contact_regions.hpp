@@ -44,6 +44,11 @@ IndependentContactRegions compute_independent_contact_regions(const WrenchModel&
                                                               double quality_ratio,
                                                               double tolerance = 1e-9);
 
+// The seed's part of an ICRS from its quality: status, ε0 and ρ = quality_ratio · ε0, or
+// when it is not FC the message that says so. True when FC (the regions are then to grow).
+// For ICR computations over other hulls (spatial_icr.hpp).
+bool record_seed_quality(IndependentContactRegions& icrs, const GraspQuality& quality, double quality_ratio);
+
 // Whether a contact qualifies for a region: a callable held by reference (it must
 // outlive the call it is passed to), without the copy and allocation of std::function.
 class ContactPredicate {
