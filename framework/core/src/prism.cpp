@@ -427,9 +427,9 @@ Prism::Distance Prism::segment(const Eigen::Vector3d& a, const Eigen::Vector3d& 
   return out;
 }
 
-// The state of a box query, in the object frame.
-// A box query, or a convex body's: then centre, rotation and half_extents are a box that
-// holds it, and the body's own segment query stands in for segment_box.
+// The state of a box query, or of a convex body's, in the object frame: then centre,
+// rotation and half_extents are a box that holds the body, and its own segment query
+// stands in for segment_box.
 struct Prism::BoxSearch {
   Eigen::Vector3d centre, half_extents;
   Eigen::Matrix3d rotation;
