@@ -45,21 +45,21 @@ json hand_json(const HandConfiguration& hand) {
       json entry = {{"name", body.name}, {"shape", to_string(body.shape)}, {"finger", body.finger},
                     {"fingertip", body.fingertip}, {"a", vector_json(pose.a)}};
       if (body.shape == BodyShape::capsule) entry["b"] = vector_json(pose.b);
-      if (body.shape == BodyShape::box || body.shape == BodyShape::convex) {
-        if (body.shape == BodyShape::box) entry["half_extents"] = vector_json(body.half_extents);
+      const bool oriented = body.shape == BodyShape::box || body.shape == BodyShape::convex;
+      if (oriented) {
         json rows = json::array();
         for (int r = 0; r < 3; ++r) rows.push_back(vector_json(pose.rotation.row(r).transpose()));
         entry["rotation"] = rows;
+      } else {
+        entry["radius"] = body.radius;
       }
+      if (body.shape == BodyShape::box) entry["half_extents"] = vector_json(body.half_extents);
       if (body.shape == BodyShape::convex) {  // body frame: a vertex v is at a + rotation · v
         json vertices = json::array(), edges = json::array();
         for (const Eigen::Vector3d& v : body.convex->vertices()) vertices.push_back(vector_json(v));
         for (const ConvexBody::EdgeIndices& edge : body.convex->edges()) edges.push_back({edge[0], edge[1]});
         entry["vertices"] = vertices;
         entry["edges"] = edges;
-      }
-      if (body.shape != BodyShape::box && body.shape != BodyShape::convex) {
-        entry["radius"] = body.radius;
       }
       bodies.push_back(std::move(entry));
     }

@@ -55,34 +55,29 @@ struct CorePair {
   double slope;        // 0: coincident round cores, no direction to separate them along
 };
 CorePair core_distance(const CollisionBody& first, const BodyPose& a, const CollisionBody& second, const BodyPose& b) {
+  // A polytope pair (box_box's signs, the first body first), and a round core's segment
+  // against a polytope (segment_box's: translating the segment; sign −1 when the segment
+  // is the second body's core, which moves it the other way).
   const auto from_pair = [](const BoxPair& r, double sign) -> CorePair {
     return {r.distance, r.at, r.at, sign * r.direction, r.slope};
   };
-  if (first.shape == BodyShape::convex) {
-    if (second.shape == BodyShape::convex) return from_pair(first.convex->convex(a, *second.convex, b), 1.0);
-    if (second.shape == BodyShape::box)
-      return from_pair(first.convex->box(a, b.a, b.rotation, second.half_extents), 1.0);
-    const SegmentBox r = first.convex->segment(a, b.a, b.b);  // the second's core moves the segment
-    return {r.distance, r.on_segment, r.on_segment, -r.direction, r.slope};
+  const auto from_segment = [](const SegmentBox& r, double sign) -> CorePair {
+    return {r.distance, r.on_segment, r.on_segment, sign * r.direction, r.slope};
+  };
+  const BodyShape one = first.shape, other = second.shape;
+  if (one == BodyShape::convex) {
+    if (other == BodyShape::convex) return from_pair(first.convex->convex(a, *second.convex, b), 1.0);
+    if (other == BodyShape::box) return from_pair(first.convex->box(a, b.a, b.rotation, second.half_extents), 1.0);
+    return from_segment(first.convex->segment(a, b.a, b.b), -1.0);
   }
-  if (second.shape == BodyShape::convex) {
-    if (first.shape == BodyShape::box) return from_pair(second.convex->box(b, a.a, a.rotation, first.half_extents), -1.0);
-    const SegmentBox r = second.convex->segment(b, a.a, a.b);
-    return {r.distance, r.on_segment, r.on_segment, r.direction, r.slope};
+  if (other == BodyShape::convex) {
+    if (one == BodyShape::box) return from_pair(second.convex->box(b, a.a, a.rotation, first.half_extents), -1.0);
+    return from_segment(second.convex->segment(b, a.a, a.b), 1.0);
   }
-  const bool first_box = first.shape == BodyShape::box, second_box = second.shape == BodyShape::box;
-  if (first_box && second_box) {
-    const BoxPair r = box_box(a.a, a.rotation, first.half_extents, b.a, b.rotation, second.half_extents);
-    return {r.distance, r.at, r.at, r.direction, r.slope};
-  }
-  if (second_box) {
-    const SegmentBox r = segment_box(a.a, a.b, b.a, b.rotation, second.half_extents);
-    return {r.distance, r.on_segment, r.on_segment, r.direction, r.slope};
-  }
-  if (first_box) {
-    const SegmentBox r = segment_box(b.a, b.b, a.a, a.rotation, first.half_extents);
-    return {r.distance, r.on_segment, r.on_segment, -r.direction, r.slope};
-  }
+  if (one == BodyShape::box && other == BodyShape::box)
+    return from_pair(box_box(a.a, a.rotation, first.half_extents, b.a, b.rotation, second.half_extents), 1.0);
+  if (other == BodyShape::box) return from_segment(segment_box(a.a, a.b, b.a, b.rotation, second.half_extents), 1.0);
+  if (one == BodyShape::box) return from_segment(segment_box(b.a, b.b, a.a, a.rotation, first.half_extents), -1.0);
   const SegmentPair r = segment_segment(a.a, a.b, b.a, b.b);
   if (!(r.distance > 0.0)) return {r.distance, r.on_first, r.on_second, Vector3d::Zero(), 0.0};
   return {r.distance, r.on_first, r.on_second, (r.on_first - r.on_second) / r.distance, 1.0};

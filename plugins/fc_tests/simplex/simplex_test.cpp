@@ -75,7 +75,7 @@ class Simplex {
     cost_.setZero();
     cost_.tail(rows_).setConstant(-1.0);
     if (!optimise(structural_ + rows_)) return false;
-    if (cost_.tail(rows_).dot(artificial_values()) < -kFeasibilityTolerance) return false;
+    if (artificial_sum() > kFeasibilityTolerance) return false;
     // Artificials still basic (at zero) leave for a structural column that can replace them.
     for (Eigen::Index r = 0; r < rows_; ++r) {
       if (basis_[static_cast<std::size_t>(r)] < structural_) continue;
@@ -112,12 +112,13 @@ class Simplex {
     values_ = lu_.solve(b_);
   }
 
-  Eigen::VectorXd artificial_values() {
+  // Σ of the artificials' values at the current basis (phase I's −objective).
+  double artificial_sum() {
     factor();
-    Eigen::VectorXd out = Eigen::VectorXd::Zero(rows_);
+    double sum = 0.0;
     for (Eigen::Index r = 0; r < rows_; ++r)
-      if (basis_[static_cast<std::size_t>(r)] >= structural_) out[basis_[static_cast<std::size_t>(r)] - structural_] = values_[r];
-    return out;
+      if (basis_[static_cast<std::size_t>(r)] >= structural_) sum += values_[r];
+    return sum;
   }
 
   // Pivots over the columns [0, columns) until no reduced cost is positive (true) or the
