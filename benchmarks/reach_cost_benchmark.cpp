@@ -32,7 +32,7 @@ struct Setup {
   reachgrasp::PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
   reachgrasp::Experiment experiment = reachgrasp::load_experiment(
       std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {}, loader);
-  reachgrasp::Reachability reachability{*experiment.hand, &experiment.problem->solid(), experiment.search.reach};
+  reachgrasp::Reachability reachability{*experiment.hand, experiment.problem->solid(), experiment.search.reach};
   Eigen::VectorXd found;
   std::vector<reachgrasp::IkRequest> reachable, unreachable;
 
@@ -40,7 +40,7 @@ struct Setup {
     const reachgrasp::SearchResult result = reachgrasp::run_search(experiment);
     if (result.status != reachgrasp::SearchStatus::found) throw std::runtime_error("ex3 found no grasp");
     found = result.ik.variables;
-    const std::size_t ring = experiment.problem->object().size();
+    const std::size_t ring = experiment.problem->size();
     std::mt19937_64 random(7);
     std::uniform_int_distribution<int> near(-3, 3), far(40, 120), sign(0, 1);
     for (int trial = 0; trial < 400 && (reachable.size() < 50 || unreachable.size() < 50); ++trial) {
@@ -52,7 +52,7 @@ struct Setup {
         grasp.push_back(static_cast<std::size_t>((static_cast<long>(contact) + shift + 10 * static_cast<long>(ring)) %
                                                  static_cast<long>(ring)));
       }
-      const reachgrasp::IkRequest target{reachgrasp::contact_targets(experiment.problem->object(), grasp), &found, &reachability};
+      const reachgrasp::IkRequest target{reachgrasp::contact_targets(experiment.problem->surface(), grasp), &found, &reachability};
       if (!reachability.contacts_compatible(target.targets)) continue;
       const bool solved = experiment.ik->solve(*experiment.hand, target).status == reachgrasp::IkStatus::solved;
       if (want_near && solved && reachable.size() < 50) reachable.push_back(target);

@@ -11,8 +11,10 @@ function(reachgrasp_framework_library target)
   target_include_directories(${target} PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  # Installed, each finds the others beside it (the app needs reachgrasp_qhull).
   set_target_properties(${target} PROPERTIES
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   install(TARGETS ${target} EXPORT reachgraspTargets LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
   install(DIRECTORY include/reachgrasp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")

@@ -103,7 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const reachgrasp::Experiment experiment = reachgrasp::load_experiment(REACHGRASP_FUZZ_EXPERIMENT, overrides, loader);
     if (!grasp) return 0;
-    reachgrasp::check_contacts(*grasp, experiment.hand->finger_count(), experiment.problem->object().size(), where);
+    reachgrasp::check_contacts(*grasp, experiment.hand->finger_count(), experiment.problem->size(), where);
     const std::string json = reachgrasp::check_json(experiment, reachgrasp::check_grasp(experiment, *grasp));
     if (json.empty()) __builtin_trap();
   } catch (const reachgrasp::InputError&) {

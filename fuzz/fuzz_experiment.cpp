@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const reachgrasp::Experiment experiment = reachgrasp::load_experiment(file, {}, loader);
     // A loaded experiment is complete: an object of >= 3 points, every plugin.
-    if (!experiment.problem || experiment.problem->object().size() < 3 || !experiment.hand || !experiment.fc_test ||
+    if (!experiment.problem || experiment.problem->size() < 3 || !experiment.hand || !experiment.fc_test ||
         !experiment.sampler || !experiment.ik)
       __builtin_trap();
   } catch (const reachgrasp::InputError&) {

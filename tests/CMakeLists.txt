@@ -27,12 +27,11 @@ if(CONFORMANCE_TEST_SOURCES)
   target_link_libraries(conformance_tests PRIVATE reachgrasp_app GTest::gtest_main)
   target_compile_definitions(conformance_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
   gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
-  set(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS ON)  # the hand suite runs free_fingertips
 endif()
 
-# Test-only plugin libraries (never installed): two the loader must refuse, and a hand
-# of free fingertips for runs with more than two fingers, an IK solver that never converges.
-foreach(test_plugin hand_bad_abi hand_no_factory hand_free_fingertips ik_stalling)
+# Test-only plugin libraries (never installed): two the loader must refuse, and an IK
+# solver that never converges.
+foreach(test_plugin hand_bad_abi hand_no_factory ik_stalling)
   add_library(reachgrasp_${test_plugin} MODULE plugins/${test_plugin}.cpp)
   target_link_libraries(reachgrasp_${test_plugin} PRIVATE reachgrasp)
   set_target_properties(reachgrasp_${test_plugin} PROPERTIES
@@ -48,8 +47,7 @@ find_package(SQLite3 REQUIRED)
 target_link_libraries(e2e_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
-add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_hand_free_fingertips
-                 reachgrasp_ik_stalling)
+add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_ik_stalling)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
 # An out-of-tree hand plugin builds against the INSTALLED package and runs an experiment.
@@ -63,9 +61,6 @@ add_test(NAME hostile_inputs
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.sh" "$<TARGET_FILE:reachgrasp_cli>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
 
-if(REACHGRASP_CONFORMANCE_NEEDS_TEST_PLUGINS)
-  add_dependencies(conformance_tests reachgrasp_hand_free_fingertips)
-endif()
 
 # The URDF hands against geometry of the test's own: KDL (kdl_parser: Debian
 # libkdl-parser-dev) for their kinematics, urdfdom for their collision elements.

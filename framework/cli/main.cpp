@@ -181,11 +181,10 @@ int run(const CommandLine& line) {
   const SearchResult result = run_search(experiment);
   std::vector<std::pair<std::string, std::string>> files;
   FigureOptions figure;
-  figure.friction = experiment.problem->friction();
+  figure.friction = experiment.problem->friction().mu;
   figure.finger_names = experiment.hand->finger_names();
-  figure.thickness = experiment.problem->solid().thickness();
   figure.title = fs::path(line.experiment).filename().string() + ": " + to_string(result.status);
-  if (experiment.output.figure) files.emplace_back("figure.svg", render_figure_svg(experiment.problem->object(), result, figure));
+  if (experiment.output.figure) files.emplace_back("figure.svg", render_figure_svg(*experiment.problem, result, figure));
   const double total_seconds = seconds_since(begin);
   files.insert(files.begin(), {"result.json", result_json(experiment, result, {{"setup", setup_seconds},
                                                                                {"total", total_seconds}})});
@@ -210,7 +209,7 @@ int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
-  check_contacts(grasp, experiment.hand->finger_count(), experiment.problem->object().size(), "--contacts " + line.contacts);
+  check_contacts(grasp, experiment.hand->finger_count(), experiment.problem->size(), "--contacts " + line.contacts);
   std::cout << check_json(experiment, check_grasp(experiment, grasp)) << std::flush;
   if (!std::cout) throw InputError("standard output: cannot write the result (" + std::string(std::strerror(errno)) + ")");
   return g_interrupt.load() ? interrupted_exit_code() : 0;

@@ -38,7 +38,7 @@ void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name << (c.urdf_han
 const HandCase kHands[] = {
     {"two_finger_opening", REACHGRASP_PLUGIN_DIR, {10.0, 10.0, M_PI}},
     {"sah", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}},
-    {"free_fingertips", std::string(REACHGRASP_BINARY_DIR) + "/test_plugins", {10.0}},
+    {"free_fingertips", REACHGRASP_PLUGIN_DIR, {10.0}},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "sah"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "allegro"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett"},

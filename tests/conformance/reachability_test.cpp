@@ -103,7 +103,7 @@ class SahReachability : public ::testing::Test {
     solid_.emplace(object_->points(), 20.0);
     reference_solid_.contour = object_->points();
     reference_solid_.half_thickness = 10.0;
-    targets_ = contact_targets(*object_, Grasp{67, 300, 267, 233});
+    targets_ = contact_targets(object_->surface(), Grasp{67, 300, 267, 233});
     if (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()).starts_with("Residual")) {
       q_ = hand_->starting_postures(targets_)[3];
       return;
@@ -274,9 +274,9 @@ TEST_F(SahReachability, ContactsCloserThanTheFingertipsAllowAreIncompatible) {
 
   const PluginPtr<Hand> pinch = loader_.load<Hand>("two_finger_opening");
   const Reachability points(*pinch, &*solid_, criterion_);
-  ContactTargets two = contact_targets(*object_, Grasp{67, 300});
+  ContactTargets two = contact_targets(object_->surface(), Grasp{67, 300});
   EXPECT_TRUE(points.contacts_compatible(two, &why)) << why;
-  two = contact_targets(*object_, Grasp{67, 67});
+  two = contact_targets(object_->surface(), Grasp{67, 67});
   EXPECT_FALSE(points.contacts_compatible(two, &why));
   EXPECT_NE(why.find("share a contact point"), std::string::npos) << why;
 }
@@ -347,7 +347,7 @@ TEST(UrdfReachability, AllegroResidualJacobianMatchesFiniteDifferences) {
   criterion.normal_tolerance_deg = 0.5;
   criterion.penetration_tolerance = 0.2;
   const Reachability reachability(*hand, &solid, criterion);
-  const ContactTargets targets = contact_targets(object, Grasp{395, 29, 183, 213});
+  const ContactTargets targets = contact_targets(object.surface(), Grasp{395, 29, 183, 213});
   const std::vector<Eigen::VectorXd> postures = hand->starting_postures(targets);
   std::mt19937_64 random(43);
   std::normal_distribution<double> noise(0.0, 1.0);

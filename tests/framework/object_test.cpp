@@ -605,7 +605,7 @@ TEST(ObjectSpecTest, Errors) {
   bad.shape = "blob";
   EXPECT_EQ(error_of(bad),
             "experiments/x.ini: [object] shape = blob: expected one of rectangle, trapezium, "
-            "ellipse, star, polygon, point_file");
+            "ellipse, star, polygon, point_file, sphere, box, cylinder, superquadric, mesh");
 
   bad = spec;
   bad.points = 3;

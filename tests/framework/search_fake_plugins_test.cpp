@@ -20,8 +20,8 @@ namespace {
 
 // The paper's rectangle, 12 x 6, 200 points: k = 0..66 on the bottom face (y = -3) and
 // 100..166 on the top face (y = +3), x = -6 + 0.18 (k + 0.5) and 6 - 0.18 (k + 0.5 - 100).
-GraspProblem rectangle(double friction) {
-  return GraspProblem(resample_polygon({{-6, -3}, {6, -3}, {6, 3}, {-6, 3}}, 200, "rectangle 12 x 6"), friction, 20.0);
+PlanarProblem rectangle(double friction) {
+  return PlanarProblem(resample_polygon({{-6, -3}, {6, -3}, {6, 3}, {-6, 3}}, 200, "rectangle 12 x 6"), friction, 20.0);
 }
 
 // Two fingertips free in the plane, each within a box: finger 0 at x in [2, 4] on the
@@ -80,14 +80,14 @@ class ClampingIk final : public IkSolver {
 // whose primitive wrenches it is given, and can refuse every grasp.
 class RecordingFcTest final : public ForceClosureTest {
  public:
-  RecordingFcTest(const GraspProblem& problem, bool refuse_all) : problem_(problem), refuse_all_(refuse_all) {}
+  RecordingFcTest(const PlanarProblem& problem, bool refuse_all) : problem_(problem), refuse_all_(refuse_all) {}
   mutable std::size_t calls = 0, contacts_matching = 0;
 
  protected:
   FcResult do_evaluate(const Eigen::Ref<const Eigen::MatrixXd>& wrenches, std::size_t,
                        const GraspContacts* contacts) const override {
     ++calls;
-    bool matching = contacts != nullptr && std::abs(contacts->friction - problem_.friction()) == 0.0;
+    bool matching = contacts != nullptr && std::abs(contacts->friction - problem_.friction().mu) == 0.0;
     for (Eigen::Index i = 0; matching && i < contacts->points.cols(); ++i) {
       const Object& object = problem_.object();
       const auto k = static_cast<std::size_t>(
@@ -103,7 +103,7 @@ class RecordingFcTest final : public ForceClosureTest {
   }
 
  private:
-  const GraspProblem& problem_;
+  const PlanarProblem& problem_;
   bool refuse_all_;
 };
 
@@ -121,7 +121,7 @@ class FirstGrasps final : public BoxSampler {
 };
 
 TEST(SearchWithFakePlugins, WalksAlongTheFacesFromAGivenStartToTheGraspTheHandReaches) {
-  const GraspProblem problem = rectangle(0.5);
+  const PlanarProblem problem = rectangle(0.5);
   const BoxedTips hand;
   const RecordingFcTest fc_test(problem, false);
   const FirstGrasps sampler;
@@ -151,7 +151,7 @@ TEST(SearchWithFakePlugins, WalksAlongTheFacesFromAGivenStartToTheGraspTheHandRe
 }
 
 TEST(SearchWithFakePlugins, TheSelectedFcTestDecidesTheStarts) {
-  const GraspProblem problem = rectangle(0.5);
+  const PlanarProblem problem = rectangle(0.5);
   const BoxedTips hand;
   const RecordingFcTest fc_test(problem, true);
   const FirstGrasps sampler;

@@ -112,7 +112,7 @@ TEST(Search, RestartsFromGraspsOutsideEveryExploredBox) {
   // start's ε is above the 90th percentile of the ε of uniformly random FC grasps outside
   // the boxes explored before it (by chance below it with probability 0.9^100 < 3e-5),
   // never a boundary grasp of ε near 0.
-  const WrenchModel& wrenches = experiment.problem->wrenches();
+  const WrenchModel& wrenches = experiment.problem->planar()->wrenches();
   std::mt19937_64 random(7);
   std::uniform_int_distribution<std::size_t> contact(0, wrenches.object().size() - 1);
   for (std::size_t s = 0; s < r.starts.size(); ++s) {

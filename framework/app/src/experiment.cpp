@@ -17,6 +17,7 @@
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
 #include "reachgrasp/plugin_call.hpp"
+#include "reachgrasp/spatial_problem.hpp"
 #include "text.hpp"
 
 namespace po = boost::program_options;
@@ -354,36 +355,50 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   {
     po::options_description options("[object]");
     options.add_options()
-        ("shape", po::value(&spec.shape)->default_value(""), "rectangle | trapezium | ellipse | star | polygon | point_file")
-        ("points", option(&spec.points), "boundary points after resampling (>= 8)")
-        ("width", option(&spec.width), "rectangle: extent along x")
-        ("height", option(&spec.height), "rectangle, trapezium: extent along y")
+        ("shape", po::value(&spec.shape)->default_value(""),
+         "planar: rectangle | trapezium | ellipse | star | polygon | point_file; 3-D: sphere | box | cylinder | superquadric | mesh")
+        ("points", option(&spec.points), "boundary points after resampling; 3-D: contact candidates, at least (>= 8)")
+        ("width", option(&spec.width), "rectangle, box: extent along x")
+        ("height", option(&spec.height), "rectangle, trapezium, box: extent along y")
+        ("depth", option(&spec.depth), "box: extent along z")
+        ("radius", option(&spec.radius), "sphere, cylinder: radius")
+        ("length", option(&spec.length), "cylinder: extent along its axis z")
+        ("c", option(&spec.c), "superquadric: semi-axis along z")
+        ("e1", option(&spec.e1), "superquadric: exponent along z, in (0, 2]")
+        ("e2", option(&spec.e2), "superquadric: exponent round z, in (0, 2]")
+        ("unit", option(&spec.unit), "mesh: the file's length unit, m | cm | mm | in (objects are in mm)")
         ("bottom", option(&spec.bottom), "trapezium: bottom edge length")
         ("top", option(&spec.top), "trapezium: top edge length")
-        ("a", option(&spec.a), "ellipse: semi-axis along x")
-        ("b", option(&spec.b), "ellipse: semi-axis along y")
-        ("scale", option(&spec.scale), "star: scale of r(phi)")
+        ("a", option(&spec.a), "ellipse, superquadric: semi-axis along x")
+        ("b", option(&spec.b), "ellipse, superquadric: semi-axis along y")
+        ("scale", option(&spec.scale), "star: scale of r(phi); mesh: object units per file unit, after unit")
         ("p", option(&spec.p), "star: r(phi) = p / (1 + eps cos(m phi))")
         ("eps", option(&spec.eps), "star: eccentricity, 0 <= eps < 1")
         ("m", option(&spec.m), "star: number of lobes")
-        ("file", po::value(&object_file)->default_value(""), "polygon, point_file: data file, relative to the experiment file")
-        ("thickness", option(&spec.thickness), "every shape: the object is a prism this thick, centred on the contact plane (> 0)");
+        ("file", po::value(&object_file)->default_value(""), "polygon, point_file, mesh: data file, relative to the experiment file")
+        ("thickness", option(&spec.thickness), "every planar shape: the object is a prism this thick, centred on the contact plane (> 0)");
     spec.given_keys = store_section("object", options, entries, config);
     spec.origin = name;
     if (!object_file.empty()) spec.file = fs::path(object_file).is_absolute() ? fs::path(object_file)
                                                                                : file.parent_path() / object_file;
     require(!spec.shape.empty(), config, name, "object", "shape",
-            "a shape: rectangle, trapezium, ellipse, star, polygon or point_file");
+            "a shape: rectangle, trapezium, ellipse, star, polygon, point_file, sphere, box, cylinder, superquadric or mesh");
   }
+  const bool spatial = is_spatial_shape(spec.shape);
   // [contact]
-  double friction = 0.5;
+  FrictionModel friction;
   {
     po::options_description options("[contact]");
-    options.add_options()("friction", option(&friction),
-                          "Coulomb friction coefficient mu (>= 0; 0 is frictionless)");
-    store_section("contact", options, entries, config);
-    require(std::isfinite(friction) && friction >= 0.0, config, name, "contact", "friction",
+    options.add_options()
+        ("friction", option(&friction.mu), "Coulomb friction coefficient mu (>= 0; 0 is frictionless)")
+        ("edges", option(&friction.edges), "3-D objects: edges m of the linearised friction cone (>= 3)");
+    const std::set<std::string> given = store_section("contact", options, entries, config);
+    require(std::isfinite(friction.mu) && friction.mu >= 0.0, config, name, "contact", "friction",
             "a finite friction coefficient >= 0");
+    require(!given.count("edges") || spatial, config, name, "contact", "edges",
+            "no edges key for a planar object (its friction cone has two edges)");
+    require(friction.edges >= 3 && friction.edges <= 64, config, name, "contact", "edges",
+            "a number of cone edges in 3..64");
   }
   // Plugins.
   experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, includes, loader, config);
@@ -429,11 +444,16 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
 
   // The object, then what depends on it and on the plugins together.
-  experiment.problem = std::make_shared<const GraspProblem>(make_object(spec, stop), friction, spec.thickness);
+  if (spatial) {
+    SpatialObject object = make_spatial_object(spec);
+    experiment.problem = std::make_shared<const SpatialProblem>(std::move(object.mesh), friction, std::move(object.description));
+  } else {
+    experiment.problem = std::make_shared<const PlanarProblem>(make_object(spec, stop), friction.mu, spec.thickness);
+  }
   if (!start.empty() && start != "random") {
     const std::string where = location_of(config, name, "search", "start");
     search.start = parse_contacts(start, where);
-    check_contacts(*search.start, experiment.hand->finger_count(), experiment.problem->object().size(), where);
+    check_contacts(*search.start, experiment.hand->finger_count(), experiment.problem->size(), where);
   }
   const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
                                             [&] { return experiment.ik->supports(*experiment.hand); });
@@ -441,9 +461,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     throw UnsupportedCombination(location_of(config, name, "ik", "plugin") + ": cannot work with [hand] plugin = " +
                      experiment.hand->name() + ": " + ik.reason);
   const Capability fc = detail::call_plugin(ForceClosureTest::kKind, *experiment.fc_test, "supports", [&] {
-    const WrenchModel& wrenches = experiment.problem->wrenches();
-    return experiment.fc_test->supports(experiment.hand->finger_count(), wrenches.wrenches_per_contact(),
-                                        wrenches.dimension());
+    return experiment.fc_test->supports(experiment.hand->finger_count(), experiment.problem->wrenches_per_contact(),
+                                        experiment.problem->dimension());
   });
   if (!fc.supported)
     throw UnsupportedCombination(location_of(config, name, "fc_test", "plugin") + ": cannot decide grasps of [hand] plugin = " +

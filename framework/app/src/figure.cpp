@@ -8,15 +8,19 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "reachgrasp/convex_body.hpp"
+#include "reachgrasp/mesh.hpp"
 #include "reachgrasp/object.hpp"
+#include "reachgrasp/problem.hpp"
 #include "reachgrasp/search.hpp"
 
 namespace reachgrasp {
@@ -167,29 +171,57 @@ std::size_t finger_count_of(const SearchResult& result, const FigureOptions& opt
   return options.finger_names.size();
 }
 
+// A 3-D object drawn in orthographic projection: seen from azimuth 35°, elevation 25°
+// (x right and towards the viewer, z up).
+struct SpatialView {
+  Eigen::Vector3d right, up, towards;  // the screen's axes, and the direction to the viewer
+  Vector2d centre = Vector2d::Zero();
+  double left = 0, top = 0, scale = 1.0;
+  SpatialView() {
+    const double azimuth = 35.0 * std::numbers::pi / 180, elevation = 25.0 * std::numbers::pi / 180;
+    towards = {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation)};
+    right = Eigen::Vector3d::UnitZ().cross(towards).normalized();
+    up = towards.cross(right);
+  }
+  Vector2d plane(const Eigen::Vector3d& p) const { return {right.dot(p), up.dot(p)}; }
+  Vector2d operator()(const Eigen::Vector3d& p) const {
+    const Vector2d q = plane(p);
+    return {left + 0.5 * kPanel + (q.x() - centre.x()) * scale, top + 0.5 * kPanel - (q.y() - centre.y()) * scale};
+  }
+};
+
+// What is drawn of the object: a contour (the object plane), or a 3-D mesh (a projection).
+struct Drawn {
+  const ContactSurface& surface;
+  const std::string& description;
+  const Object* contour;     // planar
+  const TriangleMesh* mesh;  // 3-D
+};
+
 class Figure {
  public:
-  Figure(const Object& object, const SearchResult& result, const FigureOptions& options)
-      : object_(object), result_(result), options_(options), fingers_(finger_count_of(result, options)) {
-    const std::size_t n = object.size();
+  Figure(const Drawn& drawn, const SearchResult& result, const FigureOptions& options)
+      : drawn_(drawn), result_(result), options_(options), fingers_(finger_count_of(result, options)) {
+    const std::size_t n = drawn.surface.size();
     require(std::isfinite(options.friction) && options.friction >= 0,
             "friction " + value(options.friction) + ": expected a finite value >= 0");
     if (result.has_grasp) check_grasp(result.grasp, n, "grasp");
     for (const Grasp& start : result.starts) check_grasp(start, n, "start");
     for (std::size_t j = 0; j < result.icrs.size(); ++j)
       for (const ContactRegion& region : result.icrs[j].regions.box.regions()) {
-        require(region.interval() != nullptr,
+        require(region.interval() != nullptr || !drawn.contour,
                 "ICRS " + std::to_string(j + 1) + " has a region that is not an interval of the contour");
         require(region.surface_size() == n, "ICRS " + std::to_string(j + 1) + " has an interval of a ring of " +
                                                 std::to_string(region.surface_size()) + " points, the object has " +
                                                 std::to_string(n));
       }
-    two_panels_ = fingers_ == 2;
+    two_panels_ = fingers_ == 2 && drawn.contour;
     width_ = 2 * kMargin + kPanel + (two_panels_ ? kGap + kPanel : 0.0);
   }
 
   std::string render() {
-    object_panel();
+    if (drawn_.contour) object_panel();
+    else spatial_panel();
     if (two_panels_) grasp_space_panel();
     double y = kTop + kPanel + kBelowPanels;
     y = legend(y);
@@ -240,8 +272,92 @@ class Figure {
           << "<path d=\"" << d << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n</g>\n";
   }
 
+  // The mesh's faces that face the viewer, far first, shaded by their slant; the last ICRS's
+  // regions as dots in their fingers' colours; the final contacts with their cones' edges
+  // (drawn outside the object, where the finger comes from); the hand's links and tips.
+  void spatial_panel() {
+    const TriangleMesh& mesh = *drawn_.mesh;
+    const ContactSurface& surface = drawn_.surface;
+    const SearchResult& result = result_;
+    SpatialView view;
+    Bounds bounds;
+    for (Eigen::Index k = 0; k < mesh.vertices.cols(); ++k) bounds.add(view.plane(mesh.vertices.col(k)));
+    for (const Eigen::Vector3d& tip : result.hand.fingertips) bounds.add(view.plane(tip));
+    for (const auto& link : result.hand.links)
+      for (const Eigen::Vector3d& p : link) bounds.add(view.plane(p));
+    const double size = bounds.extent() > 0 ? bounds.extent() : 1.0;
+    view.left = kMargin;
+    view.top = kTop;
+    view.centre = 0.5 * (bounds.lo + bounds.hi);
+    view.scale = (kPanel - 2 * kInset) / size;
+    body_ << "<g class=\"panel-object\">\n"
+          << "<rect class=\"frame\" x=\"" << num(view.left) << "\" y=\"" << num(view.top) << "\" width=\""
+          << num(kPanel) << "\" height=\"" << num(kPanel) << "\" fill=\"none\" stroke=\"#cccccc\"/>\n";
+
+    std::vector<std::pair<double, std::size_t>> facing;  // depth, face
+    const auto corner = [&](std::size_t f, int c) { return Eigen::Vector3d(mesh.vertices.col(mesh.faces[f][c])); };
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      const Eigen::Vector3d normal = (corner(f, 1) - corner(f, 0)).cross(corner(f, 2) - corner(f, 0));
+      if (normal.dot(view.towards) > 0) facing.emplace_back(view.towards.dot(corner(f, 0) + corner(f, 1) + corner(f, 2)), f);
+    }
+    std::sort(facing.begin(), facing.end());
+    body_ << "<g class=\"mesh\" stroke-width=\"0.3\">\n";
+    for (const auto& [depth, f] : facing) {
+      const Eigen::Vector3d normal = (corner(f, 1) - corner(f, 0)).cross(corner(f, 2) - corner(f, 0)).normalized();
+      const int grey = static_cast<int>(std::lround(150 + 95 * normal.dot(view.towards)));
+      const std::string colour = "rgb(" + std::to_string(grey) + "," + std::to_string(grey) + "," + std::to_string(grey) + ")";
+      body_ << "<polygon class=\"face\" fill=\"" << colour << "\" stroke=\"" << colour << "\" points=\""
+            << points_attribute({view(corner(f, 0)), view(corner(f, 1)), view(corner(f, 2))}) << "\"/>\n";
+    }
+    body_ << "</g>\n";
+
+    // A point is drawn where it faces the viewer (its outward normal, −n, towards it).
+    const auto visible = [&](std::size_t k) { return -surface.normal(k).dot(view.towards) > 0; };
+    if (!result.icrs.empty()) {
+      const std::size_t j = result.icrs.size() - 1;
+      const RegionSet& box = result.icrs[j].regions.box;
+      body_ << "<g class=\"icrs\" fill-opacity=\"0.8\">\n";
+      for (std::size_t i = 0; i < box.finger_count(); ++i) {
+        body_ << "<g class=\"icr\" data-icrs=\"" << j + 1 << "\" data-finger=\"" << i << "\" fill=\""
+              << finger_colour(i) << "\">\n";
+        for (std::size_t m = 0; m < box.region(i).size(); ++m)
+          if (const std::size_t k = box.region(i).at(m); visible(k)) circle(view(surface.point(k)), 2.2, "class=\"member\"");
+        body_ << "</g>\n";
+      }
+      body_ << "</g>\n";
+    }
+    body_ << "<g class=\"hand\" stroke=\"" << kHandColour << "\" fill=\"none\">\n";
+    for (const auto& link : result.hand.links) {
+      std::vector<Vector2d> path;
+      for (const Eigen::Vector3d& p : link)
+        if (p.allFinite()) path.push_back(view(p));
+      body_ << "<polyline class=\"link\" stroke-width=\"2.5\" stroke-opacity=\"0.8\" points=\"" << points_attribute(path)
+            << "\"/>\n";
+    }
+    body_ << "</g>\n";
+    if (result.has_grasp) {
+      const double length = kConeLength * size, mu = std::min(options_.friction, 1e4);
+      for (std::size_t i = 0; i < result.grasp.size(); ++i) {
+        const std::size_t k = result.grasp[i];
+        const Eigen::Vector3d p = surface.point(k), n = surface.normal(k), t = surface.tangent(k), b = n.cross(t);
+        body_ << "<g class=\"cone\" data-finger=\"" << i << "\" stroke=\"" << finger_colour(i) << "\">\n";
+        for (int e = 0; e < 8; ++e) {
+          const double theta = 2 * std::numbers::pi * e / 8;
+          const Eigen::Vector3d f = (n + mu * (std::cos(theta) * t + std::sin(theta) * b)).normalized();
+          line(view(p), view(p - length * f), "class=\"cone-edge\" stroke-width=\"1.2\"");
+        }
+        body_ << "</g>\n";
+        circle(view(p), 4.5, "class=\"contact\" data-finger=\"" + std::to_string(i) + "\" fill=\"" +
+                                 finger_colour(i) + "\" stroke=\"#000000\"");
+      }
+    }
+    for (std::size_t i = 0; i < result.hand.fingertips.size(); ++i)
+      if (result.hand.fingertips[i].allFinite()) cross(view(result.hand.fingertips[i]), 5, finger_colour(i), i);
+    body_ << "</g>\n";
+  }
+
   void object_panel() {
-    const Object& object = object_;
+    const Object& object = *drawn_.contour;
     const SearchResult& result = result_;
     Bounds object_bounds;
     for (const Vector2d& p : object.points()) object_bounds.add(p);
@@ -409,7 +525,7 @@ class Figure {
     GraspView view;
     view.left = kMargin + kPanel + kGap;
     view.top = kTop;
-    view.n = static_cast<double>(object_.size());
+    view.n = static_cast<double>(drawn_.surface.size());
     const double cell = kPanel / view.n;
 
     body_ << "<g class=\"panel-grasp-space\">\n"
@@ -528,7 +644,7 @@ class Figure {
                          ", starts: " + std::to_string(result.starts.size());
     if (!result.starts.empty()) search += ", first start #1: " + result.starts.front().to_string();
     lines.push_back(search);
-    lines.push_back("object: " + object_.description() + ", N = " + std::to_string(object_.size()) +
+    lines.push_back("object: " + drawn_.description + ", N = " + std::to_string(drawn_.surface.size()) +
                     ", μ = " + value(options_.friction));
     if (options_.thickness > 0)
       lines.push_back("solid: a prism " + value(options_.thickness) + " thick, the contour its cross-section at the contacts");
@@ -542,7 +658,7 @@ class Figure {
     return y;
   }
 
-  const Object& object_;
+  const Drawn& drawn_;
   const SearchResult& result_;
   const FigureOptions& options_;
   std::size_t fingers_;
@@ -554,7 +670,15 @@ class Figure {
 }  // namespace
 
 std::string render_figure_svg(const Object& object, const SearchResult& result, const FigureOptions& options) {
-  return Figure(object, result, options).render();
+  return Figure({object.surface(), object.description(), &object, nullptr}, result, options).render();
+}
+
+std::string render_figure_svg(const GraspProblem& problem, const SearchResult& result, FigureOptions options) {
+  if (const PlanarProblem* planar = problem.planar()) {
+    options.thickness = planar->solid()->thickness();
+    return render_figure_svg(planar->object(), result, options);
+  }
+  return Figure({problem.surface(), problem.description(), nullptr, problem.mesh()}, result, options).render();
 }
 
 }  // namespace reachgrasp

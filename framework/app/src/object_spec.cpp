@@ -5,17 +5,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
 #include "contour_file.hpp"
+#include "reachgrasp/mesh_file.hpp"
 #include "reachgrasp/contour.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/format.hpp"
 
 namespace reachgrasp {
 namespace {
+
+namespace fs = std::filesystem;
+
+// The most contact candidates of a 3-D object (memory: ~1 kB a point, most of it the
+// primitive wrenches and the search's index of boxes).
+constexpr std::size_t kMaxSpatialPoints = 100000;
+
+// Millimetres per unit of a mesh file, or nullopt for a unit this does not know.
+std::optional<double> millimetres_per(const std::string& unit) {
+  if (unit == "m") return 1000.0;
+  if (unit == "cm") return 10.0;
+  if (unit == "mm") return 1.0;
+  if (unit == "in") return 25.4;
+  return std::nullopt;
+}
 
 using Eigen::Vector2d;
 
@@ -33,6 +54,11 @@ const std::vector<Shape>& shapes() {
       {"star", {"shape", "points", "scale", "p", "eps", "m", "thickness"}},
       {"polygon", {"shape", "points", "file", "thickness"}},
       {"point_file", {"shape", "file", "thickness"}},
+      {"sphere", {"shape", "points", "radius"}},
+      {"box", {"shape", "points", "width", "height", "depth"}},
+      {"cylinder", {"shape", "points", "radius", "length"}},
+      {"superquadric", {"shape", "points", "a", "b", "c", "e1", "e2"}},
+      {"mesh", {"shape", "points", "file", "unit", "scale"}},
   };
   return all;
 }
@@ -65,7 +91,7 @@ void validate(const ObjectSpec& spec) {
     if (std::find(shape->keys.begin(), shape->keys.end(), key) == shape->keys.end())
       throw InputError(section(spec) + key + " does not apply to shape " + spec.shape);
 
-  require_length(spec, "thickness", spec.thickness);
+  if (!is_spatial_shape(spec.shape)) require_length(spec, "thickness", spec.thickness);
   if (spec.shape != "point_file" && spec.points < 8)
     throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
                      ": too few points: expected at least 8");
@@ -90,9 +116,48 @@ void validate(const ObjectSpec& spec) {
     if (spec.m < 1)
       throw InputError(section(spec) + "m = " + std::to_string(spec.m) +
                        ": expected a number of lobes >= 1");
+  } else if (spec.shape == "sphere") {
+    require_length(spec, "radius", spec.radius);
+  } else if (spec.shape == "box") {
+    for (const auto& [key, value] : {std::pair{"width", spec.width}, {"height", spec.height}, {"depth", spec.depth}})
+      require_length(spec, key, value);
+  } else if (spec.shape == "cylinder") {
+    require_length(spec, "radius", spec.radius);
+    require_length(spec, "length", spec.length);
+  } else if (spec.shape == "superquadric") {
+    for (const auto& [key, value] : {std::pair{"a", spec.a}, {"b", spec.b}, {"c", spec.c}}) require_length(spec, key, value);
+    for (const auto& [key, value] : {std::pair{"e1", spec.e1}, {"e2", spec.e2}})
+      if (!(value > 0.0 && value <= 2.0))
+        throw InputError(section(spec) + key + " = " + format_number(value) + ": expected an exponent in (0, 2]");
   } else if (spec.file.empty()) {
     throw InputError(section(spec) + "file is required for shape " + spec.shape);
   }
+  if (spec.shape == "mesh") {
+    require_length(spec, "scale", spec.scale);
+    if (!millimetres_per(spec.unit))
+      throw InputError(section(spec) + "unit = " + spec.unit + ": expected one of m, cm, mm, in");
+  }
+  if (is_spatial_shape(spec.shape) && spec.points > kMaxSpatialPoints)
+    throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
+                     ": too many points for a 3-D object: expected at most " + std::to_string(kMaxSpatialPoints));
+}
+
+// The mesh reader of reachgrasp_mesh_io, loaded from beside this library at its first use.
+ClosedMeshReader mesh_reader() {
+#ifdef REACHGRASP_MESH_IO_FILE
+  static const ClosedMeshReader reader = [] {
+    const fs::path file = boost::dll::this_line_location().parent_path() / REACHGRASP_MESH_IO_FILE;
+    static boost::dll::shared_library library;
+    std::error_code error;
+    library.load(file, error, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
+    if (error || !library.has("reachgrasp_read_closed_mesh_file"))
+      throw InputError("cannot load the mesh reader " + file.string() + (error ? ": " + error.message() : ""));
+    return library.get<const ClosedMeshReader>("reachgrasp_read_closed_mesh_file");
+  }();
+  return reader;
+#else
+  throw InputError("this reachgrasp was built without mesh files (assimp, libassimp-dev, was not found)");
+#endif
 }
 
 }  // namespace
@@ -167,6 +232,57 @@ Object make_object(const ObjectSpec& spec, const StopToken& stop) {
   }
   return Object(std::move(contour.points), std::move(contour.normals),
                 "point_file " + spec.file.string() + ", " + std::to_string(n) + " points");
+}
+
+bool is_spatial_shape(const std::string& shape) {
+  return shape == "sphere" || shape == "box" || shape == "cylinder" || shape == "superquadric" || shape == "mesh";
+}
+
+SpatialObject make_spatial_object(const ObjectSpec& spec) {
+  validate(spec);
+  if (!is_spatial_shape(spec.shape)) throw std::logic_error("make_spatial_object: " + spec.shape + " is planar");
+  const auto points = static_cast<double>(spec.points);
+  // Rings along z for about `points` vertices, twice as many meridians round it.
+  const auto along = static_cast<std::size_t>(std::ceil(0.5 * (1.0 + std::sqrt(2.0 * points - 3.0))));
+  SpatialObject object;
+  std::string& description = object.description;
+  if (spec.shape == "sphere") {
+    object.mesh = sphere_mesh(spec.radius, 2 * along, along);
+    description = "sphere radius " + format_number(spec.radius);
+  } else if (spec.shape == "superquadric") {
+    object.mesh = superquadric_mesh({spec.a, spec.b, spec.c}, spec.e1, spec.e2, 2 * along, along);
+    description = "superquadric " + format_number(spec.a) + " x " + format_number(spec.b) + " x " +
+                  format_number(spec.c) + " (semi-axes), e1 " + format_number(spec.e1) + ", e2 " + format_number(spec.e2);
+  } else if (spec.shape == "box") {
+    const auto per_edge = static_cast<std::size_t>(std::ceil(std::sqrt(std::max(points - 2.0, 6.0) / 6.0)));
+    object.mesh = box_mesh({spec.width, spec.height, spec.depth}, per_edge);
+    description = "box " + format_number(spec.width) + " x " + format_number(spec.height) + " x " +
+                  format_number(spec.depth);
+  } else if (spec.shape == "cylinder") {
+    // The side in near-square cells: around cells of 2πr/around by length/along.
+    const double circumference = 2.0 * std::numbers::pi * spec.radius;
+    const double cell = std::sqrt(circumference * spec.length / points);
+    const auto around = static_cast<std::size_t>(std::max(8.0, std::ceil(circumference / cell)));
+    const auto segments = static_cast<std::size_t>(std::max(1.0, std::ceil(points / static_cast<double>(around)) - 1.0));
+    object.mesh = cylinder_mesh(spec.radius, spec.length, around, segments);
+    description = "cylinder radius " + format_number(spec.radius) + ", length " + format_number(spec.length);
+  } else {
+    try {
+      object.mesh = mesh_reader()(spec.file, *millimetres_per(spec.unit) * spec.scale);
+    } catch (const std::runtime_error& error) {
+      throw InputError(section(spec) + "file: " + error.what());
+    }
+    if (spec.given_keys.count("points")) object.mesh = subdivide_mesh(std::move(object.mesh), spec.points);
+    if (static_cast<std::size_t>(object.mesh.vertices.cols()) > kMaxSpatialPoints)
+      throw InputError(section(spec) + "file: " + spec.file.string() + ": " +
+                       std::to_string(object.mesh.vertices.cols()) + " vertices" +
+                       (spec.given_keys.count("points") ? " once subdivided" : "") + ": expected at most " +
+                       std::to_string(kMaxSpatialPoints));
+    description = "mesh " + spec.file.string();
+  }
+  object.mesh.vertices.colwise() -= centre_of_mass(object.mesh);
+  description += ", " + std::to_string(object.mesh.vertices.cols()) + " points";
+  return object;
 }
 
 }  // namespace reachgrasp

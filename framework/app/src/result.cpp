@@ -9,6 +9,7 @@
 
 #include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/mesh.hpp"
 #include "reachgrasp/reachability.hpp"
 
 using nlohmann::json;
@@ -150,7 +151,6 @@ std::string effective_configuration_json(const Experiment& experiment) { return 
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing) {
   const GraspProblem& problem = *experiment.problem;
-  const Object& object = problem.object();
   json doc;
   doc["schema_version"] = kResultSchemaVersion;
   doc["status"] = result.status == SearchStatus::found         ? "found"
@@ -160,11 +160,11 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   doc["experiment"] = experiment.file.string();
 
   json& obj = doc["object"];
-  obj["description"] = object.description();
-  obj["torque_scale"] = object.torque_scale();
-  obj["thickness"] = problem.solid().thickness();
+  obj["description"] = problem.description();
+  obj["torque_scale"] = problem.torque_scale();
+  if (const Prism* solid = problem.solid(); solid && problem.planar()) obj["thickness"] = solid->thickness();
   // A contour's points and normals as [x, y]; any other surface's as [x, y, z].
-  const ContactSurface& surface = object.surface();
+  const ContactSurface& surface = problem.surface();
   const Eigen::Index coordinates = surface.is_contour() ? 2 : 3;
   obj["dimension"] = coordinates;
   obj["points"] = json::array();
@@ -174,7 +174,16 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     obj["points"].push_back(std::vector<double>(point.begin(), point.end()));
     obj["normals"].push_back(std::vector<double>(normal.begin(), normal.end()));
   }
-  doc["contact"]["friction"] = problem.friction();
+  if (const TriangleMesh* mesh = problem.mesh()) {  // the points are its vertices
+    json& faces = obj["faces"] = json::array();
+    for (const auto& face : mesh->faces) faces.push_back(face);
+    // The frames the cones are linearised in: edge j of contact k is along
+    // n + μ (cos θ_j t + sin θ_j (n × t)), θ_j = 2πj/m.
+    json& tangents = obj["tangents"] = json::array();
+    for (std::size_t k = 0; k < surface.size(); ++k) tangents.push_back(vector_json(surface.tangent(k)));
+  }
+  doc["contact"]["friction"] = problem.friction().mu;
+  if (!problem.planar()) doc["contact"]["cone_edges"] = problem.friction().edges;
 
   if (result.has_grasp) {
     json& grasp = doc["grasp"];
@@ -223,12 +232,10 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   const GraspProblem& problem = *experiment.problem;
   GraspCheck check;
   check.grasp = grasp;
-  const GraspContacts contacts = problem.wrenches().grasp_contacts(grasp);
-  check.fc = experiment.fc_test->evaluate(problem.wrenches().grasp_wrenches(grasp),
-                                          problem.wrenches().wrenches_per_contact(), &contacts);
-  check.quality = evaluate_grasp_quality(problem.wrenches(), grasp);
-  const Reachability reachability(*experiment.hand, &problem.solid(), experiment.search.reach);
-  const ContactTargets targets = contact_targets(problem.object(), grasp);
+  check.fc = problem.evaluate(*experiment.fc_test, grasp);
+  check.quality = problem.quality(grasp);
+  const Reachability reachability(*experiment.hand, problem.solid(), experiment.search.reach);
+  const ContactTargets targets = contact_targets(problem.surface(), grasp);
   std::string why;
   check.contacts_compatible = reachability.contacts_compatible(targets, &why);
   check.contacts_message = why;

@@ -54,9 +54,10 @@ class FingerZones {
   int zone_count_ = 0;
 };
 
-// The members farthest either way along each principal direction of the members' points
-// (the directions of non-negligible spread, widest first), each once; the first member
-// when they all coincide.
+// The members farthest either way along the two principal directions of widest spread of
+// the members' points (those of non-negligible spread, widest first), each once; the
+// first member when they all coincide. The third direction of a region on a surface is
+// about its normal: its extremes would square the representative grasps for little ground.
 std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const std::vector<std::size_t>& members) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const std::size_t k : members) mean += surface.point(k);
@@ -68,7 +69,7 @@ std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const
   const auto add = [&](std::size_t k) {
     if (std::find(extremes.begin(), extremes.end(), k) == extremes.end()) extremes.push_back(k);
   };
-  for (int axis = 2; axis >= 0; --axis) {
+  for (int axis = 2; axis >= 1; --axis) {
     if (!(principal.eigenvalues()[axis] > 1e-12 * principal.eigenvalues()[2])) break;
     const Eigen::Vector3d direction = principal.eigenvectors().col(axis);
     const auto along = [&](std::size_t k) { return direction.dot(surface.point(k)); };

@@ -115,6 +115,44 @@ ContactSurface mesh_surface(const TriangleMesh& mesh) {
   return ContactSurface(mesh.vertices, std::move(normals), neighbours);
 }
 
+Vector3d centre_of_mass(const TriangleMesh& mesh) {
+  double volume = 0.0;  // six times
+  Vector3d moment = Vector3d::Zero();
+  for (const auto& face : mesh.faces) {
+    const Vector3d a = vertex(mesh, face[0]), b = vertex(mesh, face[1]), c = vertex(mesh, face[2]);
+    const double v = a.dot(b.cross(c));
+    volume += v;
+    moment += v * (a + b + c);  // the tetrahedron's centroid (a + b + c) / 4, weighted
+  }
+  return moment / (4.0 * volume);
+}
+
+TriangleMesh subdivide_mesh(TriangleMesh mesh, std::size_t vertices) {
+  while (!mesh.faces.empty() && static_cast<std::size_t>(mesh.vertices.cols()) < vertices) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    std::vector<Vector3d> added;
+    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto [it, fresh] = midpoints.try_emplace({std::min(a, b), std::max(a, b)}, 0);
+      if (fresh) {
+        it->second = static_cast<std::uint32_t>(mesh.vertices.cols() + static_cast<Index>(added.size()));
+        added.push_back(0.5 * (vertex(mesh, a) + vertex(mesh, b)));
+      }
+      return it->second;
+    };
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    faces.reserve(4 * mesh.faces.size());
+    for (const auto& [a, b, c] : mesh.faces) {
+      const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      faces.insert(faces.end(), {{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}});
+    }
+    const Index old = mesh.vertices.cols();
+    mesh.vertices.conservativeResize(3, old + static_cast<Index>(added.size()));
+    for (std::size_t k = 0; k < added.size(); ++k) mesh.vertices.col(old + static_cast<Index>(k)) = added[k];
+    mesh.faces = std::move(faces);
+  }
+  return mesh;
+}
+
 TriangleMesh superquadric_mesh(const Vector3d& radii, double e1, double e2, std::size_t around, std::size_t along) {
   require(radii.allFinite() && radii.minCoeff() > 0.0, "superquadric_mesh: radii must be finite and > 0");
   require(e1 > 0.0 && e1 <= 2.0 && e2 > 0.0 && e2 <= 2.0, "superquadric_mesh: exponents must be in (0, 2]");

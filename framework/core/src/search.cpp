@@ -48,15 +48,15 @@ std::optional<OptionProblem> SearchOptions::problem() const {
 namespace {
 
 // contact_targets into `targets`, reusing its storage.
-void fill_contact_targets(const Object& object, const Grasp& grasp, ContactTargets& targets) {
-  object.surface().gather(grasp, targets.points, targets.normals);
+void fill_contact_targets(const ContactSurface& surface, const Grasp& grasp, ContactTargets& targets) {
+  surface.gather(grasp, targets.points, targets.normals);
 }
 
 }  // namespace
 
-ContactTargets contact_targets(const Object& object, const Grasp& grasp) {
+ContactTargets contact_targets(const ContactSurface& surface, const Grasp& grasp) {
   ContactTargets targets;
-  fill_contact_targets(object, grasp, targets);
+  fill_contact_targets(surface, grasp, targets);
   return targets;
 }
 
@@ -165,12 +165,13 @@ class Search {
  public:
   Search(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test, const BoxSampler& sampler,
          const IkSolver& ik, const SearchOptions& options)
-      : wrenches_(problem.wrenches()), object_(problem.object()), hand_(hand), fc_test_(fc_test), sampler_(sampler),
-        ik_(ik), options_(options), reachability_(hand, &problem.solid(), options.reach), random_(options.seed),
+      : problem_(problem), surface_(problem.surface()), planar_(problem.planar()), hand_(hand), fc_test_(fc_test),
+        sampler_(sampler), ik_(ik), options_(options), reachability_(hand, problem.solid(), options.reach),
+        random_(options.seed),
         assignments_(hand.distinct_assignments()), began_(Clock::now()),
         stop_(options.interrupt, began_ + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(std::min(options.max_seconds, 1e9)))),
-        boxes_(hand.finger_count(), problem.object().size()) {
+        boxes_(hand.finger_count(), problem.size()) {
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);
@@ -220,7 +221,7 @@ class Search {
   // result (never reachable, never a warm start) with the reason.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
-    IkRequest request{contact_targets(object_, grasp), warm_start, &reachability_, &stop_};
+    IkRequest request{contact_targets(surface_, grasp), warm_start, &reachability_, &stop_};
     std::string why;
     if (!reachability_.contacts_compatible(request.targets, &why)) {
       ++result_.incompatible;
@@ -261,7 +262,7 @@ class Search {
     result_.grasp = grasp;
     result_.assignment = assignments_[assignment];
     result_.ik = costs_.at(grasp);
-    result_.quality = evaluate_grasp_quality(wrenches_, grasp);
+    result_.quality = problem_.quality(grasp);
     // A failed IK has no configuration to describe.
     result_.hand = result_.ik.status == IkStatus::failed ? HandConfiguration{}
                                                          : describe_configuration(hand_, result_.ik.variables);
@@ -279,10 +280,12 @@ class Search {
   // start_candidates random FC grasps outside every explored box whose contacts the
   // fingertips can touch at once (distinct points; sphere tips that do not intersect).
   //
-  // FC and ε of a candidate come from the framework's exact planar hull (PlanarHull, a
-  // microsecond: the ICRS needs that verdict of its seed anyway), asked only of the draws
-  // that certainly_not_force_closure and the boxes leave; the selected fc_test
-  // confirms the chosen start, and a start it refuses is dropped for the next best. The
+  // On a contour, FC and ε of a candidate come from the framework's exact planar hull
+  // (PlanarHull, a microsecond: the ICRS needs that verdict of its seed anyway), asked only
+  // of the draws that certainly_not_force_closure and the boxes leave; the selected fc_test
+  // confirms the chosen start, and a start it refuses is dropped for the next best. In 3-D
+  // (where the exact hull takes milliseconds) the selected fc_test judges each candidate
+  // and its margin stands for ε (`lp` and `simplex`: the LP's d*; `qhull`: ε). The
   // random FC grasps drawn for one start that were not chosen stay in a pool for the
   // next: a restart first drops those that the boxes explored since lie in, then draws
   // only as many new ones as it lacks. The pool's grasps are independent uniform draws
@@ -294,9 +297,9 @@ class Search {
     pool_boxes_ = boxes_.size();
 
     const std::size_t fingers = hand_.finger_count();
-    if (fingers == 2 && !pairs_) pairs_.emplace(wrenches_);
+    if (planar_ && fingers == 2 && !pairs_) pairs_.emplace(planar_->wrenches());
     if (pairs_ && pairs_->size() == 0) return std::nullopt;  // no two cones span the forces
-    std::uniform_int_distribution<std::size_t> contact(0, object_.size() - 1);
+    std::uniform_int_distribution<std::size_t> contact(0, problem_.size() - 1);
     std::uniform_int_distribution<std::size_t> position(0, pairs_ ? pairs_->positions() - 1 : 0),
         offset(0, pairs_ ? pairs_->most_partners() - 1 : 0);
     const std::size_t max_draws = 200 * options_.start_candidates + 10000;
@@ -320,10 +323,17 @@ class Search {
         ++result_.fc_calls;
         if (pairs_ && !pairs_->may_close(grasp)) continue;
         if (covered(grasp, 0, boxes_.size())) continue;
-        wrenches_.grasp_wrenches(grasp, w);
-        if (!pairs_ && certainly_not_force_closure(w)) continue;
-        fill_contact_targets(object_, grasp, targets);
+        if (planar_) {
+          planar_->wrenches().grasp_wrenches(grasp, w);
+          if (!pairs_ && certainly_not_force_closure(w)) continue;
+        }
+        fill_contact_targets(surface_, grasp, targets);
         if (!reachability_.contacts_compatible(targets)) continue;
+        if (!planar_) {
+          const FcResult fc = problem_.evaluate(fc_test_, grasp);
+          if (fc.status == FcStatus::force_closure) pool_.push_back({grasp, fc.margin});
+          continue;
+        }
         const GraspQuality quality = hull_quality(PlanarHull(w));
         if (quality.status != FcStatus::force_closure) continue;
         pool_.push_back({grasp, quality.epsilon});
@@ -335,15 +345,10 @@ class Search {
       });
       const Grasp chosen = best->grasp;
       pool_.erase(best);
+      if (!planar_) return chosen;  // the fc_test's own verdict
       ++result_.fc_calls;
-      if (selected_fc_test(chosen).status == FcStatus::force_closure) return chosen;
+      if (problem_.evaluate(fc_test_, chosen).status == FcStatus::force_closure) return chosen;
     }
-  }
-
-  // The experiment's FC test on a grasp, given its wrenches and contacts.
-  FcResult selected_fc_test(const Grasp& grasp) const {
-    const GraspContacts contacts = wrenches_.grasp_contacts(grasp);
-    return fc_test_.evaluate(wrenches_.grasp_wrenches(grasp), wrenches_.wrenches_per_contact(), &contacts);
   }
 
   void explore_from_start(std::size_t start) {
@@ -351,14 +356,14 @@ class Search {
     if (start == 0 && options_.start) {
       g0 = options_.start;
       ++result_.fc_calls;
-      const FcResult fc = selected_fc_test(*g0);
+      const FcResult fc = problem_.evaluate(fc_test_, *g0);
       if (fc.status != FcStatus::force_closure) {
         result_.message = "the given start " + g0->to_string() + " is not force closure (" + to_string(fc.status) +
                           (fc.message.empty() ? "" : ": " + fc.message) + ")";
         throw StopSearch{SearchStatus::no_start};
       }
       std::string why;
-      if (!reachability_.contacts_compatible(contact_targets(object_, *g0), &why)) {
+      if (!reachability_.contacts_compatible(contact_targets(surface_, *g0), &why)) {
         result_.message = "the given start " + g0->to_string() + " cannot be touched by the fingertips at once: " + why;
         throw StopSearch{SearchStatus::no_start};
       }
@@ -424,7 +429,7 @@ class Search {
       ++result_.iterations;
       IndependentContactRegions regions = [&] {
         PhaseTimer timer(icrs_seconds_);
-        return compute_independent_contact_regions(wrenches_, node.grasp, options_.quality_ratio);
+        return problem_.regions(node.grasp, options_.quality_ratio);
       }();
       if (regions.status != FcStatus::force_closure) continue;  // a vertex FC only within rounding
       const RegionSet box = regions.box;
@@ -462,8 +467,9 @@ class Search {
     return boxes_.contains(grasp, nullptr, 0, boxes_.size(), own);
   }
 
-  const WrenchModel& wrenches_;
-  const Object& object_;
+  const GraspProblem& problem_;
+  const ContactSurface& surface_;
+  const PlanarProblem* planar_;  // null in 3-D
   const Hand& hand_;
   const ForceClosureTest& fc_test_;
   const BoxSampler& sampler_;

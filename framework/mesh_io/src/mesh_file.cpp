@@ -66,3 +66,6 @@ TriangleMesh read_closed_mesh_file(const fs::path& file, double scale) {
 }
 
 }  // namespace reachgrasp
+
+extern "C" __attribute__((visibility("default")))
+const reachgrasp::ClosedMeshReader reachgrasp_read_closed_mesh_file = &reachgrasp::read_closed_mesh_file;

@@ -38,8 +38,9 @@ struct ConfigEntry {
 struct Experiment {
   std::filesystem::path file;
   ObjectSpec object_spec;
-  // The object of [object], its wrenches for [contact] friction (Coulomb μ, finite,
-  // >= 0) and its solid of [object] thickness: built once, shared read-only.
+  // The object of [object] with its wrenches for [contact] friction (Coulomb μ, finite,
+  // >= 0; in 3-D, cones of `edges` edges): a planar one (PlanarProblem, its solid the prism
+  // of [object] thickness) or a 3-D mesh (SpatialProblem). Built once, shared read-only.
   std::shared_ptr<const GraspProblem> problem;
   SearchOptions search;
   OutputOptions output;

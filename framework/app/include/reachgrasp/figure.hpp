@@ -6,6 +6,7 @@
 
 namespace reachgrasp {
 
+class GraspProblem;
 class Object;
 struct SearchResult;
 
@@ -44,5 +45,14 @@ struct FigureOptions {
 // the result does not fit the object (a contact or an interval outside 0..N-1).
 std::string render_figure_svg(const Object& object, const SearchResult& result,
                               const FigureOptions& options);
+
+// The figure of any problem's result: a planar one's as above (the caption with its prism's
+// thickness); a 3-D one's in one panel, the object in orthographic projection (seen from
+// azimuth 35°, elevation 25°): the faces of its mesh that face the viewer, far first,
+// shaded by their slant (class face); the regions of the last ICRS as dots on the points
+// that face the viewer (icr, member); the final contacts (contact) with the 8 edges of
+// their friction cones drawn outside the object (cone-edge); the hand's links and
+// fingertips; the legend and the caption.
+std::string render_figure_svg(const GraspProblem& problem, const SearchResult& result, FigureOptions options);
 
 }  // namespace reachgrasp

@@ -1,12 +1,13 @@
 #pragma once
-// The [object] section of an experiment file: a shape and its sizes, or a contour file,
-// made into an Object (DESIGN §1.1).
+// The [object] section of an experiment file: a shape and its sizes, or a contour or mesh
+// file, made into a planar Object (DESIGN §1.1) or a 3-D object's closed mesh (issue 14).
 
 #include <cstddef>
 #include <filesystem>
 #include <set>
 #include <string>
 
+#include "reachgrasp/mesh.hpp"
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/stop_token.hpp"
 
@@ -18,19 +19,31 @@ inline constexpr std::size_t kMaxObjectPoints = 1000000;
 // What the [object] section of an experiment file asks for. Lengths are in the
 // object's own unit (the paper's examples: arbitrary units; the SAH examples: mm).
 struct ObjectSpec {
-  std::string shape;          // rectangle | trapezium | ellipse | star | polygon | point_file
-  std::size_t points = 200;   // number of boundary points after arc-length resampling, 8..kMaxObjectPoints
-  double width = 12.0;        // rectangle: extent along x, > 0
-  double height = 6.0;        // rectangle, trapezium: extent along y, > 0
+  // Planar: rectangle | trapezium | ellipse | star | polygon | point_file.
+  // 3-D: sphere | box | cylinder | superquadric | mesh.
+  std::string shape;
+  // Planar: boundary points after arc-length resampling. 3-D: contact candidates, at least
+  // (a primitive: the first of its resolutions with as many vertices; a mesh file: midpoint
+  // subdivision until it has as many, and as read when the key is not given). 8..kMaxObjectPoints.
+  std::size_t points = 200;
+  double width = 12.0;        // rectangle, box: extent along x, > 0
+  double height = 6.0;        // rectangle, trapezium, box: extent along y, > 0
+  double depth = 6.0;         // box: extent along z, > 0
+  double radius = 30.0;       // sphere, cylinder: > 0
+  double length = 60.0;       // cylinder: extent along its axis z, > 0
+  double c = 3.0;             // superquadric: semi-axis along z (a, b: along x, y), > 0
+  double e1 = 1.0;            // superquadric: exponent along z, in (0, 2]
+  double e2 = 1.0;            // superquadric: exponent round z, in (0, 2]
   double bottom = 10.0;       // trapezium: length of the edge at y = -height/2, > 0
   double top = 4.0;           // trapezium: length of the edge at y = +height/2, > 0
-  double a = 6.0;             // ellipse: semi-axis along x, > 0
-  double b = 3.0;             // ellipse: semi-axis along y, > 0
-  double scale = 1.0;         // star: multiplies r(φ), > 0
+  double a = 6.0;             // ellipse, superquadric: semi-axis along x, > 0
+  double b = 3.0;             // ellipse, superquadric: semi-axis along y, > 0
+  double scale = 1.0;         // star: multiplies r(φ); mesh: object units per file unit (after `unit`); > 0
+  std::string unit = "mm";    // mesh: the file's length unit, m | cm | mm | in, converted to mm
   double p = 3.0;             // star: r(φ) = p / (1 + eps cos(m φ)), p > 0
   double eps = 0.5;           // star: 0 <= eps < 1
   int m = 3;                  // star: number of lobes, >= 1
-  std::filesystem::path file;  // polygon, point_file: resolved path of the data file
+  std::filesystem::path file;  // polygon, point_file, mesh: resolved path of the data file
   // Every shape: the object is the prism of this thickness over its contour, z in
   // [-thickness/2, thickness/2], the contacts at z = 0 (DESIGN §1.5); > 0. 20: a flat
   // object, e.g. 20 mm for the SAH examples. It matters only to hands with bodies.
@@ -68,5 +81,21 @@ struct ObjectSpec {
 // self-intersection check is a sweep, O(V log V). Reading polls `stop` and throws
 // Interrupted when it asks.
 Object make_object(const ObjectSpec& spec, const StopToken& stop = {});
+
+// Whether the spec's shape is a 3-D one (sphere, box, cylinder, superquadric, mesh).
+bool is_spatial_shape(const std::string& shape);
+
+// A 3-D object's closed mesh, wound outward, centred on its centre of mass, with at least
+// `points` vertices (object_spec.hpp's points), and its description: the primitives of
+// mesh.hpp (a box's faces as grids; a sphere, a superquadric and a cylinder's side with
+// twice as many segments round z as along it, as near square as their sizes allow); a mesh
+// file read by reachgrasp_mesh_io (loaded for it alone), its coordinates times the unit's
+// millimetres and `scale`. InputError as make_object, a mesh file's naming the file and
+// what keeps its mesh from bounding a solid.
+struct SpatialObject {
+  TriangleMesh mesh;
+  std::string description;
+};
+SpatialObject make_spatial_object(const ObjectSpec& spec);
 
 }  // namespace reachgrasp

@@ -13,8 +13,12 @@ namespace reachgrasp {
 // The layout of result.json, its "schema_version". 1: the unversioned layout's fields,
 // plus schema_version, object.dimension (2: points and normals are [x, y]; 3: [x, y, z])
 // and, for a region that is not an interval of a contour, {"members": [...],
-// "representatives": [...]} in place of [lo, hi].
-inline constexpr int kResultSchemaVersion = 1;
+// "representatives": [...]} in place of [lo, hi]. 2: a 3-D object (dimension 3) has
+// object.faces (its mesh's triangles, indices into points, counter-clockwise seen from
+// outside), object.tangents (each point's unit tangent t: its cone's edge j is along
+// n + μ (cos θ_j t + sin θ_j (n × t)), θ_j = 2πj/m), contact.cone_edges (m), and no
+// object.thickness (the mesh is the solid).
+inline constexpr int kResultSchemaVersion = 2;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.

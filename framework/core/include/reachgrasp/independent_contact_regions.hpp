@@ -67,8 +67,10 @@ class ContactPredicate {
 // contacts that qualify, breadth-first (the seed belongs whatever `qualifies` says of
 // it). On a contour: the circular interval they form (from the seed round when it is the
 // whole contour). On any other surface: the members in breadth-first order, with the
-// members farthest either way along each principal direction of their points as
-// representatives (the first member alone when they all coincide).
+// members farthest either way along the two principal directions of widest spread of
+// their points as representatives, at most 4 (the first member alone when they all
+// coincide): a region set's representative grasps, the walk's box vertices, are at most
+// 4^n.
 ContactRegion grow_region(const ContactSurface& surface, std::size_t seed, ContactPredicate qualifies);
 
 }  // namespace reachgrasp

@@ -37,6 +37,16 @@ std::optional<std::string> mesh_problem(const TriangleMesh& mesh);
 // vertices it shares an edge with.
 ContactSurface mesh_surface(const TriangleMesh& mesh);
 
+// The centre of mass of the solid a closed mesh bounds (uniform density: the volume
+// centroid, by signed tetrahedra from the origin).
+Eigen::Vector3d centre_of_mass(const TriangleMesh& mesh);
+
+// The mesh with every triangle split into four at its edges' midpoints (shared between
+// neighbouring faces), repeated until it has at least `vertices` vertices: the same
+// surface, piecewise flat as before, with more contact candidates. Unchanged when it has
+// as many already (or no face).
+TriangleMesh subdivide_mesh(TriangleMesh mesh, std::size_t vertices);
+
 // Generated primitives, centred on the origin, closed and wound outward; `around` and
 // `along` count the segments round the z axis and along it (>= 3 and >= 2).
 //

@@ -102,8 +102,8 @@ struct SearchResult {
 SearchResult search_reachable_grasp(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test,
                                     const BoxSampler& sampler, const IkSolver& ik, const SearchOptions& options);
 
-// The contact targets of a grasp in finger order: points and inward normals (z = 0).
-ContactTargets contact_targets(const Object& object, const Grasp& grasp);
+// The contact targets of a grasp in finger order: points and inward normals.
+ContactTargets contact_targets(const ContactSurface& surface, const Grasp& grasp);
 
 // The hand's report of configuration q with its collision bodies added (for result.json
 // and figures).

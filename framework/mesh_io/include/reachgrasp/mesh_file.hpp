@@ -25,4 +25,9 @@ TriangleMesh read_mesh_file(const std::filesystem::path& file, double scale = 1.
 // inconsistently or inward wound, degenerate faces ...) is refused with its words.
 TriangleMesh read_closed_mesh_file(const std::filesystem::path& file, double scale = 1.0);
 
+// read_closed_mesh_file's address, exported under the C name
+// reachgrasp_read_closed_mesh_file: for a program that loads this library only when it
+// meets a mesh (the experiment reader).
+using ClosedMeshReader = TriangleMesh (*)(const std::filesystem::path& file, double scale);
+
 }  // namespace reachgrasp

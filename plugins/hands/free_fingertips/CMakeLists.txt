@@ -1,0 +1,1 @@
+reachgrasp_add_plugin(hand free_fingertips SOURCES free_fingertips.cpp)

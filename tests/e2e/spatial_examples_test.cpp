@@ -1,0 +1,129 @@
+// The 3-D examples (experiments/3d/*_free_fingertips.ini), run as a user runs them, and
+// their results checked with geometry of this test's own: the walk ran past its first
+// box from a start the hand does not reach; every fingertip the result reports is on its
+// contact and inside its finger's cube, both read from the experiment's own keys; the
+// contacts are FC with the reported ε by a brute-force 6-D oracle fed with wrenches this
+// test builds from the reported points, normals and cone frames; the figure draws the
+// mesh and the contacts.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "wrench_oracle.hpp"
+
+namespace reachgrasp::testing {
+namespace {
+
+using nlohmann::json;
+using Eigen::Vector3d;
+
+Vector3d vector_at(const json& list, std::size_t k) {
+  return Vector3d(list[k][0].get<double>(), list[k][1].get<double>(), list[k][2].get<double>());
+}
+
+// The cubes of the experiment's [hand] keys: centres, and the half-edge.
+std::vector<Vector3d> anchors_of(const json& r) {
+  std::vector<Vector3d> anchors;
+  std::istringstream fingers(r["config"]["hand"]["anchors"].get<std::string>());
+  for (std::string one; std::getline(fingers, one, ',');) {
+    std::istringstream numbers(one);
+    Vector3d a;
+    numbers >> a.x() >> a.y() >> a.z();
+    anchors.push_back(a);
+  }
+  return anchors;
+}
+double reach_of(const json& r) { return std::stod(r["config"]["hand"]["reach"].get<std::string>()); }
+
+bool in_cube(const Vector3d& p, const Vector3d& centre, double half_edge) {
+  return ((p - centre).cwiseAbs().array() <= half_edge + 1e-9).all();
+}
+
+// The primitive wrenches of a grasp from the result's own data: edge j of contact k along
+// n + μ (cos θ_j t + sin θ_j (n × t)), normalised, θ_j = 2πj/m, torque p × f over ρ.
+Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches_of(const json& r, const json& contacts) {
+  const double mu = r["contact"]["friction"], rho = r["object"]["torque_scale"];
+  const int m = r["contact"]["cone_edges"];
+  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, m * static_cast<int>(contacts.size()));
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::size_t k = contacts[i];
+    const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k),
+                   t = vector_at(r["object"]["tangents"], k), b = n.cross(t);
+    for (int j = 0; j < m; ++j) {
+      const double theta = 2 * M_PI * j / m;
+      const Vector3d f = (n + mu * (std::cos(theta) * t + std::sin(theta) * b)).normalized();
+      w.col(m * static_cast<int>(i) + j) << f, p.cross(f) / rho;
+    }
+  }
+  return w;
+}
+
+class SpatialExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
+  const RunOutcome run =
+      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/" + GetParam() + ".ini", {}, GetParam());
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.out << run.command.err;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found") << r["message"];
+  EXPECT_EQ(r["schema_version"], 2);
+  ASSERT_EQ(r["object"]["dimension"], 3);
+  const json& points = r["object"]["points"];
+  EXPECT_EQ(r["object"]["normals"].size(), points.size());
+  EXPECT_EQ(r["object"]["tangents"].size(), points.size());
+  EXPECT_GE(r["object"]["faces"].size(), points.size());  // a closed mesh: F = 2V - 4
+  EXPECT_FALSE(r["object"].contains("thickness"));
+
+  const std::vector<Vector3d> anchors = anchors_of(r);
+  const double reach = reach_of(r);
+  const json& contacts = r["grasp"]["contacts"];
+  ASSERT_EQ(contacts.size(), anchors.size());
+  // The start is out of reach: some contact outside its finger's cube, whichever finger
+  // takes it (free fingertips have no other constraint).
+  const json& start = r["search"]["starts"][0];
+  bool reachable_start = false;
+  std::vector<std::size_t> order(anchors.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  do {
+    bool all = true;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      all = all && in_cube(vector_at(points, start[order[i]]), anchors[i], reach);
+    reachable_start = reachable_start || all;
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_FALSE(reachable_start) << "the start " << start.dump() << " is reachable: the walk was not needed";
+  EXPECT_GE(r["search"]["icrs"].size(), 2u) << "the walk did not go past its first box";
+
+  // Each reported fingertip is on its contact and inside its cube.
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Vector3d tip = vector_at(r["grasp"]["hand"]["fingertips"], i), p = vector_at(points, contacts[i]);
+    EXPECT_LT((tip - p).norm(), 1e-6) << "finger " << i;
+    EXPECT_TRUE(in_cube(tip, anchors[i], reach)) << "finger " << i << " at " << tip.transpose();
+  }
+  // FC, with the reported ε, by the oracle on wrenches of this test's own.
+  const double epsilon = brute_force_epsilon_6d(wrenches_of(r, contacts));
+  EXPECT_GT(epsilon, 1e-6);
+  EXPECT_NEAR(epsilon, r["grasp"]["epsilon"].get<double>(), 1e-6);
+  // The regions are the mesh's vertices, each with representatives among its members.
+  for (const json& icrs : r["search"]["icrs"])
+    for (const json& region : icrs["regions"]) {
+      ASSERT_TRUE(region.contains("members"));
+      for (const json& k : region["representatives"])
+        EXPECT_NE(std::find(region["members"].begin(), region["members"].end(), k), region["members"].end());
+    }
+  EXPECT_NE(run.figure.find("class=\"face\""), std::string::npos);
+  EXPECT_NE(run.figure.find("class=\"contact\""), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spatial, SpatialExample,
+                         ::testing::Values("sphere_free_fingertips", "box_free_fingertips", "cylinder_free_fingertips"));
+
+}  // namespace
+}  // namespace reachgrasp::testing
