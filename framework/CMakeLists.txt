@@ -2,7 +2,9 @@
 #   core/   libreachgrasp: geometry, wrenches, FC, ICR, search, the plugin interfaces;
 #           what every plugin links.
 #   qhull/  libreachgrasp_qhull: qhull's hull of any dimension (the `qhull` FC plugin,
-#           tests); apart, so that a run does not load qhull.
+#           the ICR on 3-D surfaces, tests); apart, so that a planar run need not load qhull.
+#   mesh_io/ libreachgrasp_mesh_io: mesh files (assimp).
+#   spatial/ libreachgrasp_spatial: 3-D objects' grasp problem and solid (qhull, FCL).
 #   app/    libreachgrasp_app: experiment files, the plugin loader, result.json, figures,
 #           the bench and its database; what the command links.
 #   cli/    the reachgrasp command.
@@ -23,5 +25,6 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(qhull)
 add_subdirectory(mesh_io)
+add_subdirectory(spatial)
 add_subdirectory(app)
 add_subdirectory(cli)

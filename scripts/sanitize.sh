@@ -43,5 +43,7 @@ echo "== ctest under ASan+UBSan ($build_dir)"
 # agreement of the FC plugins on 10 000 mesh grasps (qhull's 6-D hulls: 44 s in Release);
 # the known R^6 answers run here through the same plugin code. And the sampled spatial ICR
 # guarantee on three meshes (its oracle enumerates C(16, 6) hyperplanes per grasp); the
-# exhaustive one on a small mesh runs the same code here.
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree|SpatialIcr\.Sampled'
+# exhaustive one on a small mesh runs the same code here. And the SAH's walk on a sphere
+# (9 s in Release): its solid's queries run here in Solids.* and the 3-D walk in
+# SpatialExample.
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahSpatialExample|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree|SpatialIcr\.Sampled'

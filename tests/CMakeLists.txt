@@ -11,7 +11,7 @@ set(REACHGRASP_TEST_DEFINITIONS
 file(GLOB FRAMEWORK_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/framework/*_test.cpp")
 add_executable(framework_tests ${FRAMEWORK_TEST_SOURCES})
-target_link_libraries(framework_tests PRIVATE reachgrasp_app reachgrasp_qhull GTest::gtest_main)
+target_link_libraries(framework_tests PRIVATE reachgrasp_app reachgrasp_spatial GTest::gtest_main)
 # FCL (Debian libfcl-dev, with libccd and octomap) is the reference of the prism and
 # shape-distance tests only; the library never uses it.
 find_package(fcl 0.7 REQUIRED)
@@ -88,8 +88,8 @@ if(TARGET reachgrasp_mesh_io)
 endif()
 
 # hands/urdf's convex mesh bodies (FCL) against the core's exact box distances.
-if(TARGET reachgrasp_hand_urdf)
-  add_executable(fcl_convex_tests urdf/fcl_convex_test.cpp "${PROJECT_SOURCE_DIR}/plugins/hands/urdf/fcl_convex.cpp")
-  target_link_libraries(fcl_convex_tests PRIVATE reachgrasp reachgrasp_qhull fcl GTest::gtest_main)
+if(TARGET reachgrasp_spatial)
+  add_executable(fcl_convex_tests urdf/fcl_convex_test.cpp)
+  target_link_libraries(fcl_convex_tests PRIVATE reachgrasp_spatial GTest::gtest_main)
   gtest_discover_tests(fcl_convex_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -13,14 +13,20 @@ add_library(reachgrasp_app SHARED ${REACHGRASP_APP_SOURCES})
 reachgrasp_framework_library(reachgrasp_app)
 target_link_libraries(reachgrasp_app
   PUBLIC reachgrasp
-  PRIVATE reachgrasp_qhull Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE Boost::filesystem nlohmann_json::nlohmann_json SQLite::SQLite3 Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(reachgrasp_app
   PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
           REACHGRASP_GIT_COMMIT="${REACHGRASP_GIT_COMMIT}"
           REACHGRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
           REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}")
-# A mesh object is read by reachgrasp_mesh_io, loaded at run time from beside this library
-# (assimp costs milliseconds of every process start that loads it).
+# A 3-D object's problem is reachgrasp_spatial's (qhull, FCL), a mesh file is read by
+# reachgrasp_mesh_io (assimp): both loaded at run time from beside this library when an
+# experiment needs them (linked, they cost milliseconds of every process start).
+add_dependencies(reachgrasp_app reachgrasp_spatial)
+target_include_directories(reachgrasp_app PRIVATE "${PROJECT_SOURCE_DIR}/framework/spatial/include"
+                                                  "${PROJECT_SOURCE_DIR}/framework/qhull/include")
+target_compile_definitions(reachgrasp_app PRIVATE
+  REACHGRASP_SPATIAL_FILE="$<TARGET_SONAME_FILE_NAME:reachgrasp_spatial>")
 if(TARGET reachgrasp_mesh_io)
   add_dependencies(reachgrasp_app reachgrasp_mesh_io)
   target_include_directories(reachgrasp_app PRIVATE "${PROJECT_SOURCE_DIR}/framework/mesh_io/include")

@@ -18,6 +18,7 @@
 
 #include "command.hpp"
 #include "sah_reference.hpp"
+#include "spatial_result.hpp"
 #include "wrench_oracle.hpp"
 
 namespace reachgrasp::testing {
@@ -46,13 +47,20 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];
   for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
   ref::Solid solid;
-  for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
-  solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+  const bool spatial = r["object"]["dimension"] == 3;
+  if (spatial) {  // the sphere of the experiment's own keys
+    EXPECT_EQ(r["config"]["object"]["shape"], "sphere");
+    solid.ball_radius = std::stod(r["config"]["object"]["radius"].get<std::string>());
+  } else {
+    for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
+    solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+  }
   std::array<Vector3d, 4> points, normals;
   for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t k = r["grasp"]["contacts"][i];
-    points[i] << r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0;
-    normals[i] << r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0;
+    const json &p = r["object"]["points"][k], &n = r["object"]["normals"][k];
+    points[i] << p[0], p[1], spatial ? p[2].get<double>() : 0.0;
+    normals[i] << n[0], n[1], spatial ? n[2].get<double>() : 0.0;
   }
   return ref::measure(c, points, normals, &solid);
 }
@@ -106,6 +114,11 @@ void expect_executable(const json& r) {
   EXPECT_EQ(grasp["reach"]["failed"], "");
   EXPECT_TRUE(grasp["reach"]["hand"]["collision_free"].get<bool>());
 
+  EXPECT_TRUE(grasp["force_closure"].get<bool>());
+  if (r["object"]["dimension"] == 3) {
+    EXPECT_GT(brute_force_epsilon_6d(wrenches_of(r, grasp["contacts"])), 0.0) << "the contacts are not force closure";
+    return;
+  }
   const double mu = r["contact"]["friction"];
   const double rho = r["object"]["torque_scale"];
   Eigen::Matrix3Xd wrenches(3, 8);
@@ -119,7 +132,6 @@ void expect_executable(const json& r) {
       wrenches.col(2 * i + e) << f, (p.x() * f.y() - p.y() * f.x()) / rho;
     }
   }
-  EXPECT_TRUE(grasp["force_closure"].get<bool>());
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
 }
 
@@ -141,6 +153,20 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
+
+// The SAH in 3-D (experiments/3d/sphere_sah.ini): a sphere, with the same checks against
+// the ball of the experiment's radius.
+TEST(SahSpatialExample, WalksToAGraspOnTheSphereTheRealHandCanExecute) {
+  const RunOutcome run =
+      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/sphere_sah.ini", {}, "sphere_sah");
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start or inside the first box: the walk was not exercised";
+  expect_executable(r);
+  std::cout << "[ sah ] sphere_sah: " << r["search"]["icrs"].size() << " ICRS, " << r["search"]["evaluations"]
+            << " IK calls, " << r["timing"]["total"].get<double>() << " s" << std::endl;
+}
 
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
 // hands/sah walks to: the same status and contacts as hands/sah with the same exact

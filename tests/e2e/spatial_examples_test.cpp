@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "spatial_result.hpp"
 #include "wrench_oracle.hpp"
 
 namespace reachgrasp::testing {
@@ -25,11 +26,6 @@ namespace {
 using nlohmann::json;
 using Eigen::Vector3d;
 
-Vector3d vector_at(const json& list, std::size_t k) {
-  return Vector3d(list[k][0].get<double>(), list[k][1].get<double>(), list[k][2].get<double>());
-}
-
-// The cubes of the experiment's [hand] keys: centres, and the half-edge.
 std::vector<Vector3d> anchors_of(const json& r) {
   std::vector<Vector3d> anchors;
   std::istringstream fingers(r["config"]["hand"]["anchors"].get<std::string>());
@@ -45,25 +41,6 @@ double reach_of(const json& r) { return std::stod(r["config"]["hand"]["reach"].g
 
 bool in_cube(const Vector3d& p, const Vector3d& centre, double half_edge) {
   return ((p - centre).cwiseAbs().array() <= half_edge + 1e-9).all();
-}
-
-// The primitive wrenches of a grasp from the result's own data: edge j of contact k along
-// n + μ (cos θ_j t + sin θ_j (n × t)), normalised, θ_j = 2πj/m, torque p × f over ρ.
-Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches_of(const json& r, const json& contacts) {
-  const double mu = r["contact"]["friction"], rho = r["object"]["torque_scale"];
-  const int m = r["contact"]["cone_edges"];
-  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, m * static_cast<int>(contacts.size()));
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const std::size_t k = contacts[i];
-    const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k),
-                   t = vector_at(r["object"]["tangents"], k), b = n.cross(t);
-    for (int j = 0; j < m; ++j) {
-      const double theta = 2 * M_PI * j / m;
-      const Vector3d f = (n + mu * (std::cos(theta) * t + std::sin(theta) * b)).normalized();
-      w.col(m * static_cast<int>(i) + j) << f, p.cross(f) / rho;
-    }
-  }
-  return w;
 }
 
 class SpatialExample : public ::testing::TestWithParam<std::string> {};

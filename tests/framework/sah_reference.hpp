@@ -114,10 +114,12 @@ inline std::array<Vector3d, 8> palm_corners(const Configuration& c) {
   return corners;
 }
 
-// The object as a prism: contour (either orientation) × [−h, h].
+// The object as a prism: contour (either orientation) × [−h, h]; or, with a ball_radius,
+// the ball of that radius about the origin (a 3-D object).
 struct Solid {
   std::vector<Vector2d> contour;
   double half_thickness = 10.0;
+  double ball_radius = 0.0;
 
   bool inside_contour(const Vector2d& p) const {  // crossing number
     bool inside = false;
@@ -139,6 +141,7 @@ struct Solid {
   }
   // Signed distance of a point (negative inside).
   double signed_distance(const Vector3d& x) const {
+    if (ball_radius > 0.0) return x.norm() - ball_radius;
     const double planar = contour_distance(x.head<2>()) * (inside_contour(x.head<2>()) ? -1.0 : 1.0);
     const double vertical = std::abs(x.z()) - half_thickness;
     if (planar > 0.0 && vertical > 0.0) return std::hypot(planar, vertical);
@@ -176,6 +179,10 @@ inline double palm_lower_bound(const Configuration& c, const Solid& solid, doubl
   const Matrix3d w = c.wrist.topLeftCorner<3, 3>();
   const Vector3d t = c.wrist.topRightCorner<3, 1>();
   const Vector3d size = kPalmMax - kPalmMin;
+  if (solid.ball_radius > 0.0) {  // the ball's centre in the box
+    const Vector3d local = w.transpose() * -t;
+    if ((local.array() >= kPalmMin.array()).all() && (local.array() <= kPalmMax.array()).all()) return -1.0;
+  }
   for (const Vector2d& v : solid.contour)
     for (const double z : {-solid.half_thickness, solid.half_thickness}) {
       const Vector3d local = w.transpose() * (Vector3d(v.x(), v.y(), z) - t);

@@ -167,7 +167,11 @@ TEST(SpatialProblem, IsThePiecesItIsMadeOfAndItsEpsilonTheOracles) {
   EXPECT_EQ(problem.dimension(), 6u);
   EXPECT_EQ(problem.wrenches_per_contact(), 6u);
   EXPECT_EQ(problem.planar(), nullptr);
-  EXPECT_EQ(problem.solid(), nullptr);
+  // Its solid is the mesh's hull: the centre deep inside, a point beyond the radius out.
+  ASSERT_NE(problem.solid(), nullptr);
+  EXPECT_LT(problem.solid()->point(Vector3d::Zero()).distance, -29.0);
+  EXPECT_NEAR(problem.solid()->point(Vector3d(45, 0, 0)).distance, 15.0, 1e-6);
+  EXPECT_EQ(problem.description(), "sphere");
   ASSERT_NE(problem.mesh(), nullptr);
   EXPECT_DOUBLE_EQ(problem.torque_scale(), problem.surface().points().colwise().norm().maxCoeff());
 
@@ -198,6 +202,13 @@ TEST(SpatialProblem, IsThePiecesItIsMadeOfAndItsEpsilonTheOracles) {
   }
   EXPECT_GT(fc, 3);
   EXPECT_THROW(SpatialProblem(mesh, FrictionModel{0.4, 2}, "two edges"), std::invalid_argument);
+  // A box with the middle of its top pushed down to its centre is not convex: its solid
+  // is its hull, and its description says so.
+  TriangleMesh dented = box_mesh(Vector3d(2, 2, 2), 2);
+  for (Eigen::Index k = 0; k < dented.vertices.cols(); ++k)
+    if (dented.vertices.col(k).isApprox(Vector3d(0, 0, 1))) dented.vertices(2, k) = 0.0;
+  EXPECT_NE(SpatialProblem(dented, friction, "dented").description().find("not convex"), std::string::npos);
+  EXPECT_EQ(SpatialProblem(box_mesh(Vector3d(2, 2, 2), 2), friction, "box").description(), "box");
   mesh.faces.pop_back();
   EXPECT_THROW(SpatialProblem(mesh, friction, "open"), std::invalid_argument);
 }

@@ -1,4 +1,4 @@
-// hands/urdf's convex mesh bodies (fcl_convex.hpp: qhull hull, FCL distances) against the
+// reachgrasp_spatial's convex mesh bodies (fcl_convex.hpp: qhull hull, FCL distances) against the
 // project's exact box geometry, which shares no code with them: a box given as the hull of
 // its 8 corners must have segment_box's, box_box's and Prism::box's distances when apart,
 // meet what they meet, and its distances must change along the reported direction.
@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "../../plugins/hands/urdf/fcl_convex.hpp"
+#include "reachgrasp/fcl_convex.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/shape_distance.hpp"
@@ -210,6 +210,34 @@ TEST_F(BoxHulls, TetrahedraGetTheDistanceOfTheirSurfaceSample) {
   EXPECT_GT(apart, 30);
   EXPECT_GT(meeting, 20);
   EXPECT_LE(kinks, meeting / 20) << "of " << meeting;
+}
+
+// A box as the object's solid (FclSolid, the hull of its corners): the answers of the
+// closed-form BoxSolid, whose code FCL shares none of, for points in and out and for
+// separated segments and boxes.
+TEST_F(BoxHulls, AsAnObjectSolidAnswerAsTheClosedFormBox) {
+  const Vector3d half(3.0, 2.0, 1.0);
+  Eigen::Matrix3Xd corners(3, 8);
+  for (int k = 0; k < 8; ++k) corners.col(k) = half.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+  const FclSolid hull(corners);
+  const BoxSolid box(2.0 * half);
+  EXPECT_LT((hull.lower() + half).norm(), 1e-12);
+  EXPECT_LT((hull.upper() - half).norm(), 1e-12);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector3d x = uniform(-6.0, 6.0);
+    EXPECT_NEAR(hull.point(x).distance, box.point(x).distance, 1e-6) << x.transpose();
+    const Vector3d y = x + uniform(-1.0, 1.0);
+    const Solid::Distance exact = box.segment(x, y);
+    if (exact.distance > 1e-3) {
+      const Solid::Distance fcl = hull.segment(x, y);
+      EXPECT_NEAR(fcl.distance, exact.distance, 1e-5);
+      EXPECT_LT((fcl.direction - exact.direction).norm(), 1e-3);
+    }
+    const Box query = random_box(8.0);
+    const Solid::Distance exact_box = box.box(query.centre, query.rotation, query.half_extents);
+    if (exact_box.distance > 1e-3)
+      EXPECT_NEAR(hull.box(query.centre, query.rotation, query.half_extents).distance, exact_box.distance, 1e-5);
+  }
 }
 
 }  // namespace

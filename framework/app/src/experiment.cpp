@@ -18,6 +18,7 @@
 #include "reachgrasp/wrench.hpp"
 #include "reachgrasp/plugin_call.hpp"
 #include "reachgrasp/spatial_problem.hpp"
+#include "beside.hpp"
 #include "text.hpp"
 
 namespace po = boost::program_options;
@@ -446,7 +447,12 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // The object, then what depends on it and on the plugins together.
   if (spatial) {
     SpatialObject object = make_spatial_object(spec);
-    experiment.problem = std::make_shared<const SpatialProblem>(std::move(object.mesh), friction, std::move(object.description));
+    const auto make = variable_beside<SpatialProblemFactory>(REACHGRASP_SPATIAL_FILE, "reachgrasp_make_spatial_problem");
+    try {
+      experiment.problem = make(std::move(object.mesh), friction, std::move(object.description), std::move(object.solid));
+    } catch (const std::invalid_argument& error) {
+      throw InputError(name + ": [object]: " + error.what());
+    }
   } else {
     experiment.problem = std::make_shared<const PlanarProblem>(make_object(spec, stop), friction.mu, spec.thickness);
   }

@@ -11,9 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
-
+#include "beside.hpp"
 #include "contour_file.hpp"
 #include "reachgrasp/mesh_file.hpp"
 #include "reachgrasp/contour.hpp"
@@ -142,19 +140,10 @@ void validate(const ObjectSpec& spec) {
                      ": too many points for a 3-D object: expected at most " + std::to_string(kMaxSpatialPoints));
 }
 
-// The mesh reader of reachgrasp_mesh_io, loaded from beside this library at its first use.
+// The mesh reader of reachgrasp_mesh_io, loaded at its first use.
 ClosedMeshReader mesh_reader() {
 #ifdef REACHGRASP_MESH_IO_FILE
-  static const ClosedMeshReader reader = [] {
-    const fs::path file = boost::dll::this_line_location().parent_path() / REACHGRASP_MESH_IO_FILE;
-    static boost::dll::shared_library library;
-    std::error_code error;
-    library.load(file, error, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
-    if (error || !library.has("reachgrasp_read_closed_mesh_file"))
-      throw InputError("cannot load the mesh reader " + file.string() + (error ? ": " + error.message() : ""));
-    return library.get<const ClosedMeshReader>("reachgrasp_read_closed_mesh_file");
-  }();
-  return reader;
+  return variable_beside<ClosedMeshReader>(REACHGRASP_MESH_IO_FILE, "reachgrasp_read_closed_mesh_file");
 #else
   throw InputError("this reachgrasp was built without mesh files (assimp, libassimp-dev, was not found)");
 #endif
@@ -248,6 +237,7 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
   std::string& description = object.description;
   if (spec.shape == "sphere") {
     object.mesh = sphere_mesh(spec.radius, 2 * along, along);
+    object.solid = std::make_shared<const BallSolid>(spec.radius);
     description = "sphere radius " + format_number(spec.radius);
   } else if (spec.shape == "superquadric") {
     object.mesh = superquadric_mesh({spec.a, spec.b, spec.c}, spec.e1, spec.e2, 2 * along, along);
@@ -256,6 +246,7 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
   } else if (spec.shape == "box") {
     const auto per_edge = static_cast<std::size_t>(std::ceil(std::sqrt(std::max(points - 2.0, 6.0) / 6.0)));
     object.mesh = box_mesh({spec.width, spec.height, spec.depth}, per_edge);
+    object.solid = std::make_shared<const BoxSolid>(Eigen::Vector3d(spec.width, spec.height, spec.depth));
     description = "box " + format_number(spec.width) + " x " + format_number(spec.height) + " x " +
                   format_number(spec.depth);
   } else if (spec.shape == "cylinder") {

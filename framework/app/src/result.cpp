@@ -162,7 +162,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   json& obj = doc["object"];
   obj["description"] = problem.description();
   obj["torque_scale"] = problem.torque_scale();
-  if (const Prism* solid = problem.solid(); solid && problem.planar()) obj["thickness"] = solid->thickness();
+  if (const PlanarProblem* planar = problem.planar()) obj["thickness"] = planar->solid()->thickness();
   // A contour's points and normals as [x, y]; any other surface's as [x, y, z].
   const ContactSurface& surface = problem.surface();
   const Eigen::Index coordinates = surface.is_contour() ? 2 : 3;

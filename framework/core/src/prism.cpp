@@ -143,6 +143,8 @@ Prism::Prism(std::vector<Eigen::Vector2d> contour, double thickness)
     edges_.push_back({ring[i], end, normal / d.norm(), 1.0 / d.squaredNorm()});
   }
   build(0, static_cast<std::uint32_t>(n));
+  lower_ << nodes_[0].lower, -half_thickness_;
+  upper_ << nodes_[0].upper, half_thickness_;
 }
 
 std::uint32_t Prism::build(std::uint32_t begin, std::uint32_t end) {

@@ -32,7 +32,7 @@ CheckStatus status_of(bool on, bool applies, bool passed) {
 
 // The closest point of a body's core (its centre, axis or box) to the solid. A capsule's
 // axis is searched only nearer than `cutoff` (farther: distance +inf).
-Prism::Distance solid_distance(const Prism& solid, const CollisionBody& body, const BodyPose& pose,
+Solid::Distance solid_distance(const Solid& solid, const CollisionBody& body, const BodyPose& pose,
                                double cutoff = std::numeric_limits<double>::infinity()) {
   switch (body.shape) {
     case BodyShape::sphere: return solid.point(pose.a);
@@ -152,20 +152,10 @@ std::string ReachReport::failures() const {
   return names;
 }
 
-Reachability::Reachability(const Hand& hand, const Prism* solid, ReachCriterion criterion)
+Reachability::Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion)
     : hand_(hand), solid_(solid), criterion_(criterion), bodies_(hand.collision_bodies()),
       normals_(hand.has_fingertip_normals()) {
   validate_bodies();
-  solid_lower_.setConstant(std::numeric_limits<double>::infinity());
-  solid_upper_ = -solid_lower_;
-  if (solid_) {
-    for (const Eigen::Vector2d& p : solid_->contour()) {
-      solid_lower_.head<2>() = solid_lower_.head<2>().cwiseMin(p);
-      solid_upper_.head<2>() = solid_upper_.head<2>().cwiseMax(p);
-    }
-    solid_upper_.z() = 0.5 * solid_->thickness();
-    solid_lower_.z() = -solid_upper_.z();
-  }
   const auto fingers = static_cast<Index>(hand.finger_count());
   const bool has_bodies = !bodies_.empty();
   objective_count_ = residual_count_ = (normals_ ? 6 : 3) * fingers;
@@ -434,7 +424,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   if (solid_ && c.check_penetration)
     for (Index i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
-      const Prism::Distance core = solid_->point(bodies.poses[k].a);
+      const Solid::Distance core = solid_->point(bodies.poses[k].a);
       hinge(bodies_[k].radius - core.distance - margin, [&](JacobianRow out) {
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });
@@ -445,7 +435,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   // fraction of a segment's or a box's).
   const auto clear_of_solid = [&](std::size_t k) {
     const BoundingSphere sphere = bounding_sphere(bodies_[k], bodies.poses[k]);
-    const Vector3d outside = (sphere.centre - solid_upper_).cwiseMax(solid_lower_ - sphere.centre).cwiseMax(0.0);
+    const Vector3d outside = (sphere.centre - solid_->upper()).cwiseMax(solid_->lower() - sphere.centre).cwiseMax(0.0);
     return outside.norm() - sphere.radius > margin || solid_->point(sphere.centre).distance - sphere.radius > margin;
   };
   if (solid_ && c.check_hand_object)
@@ -456,7 +446,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
         continue;
       }
       // The hinge is zero once the core is margin + radius away.
-      const Prism::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k], margin + bodies_[k].radius);
+      const Solid::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k], margin + bodies_[k].radius);
       hinge(margin - (core.distance - bodies_[k].radius), [&](JacobianRow out) {
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });

@@ -20,7 +20,7 @@
 
 #include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/mesh_file.hpp"
-#include "fcl_convex.hpp"
+#include "reachgrasp/fcl_convex.hpp"
 #include "spec_error.hpp"
 
 namespace reachgrasp::urdf_hand {

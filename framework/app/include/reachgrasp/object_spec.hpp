@@ -4,10 +4,12 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <string>
 
 #include "reachgrasp/mesh.hpp"
+#include "reachgrasp/solid.hpp"
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/stop_token.hpp"
 
@@ -95,6 +97,9 @@ bool is_spatial_shape(const std::string& shape);
 struct SpatialObject {
   TriangleMesh mesh;
   std::string description;
+  // A sphere's and a box's exact solid (BallSolid, BoxSolid); null for the others, whose
+  // solid is their mesh's convex hull (SpatialProblem).
+  std::shared_ptr<const Solid> solid;
 };
 SpatialObject make_spatial_object(const ObjectSpec& spec);
 

@@ -9,10 +9,10 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/solid.hpp"
+
 namespace reachgrasp {
 
-class ConvexBody;  // convex_body.hpp
-struct BodyPose;   // hand.hpp
 
 // The solid P × [−h, h] in the object frame: P the closed region bounded by the contour,
 // a simple polygon in the plane z = 0, and h = thickness / 2.
@@ -28,7 +28,7 @@ struct BodyPose;   // hand.hpp
 // of a 2.1 GHz machine, benchmarks/prism_benchmark.cpp): a point ~0.45 µs; a segment
 // ~2.7 µs separated, ~3.8 µs meeting; a box ~7 µs separated, ~15 µs meeting. The cost
 // grows with the number of edges near the query: ~2.5x to 4x for 10000 vertices.
-class Prism {
+class Prism final : public Solid {
  public:
   // contour: N >= 3 vertices of a simple polygon, in order, either orientation (an edge
   // joins the last vertex to the first), up to ~10^6 of them; consecutive duplicates are
@@ -43,32 +43,10 @@ class Prism {
   // The vertices as given to the constructor.
   const std::vector<Eigen::Vector2d>& contour() const { return contour_; }
 
-  // The result of a query, in the object frame.
-  struct Distance {
-    // Signed, object units. > 0: the query is separated from the prism and this is the
-    // exact Euclidean distance between them. <= 0: the query meets the prism; see each
-    // query for the magnitude.
-    double distance;
-    // The point of the query that attains `distance`.
-    Eigen::Vector3d witness;
-    // Unit: translating the query along it increases `distance` fastest. For a point, the
-    // gradient of sd (on the measure-zero sets where sd has none — the medial axis, the
-    // prism's edges — one valid subgradient). Separated queries: (witness − nearest prism
-    // point) / distance. Meeting segments and boxes: the deepest point usually sits where
-    // two pieces of sd cross along the edge that holds it (two contour edges, or a contour
-    // edge and a cap); then, by Danskin's theorem, the gradient of `distance` in the
-    // translation is the combination of the two one-sided gradients that is orthogonal to
-    // that edge, of norm `slope` <= 1, and direction is its unit vector. Never NaN.
-    Eigen::Vector3d direction;
-    // |gradient of distance| in the translation of the query, in [0, 1]: translating it by
-    // v changes distance by slope · direction·v to first order. 1 except at such a kink.
-    // For a segment, moving only the end a (b) by v changes distance by (1 − t) (t) times
-    // that, t the witness's parameter.
-    double slope = 1.0;
-  };
+  // Distance (solid.hpp): signed; the magnitude of a meeting query is each query's.
 
   // sd(x), exact everywhere.
-  Distance point(const Eigen::Vector3d& x) const;
+  Distance point(const Eigen::Vector3d& x) const override;
 
   // The segment [a, b] (a == b allowed). Separated: the exact distance. Meeting: the
   // minimum of sd along the segment, i.e. minus the depth of its deepest point, to within
@@ -80,7 +58,7 @@ class Prism {
   // +inf (witness and direction then say nothing), and only the contour nearer than the
   // cutoff is searched: the query for a penalty that vanishes beyond a clearance.
   Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                   double cutoff = std::numeric_limits<double>::infinity()) const;
+                   double cutoff = std::numeric_limits<double>::infinity()) const override;
 
   // The solid box centre + rotation·y, |y_k| <= half_extents(k) (rotation orthonormal,
   // half_extents >= 0). Separated: the exact distance. Meeting: the magnitude is the
@@ -97,13 +75,13 @@ class Prism {
   // inside the box); direction and slope are the derivative of `distance` in the
   // translation of the box.
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-               const Eigen::Vector3d& half_extents) const;
+               const Eigen::Vector3d& half_extents) const override;
 
   // A convex body at `pose` (convex_body.hpp), as box(): its edges for the box's (it has
   // no axes), its vertices for the corners and its own segment query for the prism's
   // edges, whose magnitude meeting is a penetration depth. Separated: the exact distance,
   // to the body's tolerance.
-  Distance convex(const ConvexBody& body, const BodyPose& pose) const;
+  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
 
  private:
   struct Edge {

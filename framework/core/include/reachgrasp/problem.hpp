@@ -13,6 +13,7 @@
 #include "reachgrasp/independent_contact_regions.hpp"
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/prism.hpp"
+#include "reachgrasp/solid.hpp"
 #include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {
@@ -43,7 +44,7 @@ class GraspProblem {
   virtual const PlanarProblem* planar() const { return nullptr; }
   // The solid the hand's bodies are checked against, or null (checks 3 and 5 then do not
   // apply).
-  virtual const Prism* solid() const { return nullptr; }
+  virtual const Solid* solid() const { return nullptr; }
   // A 3-D object's closed mesh, whose vertices are the contact candidates; null for a
   // contour.
   virtual const TriangleMesh* mesh() const { return nullptr; }

@@ -17,7 +17,7 @@
 
 namespace reachgrasp {
 
-class Prism;
+class Solid;  // solid.hpp
 
 // The criterion's keys ([search] section). Lengths are in object units.
 struct ReachCriterion {
@@ -104,10 +104,10 @@ class Reachability {
  public:
   // Throws std::logic_error if the hand's bodies are malformed (a finger with no or two
   // fingertip bodies, a fingertip that is not a sphere).
-  Reachability(const Hand& hand, const Prism* solid, ReachCriterion criterion);
+  Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion);
 
   const Hand& hand() const { return hand_; }
-  const Prism* solid() const { return solid_; }
+  const Solid* solid() const { return solid_; }
   const ReachCriterion& criterion() const { return criterion_; }
   const std::vector<CollisionBody>& bodies() const { return bodies_; }
   // The radius of finger i's fingertip body (0 without bodies).
@@ -163,8 +163,7 @@ class Reachability {
   double tip_lever(std::size_t finger) const;
 
   const Hand& hand_;
-  const Prism* solid_;
-  Eigen::Vector3d solid_lower_, solid_upper_;  // the solid's bounding box
+  const Solid* solid_;
   ReachCriterion criterion_;
   std::vector<CollisionBody> bodies_;
   std::vector<std::ptrdiff_t> fingertip_body_;  // per finger, index into bodies_ (-1: none)

@@ -1,4 +1,4 @@
-#include "fcl_convex.hpp"
+#include "reachgrasp/fcl_convex.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/hand.hpp"
 
-namespace reachgrasp::urdf_hand {
+namespace reachgrasp {
 namespace {
 
 using Eigen::Vector3d;
@@ -62,6 +62,12 @@ auto with_segment(const Vector3d& a, const Vector3d& b, const Visit& visit) {
 }
 
 BoxPair pair_of(const Nearest& n) { return {n.distance, n.on_first, n.on_second, n.on_first, n.direction, 1.0}; }
+
+const fcl::Convex<double>& fcl_shape_of(const ConvexBody& body) {
+  const auto* fcl_body = dynamic_cast<const FclConvexBody*>(&body);
+  if (fcl_body == nullptr) throw std::logic_error("FCL's distances need a convex body of FCL's (FclConvexBody)");
+  return fcl_body->shape();
+}
 
 }  // namespace
 
@@ -127,10 +133,48 @@ BoxPair FclConvexBody::box(const BodyPose& pose, const Vector3d& centre, const E
 }
 
 BoxPair FclConvexBody::convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const {
-  const auto* fcl_other = dynamic_cast<const FclConvexBody*>(&other);
-  if (fcl_other == nullptr) throw std::logic_error("FclConvexBody: the other convex body is not FCL's");
-  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), *fcl_other->shape_,
+  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl_shape_of(other),
                          transform(other_pose.rotation, other_pose.a)));
 }
 
-}  // namespace reachgrasp::urdf_hand
+FclSolid::FclSolid(const Eigen::Matrix3Xd& points) : hull_(FclConvexBody::hull_of(points)) {
+  const ConvexHull hull{points};
+  normals_.resize(3, static_cast<Eigen::Index>(hull.facets().size()));
+  offsets_.resize(normals_.cols());
+  for (std::size_t f = 0; f < hull.facets().size(); ++f) {
+    normals_.col(static_cast<Eigen::Index>(f)) = hull.facets()[f].normal.head<3>();
+    offsets_[static_cast<Eigen::Index>(f)] = hull.facets()[f].offset;
+  }
+  lower_ = hull_->box_centre() - hull_->box_half_extents();
+  upper_ = hull_->box_centre() + hull_->box_half_extents();
+}
+
+// Inside, minus the distance to the nearest facet plane (the hull's boundary is that near);
+// outside, GJK's distance (no penetration: no EPA).
+Solid::Distance FclSolid::point(const Vector3d& x) const {
+  Eigen::Index facet = 0;
+  const double height = (normals_.transpose() * x + offsets_).maxCoeff(&facet);
+  if (height <= 0.0) return {height, x, normals_.col(facet), 1.0};
+  return segment(x, x);
+}
+
+// The query is FCL's first shape: its direction is the query's.
+Solid::Distance FclSolid::segment(const Vector3d& a, const Vector3d& b, double) const {
+  const Nearest n = with_segment(a, b, [&](const auto& segment, const fcl::Transform3d& at) {
+    return nearest(segment, at, hull_->shape(), fcl::Transform3d::Identity());
+  });
+  return {n.distance, n.on_first, n.direction, 1.0};
+}
+
+Solid::Distance FclSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) const {
+  const Nearest n =
+      nearest(fcl::Boxd(2.0 * half_extents), transform(rotation, centre), hull_->shape(), fcl::Transform3d::Identity());
+  return {n.distance, n.on_first, n.direction, 1.0};
+}
+
+Solid::Distance FclSolid::convex(const ConvexBody& body, const BodyPose& pose) const {
+  const Nearest n = nearest(fcl_shape_of(body), transform(pose.rotation, pose.a), hull_->shape(), fcl::Transform3d::Identity());
+  return {n.distance, n.on_first, n.direction, 1.0};
+}
+
+}  // namespace reachgrasp

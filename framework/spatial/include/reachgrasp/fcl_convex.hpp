@@ -1,0 +1,61 @@
+#pragma once
+// Convex shapes with FCL's signed distances (GJK and EPA, libccd), in reachgrasp_spatial: a
+// mesh as a convex body, the convex hull of its vertices (qhull), for a URDF hand's mesh
+// links; and a 3-D object's solid (spatial_problem.hpp), an FCL primitive or a hull.
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "reachgrasp/convex_body.hpp"
+#include "reachgrasp/solid.hpp"
+
+namespace fcl {
+template <typename S>
+class Convex;
+}
+
+namespace reachgrasp {
+
+class FclConvexBody final : public ConvexBody {
+ public:
+  // The convex hull of `points` (3 x m, body frame). Throws std::invalid_argument when
+  // they span no solid (fewer than 4 points, or all on one plane), with qhull's reason.
+  static std::shared_ptr<const FclConvexBody> hull_of(const Eigen::Matrix3Xd& points);
+
+  SegmentBox segment(const BodyPose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
+  BoxPair box(const BodyPose& pose, const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
+              const Eigen::Vector3d& half_extents) const override;
+  BoxPair convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const override;
+
+  FclConvexBody(std::vector<Eigen::Vector3d> vertices, std::vector<EdgeIndices> edges,
+                std::shared_ptr<const fcl::Convex<double>> shape);
+  const fcl::Convex<double>& shape() const { return *shape_; }
+
+ private:
+  std::shared_ptr<const fcl::Convex<double>> shape_;
+};
+
+// A convex hull in the object frame as the object's solid: its queries are FCL's signed
+// distances to the query's shape (a segment as a capsule of radius 0), meeting: minus the
+// penetration depth (EPA); a point's by the hull's facet planes. A convex body of a query
+// must be an FclConvexBody.
+class FclSolid final : public Solid {
+ public:
+  // The convex hull of points (3 x m), as FclConvexBody::hull_of.
+  explicit FclSolid(const Eigen::Matrix3Xd& points);
+
+  Distance point(const Eigen::Vector3d& x) const override;
+  Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   double cutoff = std::numeric_limits<double>::infinity()) const override;
+  Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
+               const Eigen::Vector3d& half_extents) const override;
+  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
+
+ private:
+  std::shared_ptr<const FclConvexBody> hull_;
+  Eigen::Matrix3Xd normals_;  // the facets' outward unit normals ...
+  Eigen::VectorXd offsets_;   // ... and offsets: n · x + b <= 0 inside
+};
+
+}  // namespace reachgrasp

@@ -1,0 +1,80 @@
+#include "reachgrasp/spatial_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "reachgrasp/convex_hull.hpp"
+#include "reachgrasp/fcl_convex.hpp"
+#include "reachgrasp/spatial_icr.hpp"
+
+namespace reachgrasp {
+
+namespace {
+
+// Whether every face's corners and centroid lie on the boundary of the hull.
+bool on_hull(const TriangleMesh& mesh, const ConvexHull& hull) {
+  const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
+  const auto depth = [&](const Eigen::Vector3d& x) {  // below the nearest facet plane, >= 0 inside
+    double least = std::numeric_limits<double>::infinity();
+    for (const HullFacet& facet : hull.facets()) least = std::min(least, -(facet.normal.dot(x) + facet.offset));
+    return least;
+  };
+  for (const auto& face : mesh.faces) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const std::uint32_t k : face) centroid += mesh.vertices.col(k) / 3.0;
+    if (depth(centroid) > 1e-9 * size) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::string description,
+                               std::shared_ptr<const Solid> solid)
+    : mesh_(std::move(mesh)), surface_(mesh_surface(mesh_)), friction_(friction), description_(std::move(description)),
+      solid_(std::move(solid)) {
+  if (!solid_) {
+    solid_ = std::make_shared<const FclSolid>(mesh_.vertices);
+    if (!on_hull(mesh_, ConvexHull(mesh_.vertices)))
+      description_ += "; not convex: its solid is its convex hull, and contacts in its hollows are out of reach";
+  }
+  if (!(std::isfinite(friction.mu) && friction.mu >= 0.0 && friction.edges >= 3))
+    throw std::invalid_argument("SpatialProblem: friction needs a finite mu >= 0 and at least 3 cone edges");
+  torque_scale_ = surface_.points().colwise().norm().maxCoeff();
+  if (!(torque_scale_ > 0.0)) throw std::invalid_argument("SpatialProblem: every vertex is at the origin");
+  const auto m = static_cast<Eigen::Index>(friction_.edges);
+  wrenches_.resize(6, m * static_cast<Eigen::Index>(surface_.size()));
+  Eigen::MatrixXd one;
+  for (std::size_t k = 0; k < surface_.size(); ++k) {
+    primitive_wrenches(surface_, k, friction_, torque_scale_, one);
+    wrenches_.middleCols(m * static_cast<Eigen::Index>(k), m) = one;
+  }
+}
+
+void SpatialProblem::grasp_wrenches(const Grasp& grasp, Eigen::MatrixXd& out) const {
+  const auto m = static_cast<Eigen::Index>(friction_.edges);
+  out.resize(6, m * static_cast<Eigen::Index>(grasp.size()));
+  for (std::size_t i = 0; i < grasp.size(); ++i)
+    out.middleCols(m * static_cast<Eigen::Index>(i), m) = wrenches_.middleCols(m * static_cast<Eigen::Index>(grasp[i]), m);
+}
+
+GraspQuality SpatialProblem::quality(const Grasp& grasp) const {
+  Eigen::MatrixXd wrenches;
+  grasp_wrenches(grasp, wrenches);
+  return evaluate_wrench_quality(wrenches);
+}
+
+IndependentContactRegions SpatialProblem::regions(const Grasp& seed, double quality_ratio) const {
+  return compute_spatial_independent_contact_regions(surface_, friction_, torque_scale_, seed, quality_ratio);
+}
+
+}  // namespace reachgrasp
+
+extern "C" __attribute__((visibility("default"))) const reachgrasp::SpatialProblemFactory reachgrasp_make_spatial_problem =
+    [](reachgrasp::TriangleMesh mesh, reachgrasp::FrictionModel friction, std::string description,
+       std::shared_ptr<const reachgrasp::Solid> solid) -> std::shared_ptr<const reachgrasp::GraspProblem> {
+  return std::make_shared<const reachgrasp::SpatialProblem>(std::move(mesh), friction, std::move(description),
+                                                            std::move(solid));
+};
