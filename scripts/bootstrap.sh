@@ -11,7 +11,8 @@ scripts/install-packages.sh g++ cmake make ccache \
   libeigen3-dev libqhull-dev nlohmann-json3-dev libsqlite3-dev \
   libglpk-dev libceres-dev libnlopt-cxx-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev \
-  liburdfdom-dev libassimp-dev libkdl-parser-dev
+  liburdfdom-dev libassimp-dev libkdl-parser-dev zlib1g-dev \
+  libjs-three chromium
 
 echo "== configuring $BUILD_DIR ($BUILD_TYPE)"
 # CMAKE_EXTRA_ARGS: more configure arguments, e.g. "-DREACHGRASP_SANITIZE=ON" (scripts/sanitize.sh).

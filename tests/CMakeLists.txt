@@ -44,7 +44,8 @@ file(GLOB E2E_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_
 add_executable(e2e_tests ${E2E_TEST_SOURCES})
 target_include_directories(e2e_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
 find_package(SQLite3 REQUIRED)
-target_link_libraries(e2e_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest_main)
+find_package(ZLIB REQUIRED)  # the viewer test decodes the browser's screenshot
+target_link_libraries(e2e_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json SQLite::SQLite3 ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS}
   REACHGRASP_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
 add_dependencies(e2e_tests reachgrasp_cli reachgrasp_hand_bad_abi reachgrasp_hand_no_factory reachgrasp_ik_stalling)

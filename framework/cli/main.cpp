@@ -30,6 +30,7 @@
 #include "reachgrasp/figure.hpp"
 #include "reachgrasp/output_directory.hpp"
 #include "reachgrasp/result.hpp"
+#include "reachgrasp/viewer.hpp"
 #include "reachgrasp/search.hpp"
 
 namespace po = boost::program_options;
@@ -174,7 +175,7 @@ int run(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
   OutputDirectory output(line.out.empty() ? default_output_directory("out", line.experiment) : fs::path(line.out),
-                         {"result.json", "figure.svg"});
+                         {"result.json", "figure.svg", "view.html"});
   const fs::path& out = output.path();
   const double setup_seconds = seconds_since(begin);
 
@@ -188,6 +189,14 @@ int run(const CommandLine& line) {
   const double total_seconds = seconds_since(begin);
   files.insert(files.begin(), {"result.json", result_json(experiment, result, {{"setup", setup_seconds},
                                                                                {"total", total_seconds}})});
+  // A 3-D object's page (three.js inlined), when three.js is at hand.
+  std::string view_note;
+  if (experiment.output.view && !experiment.problem->planar()) {
+    if (const std::optional<ThreeJs> three = find_three_js(&view_note))
+      files.emplace_back("view.html", render_viewer_html(files.front().second, *three, figure.title));
+    else
+      view_note = " (no view.html: " + view_note + ")";
+  }
   output.commit(files);
 
   const bool found = result.status == SearchStatus::found;
@@ -199,7 +208,8 @@ int run(const CommandLine& line) {
   summary << " " << result.icrs.size() << " ICRS from " << result.starts.size() << " start(s), "
           << result.evaluations << " cost evaluations, " << result.fc_calls << " FC tests; search "
           << result.timing.back().seconds << " s, total " << total_seconds << " s. Wrote " << (out / "result.json").string()
-          << (experiment.output.figure ? " and figure.svg" : "") << ".";
+          << (experiment.output.figure ? " and figure.svg" : "")
+          << (files.back().first == "view.html" ? " and view.html" : "") << "." << view_note;
   std::cout << summary.str() << "\n";
   if (result.status == SearchStatus::interrupted) return interrupted_exit_code();
   return found ? kExitFound : kExitNotFound;

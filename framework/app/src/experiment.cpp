@@ -439,8 +439,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // [output]
   {
     po::options_description options("[output]");
-    options.add_options()("figure", option(&experiment.output.figure),
-                          "write figure.svg");
+    options.add_options()
+        ("figure", option(&experiment.output.figure), "write figure.svg")
+        ("view", option(&experiment.output.view), "3-D objects: write view.html, a WebGL page with three.js inlined");
     store_section("output", options, entries, config);
   }
 

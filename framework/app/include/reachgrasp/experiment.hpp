@@ -24,6 +24,7 @@ namespace reachgrasp {
 // The [output] section.
 struct OutputOptions {
   bool figure = true;  // write figure.svg beside result.json
+  bool view = true;    // a 3-D object: write view.html (viewer.hpp) too, where three.js is installed
 };
 
 // One key of the effective configuration: its value (defaults included) and origin.
