@@ -1,4 +1,4 @@
-// The 3-D examples (experiments/3d/*_free_fingertips.ini), run as a user runs them, and
+// The 3-D examples (experiments/3d/*_free_fingertips.ini: three primitives, two non-convex meshes), run as a user runs them, and
 // their results checked with geometry of this test's own: the walk ran past its first
 // box from a start the hand does not reach; every fingertip the result reports is on its
 // contact and inside its finger's cube, both read from the experiment's own keys; the
@@ -58,6 +58,9 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
   EXPECT_EQ(r["object"]["tangents"].size(), points.size());
   EXPECT_GE(r["object"]["faces"].size(), points.size());  // a closed mesh: F = 2V - 4
   EXPECT_FALSE(r["object"].contains("thickness"));
+  // The meshes read from files are not convex, and the object's description says so.
+  const bool from_file = r["config"]["object"]["shape"] == "mesh";
+  EXPECT_EQ(r["object"]["description"].get<std::string>().find("not convex") != std::string::npos, from_file);
 
   const std::vector<Vector3d> anchors = anchors_of(r);
   const double reach = reach_of(r);
@@ -100,7 +103,8 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialExample,
-                         ::testing::Values("sphere_free_fingertips", "box_free_fingertips", "cylinder_free_fingertips"));
+                         ::testing::Values("sphere_free_fingertips", "box_free_fingertips", "cylinder_free_fingertips",
+                                           "torus_free_fingertips", "l_block_free_fingertips"));
 
 }  // namespace
 }  // namespace reachgrasp::testing

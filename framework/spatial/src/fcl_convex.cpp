@@ -72,8 +72,8 @@ const fcl::Convex<double>& fcl_shape_of(const ConvexBody& body) {
 }  // namespace
 
 FclConvexBody::FclConvexBody(std::vector<Vector3d> vertices, std::vector<EdgeIndices> edges,
-                             std::shared_ptr<const fcl::Convex<double>> shape)
-    : ConvexBody(std::move(vertices), std::move(edges)), shape_(std::move(shape)) {}
+                             std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes)
+    : ConvexBody(std::move(vertices), std::move(edges)), shape_(std::move(shape)), planes_(std::move(planes)) {}
 
 std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3Xd& points) {
   if (points.cols() < 4) throw std::invalid_argument("fewer than 4 points span no solid");
@@ -89,7 +89,9 @@ std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3
   }
   auto faces = std::make_shared<std::vector<int>>();
   std::vector<EdgeIndices> edges;
+  Eigen::Matrix4Xd planes(4, static_cast<Eigen::Index>(hull.facets().size()));
   for (const HullFacet& facet : hull.facets()) {
+    planes.col(static_cast<Eigen::Index>(&facet - hull.facets().data())) << facet.normal.head<3>(), facet.offset;
     const Vector3d normal = facet.normal.head<3>();
     Vector3d centre = Vector3d::Zero();
     for (const std::size_t v : facet.vertices) centre += points.col(static_cast<Eigen::Index>(v));
@@ -113,10 +115,19 @@ std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   auto shape = std::make_shared<const fcl::Convex<double>>(vertices, static_cast<int>(hull.facets().size()), faces);
-  return std::make_shared<const FclConvexBody>(*vertices, std::move(edges), std::move(shape));
+  return std::make_shared<const FclConvexBody>(*vertices, std::move(edges), std::move(shape), std::move(planes));
 }
 
 SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const Vector3d& b) const {
+  if (a == b) {  // a point: inside, its facet planes
+    const Vector3d local = pose.rotation.transpose() * (a - pose.a);
+    Eigen::Index facet = 0;
+    const double height = (planes_.topRows<3>().transpose() * local + planes_.row(3).transpose()).maxCoeff(&facet);
+    if (height <= 0.0) {
+      const Vector3d normal = pose.rotation * planes_.col(facet).head<3>();
+      return {height, 0.0, a, a - height * normal, normal, 1.0};
+    }
+  }
   const Nearest n = with_segment(a, b, [&](const auto& segment, const fcl::Transform3d& at) {
     return nearest(segment, at, *shape_, transform(pose.rotation, pose.a));
   });
@@ -138,43 +149,27 @@ BoxPair FclConvexBody::convex(const BodyPose& pose, const ConvexBody& other, con
 }
 
 FclSolid::FclSolid(const Eigen::Matrix3Xd& points) : hull_(FclConvexBody::hull_of(points)) {
-  const ConvexHull hull{points};
-  normals_.resize(3, static_cast<Eigen::Index>(hull.facets().size()));
-  offsets_.resize(normals_.cols());
-  for (std::size_t f = 0; f < hull.facets().size(); ++f) {
-    normals_.col(static_cast<Eigen::Index>(f)) = hull.facets()[f].normal.head<3>();
-    offsets_[static_cast<Eigen::Index>(f)] = hull.facets()[f].offset;
-  }
   lower_ = hull_->box_centre() - hull_->box_half_extents();
   upper_ = hull_->box_centre() + hull_->box_half_extents();
 }
 
-// Inside, minus the distance to the nearest facet plane (the hull's boundary is that near);
-// outside, GJK's distance (no penetration: no EPA).
-Solid::Distance FclSolid::point(const Vector3d& x) const {
-  Eigen::Index facet = 0;
-  const double height = (normals_.transpose() * x + offsets_).maxCoeff(&facet);
-  if (height <= 0.0) return {height, x, normals_.col(facet), 1.0};
-  return segment(x, x);
-}
+// The hull's own answers (FclConvexBody's), turned to the query's side: a polytope pair has
+// the hull first, so the query moves the other way.
+Solid::Distance FclSolid::point(const Vector3d& x) const { return segment(x, x); }
 
-// The query is FCL's first shape: its direction is the query's.
 Solid::Distance FclSolid::segment(const Vector3d& a, const Vector3d& b, double) const {
-  const Nearest n = with_segment(a, b, [&](const auto& segment, const fcl::Transform3d& at) {
-    return nearest(segment, at, hull_->shape(), fcl::Transform3d::Identity());
-  });
-  return {n.distance, n.on_first, n.direction, 1.0};
+  const SegmentBox r = hull_->segment(BodyPose{}, a, b);
+  return {r.distance, r.on_segment, r.direction, r.slope};
 }
 
 Solid::Distance FclSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) const {
-  const Nearest n =
-      nearest(fcl::Boxd(2.0 * half_extents), transform(rotation, centre), hull_->shape(), fcl::Transform3d::Identity());
-  return {n.distance, n.on_first, n.direction, 1.0};
+  const BoxPair r = hull_->box(BodyPose{}, centre, rotation, half_extents);
+  return {r.distance, r.on_second, -r.direction, r.slope};
 }
 
 Solid::Distance FclSolid::convex(const ConvexBody& body, const BodyPose& pose) const {
-  const Nearest n = nearest(fcl_shape_of(body), transform(pose.rotation, pose.a), hull_->shape(), fcl::Transform3d::Identity());
-  return {n.distance, n.on_first, n.direction, 1.0};
+  const BoxPair r = hull_->convex(BodyPose{}, body, pose);
+  return {r.distance, r.on_second, -r.direction, r.slope};
 }
 
 }  // namespace reachgrasp

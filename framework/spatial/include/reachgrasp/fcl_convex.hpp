@@ -23,23 +23,29 @@ class FclConvexBody final : public ConvexBody {
   // they span no solid (fewer than 4 points, or all on one plane), with qhull's reason.
   static std::shared_ptr<const FclConvexBody> hull_of(const Eigen::Matrix3Xd& points);
 
-  SegmentBox segment(const BodyPose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
   BoxPair box(const BodyPose& pose, const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
               const Eigen::Vector3d& half_extents) const override;
   BoxPair convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const override;
 
+  // A point (a == b) inside the body is answered by its facet planes (minus the distance
+  // to the nearest), never by EPA, which a shape of no volume can make fail.
+  SegmentBox segment(const BodyPose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
+
+  // planes: the facets' outward unit normals (rows 0-2) and offsets (row 3), n · x + b <= 0
+  // inside, body frame.
   FclConvexBody(std::vector<Eigen::Vector3d> vertices, std::vector<EdgeIndices> edges,
-                std::shared_ptr<const fcl::Convex<double>> shape);
+                std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes);
   const fcl::Convex<double>& shape() const { return *shape_; }
 
  private:
   std::shared_ptr<const fcl::Convex<double>> shape_;
+  Eigen::Matrix4Xd planes_;
 };
 
 // A convex hull in the object frame as the object's solid: its queries are FCL's signed
 // distances to the query's shape (a segment as a capsule of radius 0), meeting: minus the
-// penetration depth (EPA); a point's by the hull's facet planes. A convex body of a query
-// must be an FclConvexBody.
+// penetration depth (EPA); a point's as FclConvexBody::segment answers it. A convex body
+// of a query must be an FclConvexBody.
 class FclSolid final : public Solid {
  public:
   // The convex hull of points (3 x m), as FclConvexBody::hull_of.
@@ -54,8 +60,6 @@ class FclSolid final : public Solid {
 
  private:
   std::shared_ptr<const FclConvexBody> hull_;
-  Eigen::Matrix3Xd normals_;  // the facets' outward unit normals ...
-  Eigen::VectorXd offsets_;   // ... and offsets: n · x + b <= 0 inside
 };
 
 }  // namespace reachgrasp
