@@ -17,6 +17,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include "beside.hpp"
 #include "reachgrasp/error.hpp"
 
 namespace reachgrasp {
@@ -90,20 +91,10 @@ void check_library_file(const fs::path& file) {
 OpenedLibrary open_library(const fs::path& file) {
   check_library_file(file);
   auto library = std::make_shared<boost::dll::shared_library>();
-  std::error_code error;
   // RTLD_NODELETE: the code of a plugin stays mapped after its last object is gone.
   // Libraries with static state (Ceres' glog and gflags registries) are not safe to
   // unload, and LeakSanitizer cannot attribute what an unloaded library still holds.
-  const auto mode = boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now |
-                    static_cast<boost::dll::load_mode::type>(RTLD_NODELETE);
-  library->load(file, error, mode);
-  if (error) {
-    // Boost.DLL keeps only an error code; the dynamic loader's own words say why.
-    std::string why = error.message();
-    if (void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL); handle != nullptr) ::dlclose(handle);
-    else if (const char* text = ::dlerror(); text != nullptr) why = text;
-    throw InputError("plugin library " + file.string() + ": cannot be loaded: " + why);
-  }
+  load_library(*library, file, RTLD_NODELETE, "plugin library");
   if (!library->has("reachgrasp_plugin_descriptor"))
     throw InputError("plugin library " + file.string() +
                      ": refused: no symbol 'reachgrasp_plugin_descriptor' (not a reachgrasp plugin?)");

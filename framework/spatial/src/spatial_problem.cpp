@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 #include <stdexcept>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fcl_convex.hpp"
@@ -13,18 +18,25 @@ namespace reachgrasp {
 
 namespace {
 
-// Whether every face's corners and centroid lie on the boundary of the hull.
-bool on_hull(const TriangleMesh& mesh, const ConvexHull& hull) {
+// Whether a closed mesh is convex: every edge is, the far corner of each of its two faces on
+// or below the other's plane (to 1e-9 of the mesh's size). Linear in the faces.
+bool convex_mesh(const TriangleMesh& mesh) {
   const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
-  const auto depth = [&](const Eigen::Vector3d& x) {  // below the nearest facet plane, >= 0 inside
-    double least = std::numeric_limits<double>::infinity();
-    for (const HullFacet& facet : hull.facets()) least = std::min(least, -(facet.normal.dot(x) + facet.offset));
-    return least;
-  };
-  for (const auto& face : mesh.faces) {
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (const std::uint32_t k : face) centroid += mesh.vertices.col(k) / 3.0;
-    if (depth(centroid) > 1e-9 * size) return false;
+  const auto corner = [&](std::uint32_t k) { return Eigen::Vector3d(mesh.vertices.col(k)); };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> faces_of;  // edge -> faces
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int e = 0; e < 3; ++e)
+      faces_of[std::minmax(mesh.faces[f][e], mesh.faces[f][(e + 1) % 3])].push_back(f);
+  for (const auto& [edge, faces] : faces_of) {
+    if (faces.size() != 2) return false;
+    for (int side = 0; side < 2; ++side) {
+      const auto& face = mesh.faces[faces[side]];
+      const auto& other = mesh.faces[faces[1 - side]];
+      const Eigen::Vector3d normal =
+          (corner(face[1]) - corner(face[0])).cross(corner(face[2]) - corner(face[0])).normalized();
+      for (const std::uint32_t k : other)
+        if (normal.dot(corner(k) - corner(face[0])) > 1e-9 * size) return false;
+    }
   }
   return true;
 }
@@ -37,7 +49,7 @@ SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::s
       solid_(std::move(solid)) {
   if (!solid_) {
     solid_ = std::make_shared<const FclSolid>(mesh_.vertices);
-    if (!on_hull(mesh_, ConvexHull(mesh_.vertices)))
+    if (!convex_mesh(mesh_))
       description_ += "; not convex: its solid is its convex hull, and contacts in its hollows are out of reach";
   }
   if (!(std::isfinite(friction.mu) && friction.mu >= 0.0 && friction.edges >= 3))
