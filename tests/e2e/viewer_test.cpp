@@ -4,6 +4,7 @@
 // (a screenshot, decoded here, that is not blank), and the data it embeds is the
 // result.json the run wrote, as is what it reports having drawn.
 #include <cstdlib>
+#include <ostream>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -88,11 +89,24 @@ std::vector<std::vector<unsigned char>> png_pixels(const std::string& png, int& 
   return rows;
 }
 
-TEST(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
+// A run whose page is drawn: free fingertips (regions, no bodies); the SAH (capsules,
+// spheres and its palm box) and the Barrett (convex links), each given as its start a
+// grasp it reaches, so that the page, not the walk, is what the case costs.
+struct ViewCase {
+  std::string experiment;
+  std::vector<std::string> overrides;
+};
+void PrintTo(const ViewCase& c, std::ostream* os) { *os << c.experiment; }
+
+class Viewer : public ::testing::TestWithParam<ViewCase> {};
+
+TEST_P(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
   if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_SKIP() << "chromium is not installed";
   const fs::path dir = scratch_directory("viewer");
-  const CommandResult run = run_command(
-      {"run", std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/sphere_free_fingertips.ini", "--out", dir.string()});
+  std::vector<std::string> args = {"run", std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/" + GetParam().experiment + ".ini",
+                                   "--out", dir.string()};
+  args.insert(args.end(), GetParam().overrides.begin(), GetParam().overrides.end());
+  const CommandResult run = run_command(args);
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   const fs::path page = dir / "view.html";
   ASSERT_TRUE(fs::exists(page)) << run.out;
@@ -113,12 +127,14 @@ TEST(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
   EXPECT_EQ(digest["points"], result["object"]["points"].size());
   EXPECT_EQ(digest["faces"], result["object"]["faces"].size());
   EXPECT_EQ(digest["contacts"], result["grasp"]["contacts"]);
-  const json& last = result["search"]["icrs"].back()["regions"];
+  const json& icrs = result["search"]["icrs"];
+  const json last = icrs.empty() ? json::array() : icrs.back()["regions"];
   ASSERT_EQ(digest["regions"].size(), last.size());
   for (std::size_t i = 0; i < last.size(); ++i) EXPECT_EQ(digest["regions"][i], last[i]["members"]);
+  EXPECT_EQ(digest["bodies"], result["grasp"]["hand"].value("bodies", json::array()).size());
 
-  // The screenshot is not blank: a fifth of its pixels or more are not the white background,
-  // in shades of grey (the object) and the fingers' colours.
+  // The screenshot is not blank: a fifth of its pixels or more are not the white background
+  // (the object, the hand); where there are regions, the first finger's red among them.
   chromium({"--screenshot=" + (dir / "shot.png").string()}, page);
   int channels = 0;
   const auto rows = png_pixels(read_file(dir / "shot.png"), channels);
@@ -131,9 +147,15 @@ TEST(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
       if (r > g + 60 && r > b + 60) ++coloured;  // the first finger's red
     }
   EXPECT_GT(drawn, total / 5) << "the screenshot is blank";
-  EXPECT_GT(coloured, 50u) << "no region or contact in the first finger's colour";
+  if (!icrs.empty()) EXPECT_GT(coloured, 50u) << "no region in the first finger's colour";
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Spatial, Viewer,
+    ::testing::Values(ViewCase{"sphere_free_fingertips", {}},
+                      ViewCase{"sphere_sah", {"--set", "search.start=189,489,812,867"}},
+                      ViewCase{"sphere_barrett", {"--set", "search.start=475,770,127"}}));
 
 }  // namespace
 }  // namespace reachgrasp::testing

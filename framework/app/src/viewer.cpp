@@ -105,7 +105,9 @@ constexpr const char* kViewer = R"JS(
       dot.position.copy(vector(tip));
       scene.add(dot);
     });
+    let drawnBodies = 0;
     (hand.bodies || []).forEach((body) => {
+      ++drawnBodies;
       const a = vector(body.a);
       if (body.shape === 'sphere' || body.shape === 'capsule') {
         const ends = body.shape === 'capsule' ? [a, vector(body.b)] : [a];
@@ -129,13 +131,13 @@ constexpr const char* kViewer = R"JS(
       if (body.shape === 'box') {
         const h = body.half_extents;
         const box = new THREE.Mesh(new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), handMaterial);
-        box.applyMatrix4(frame);
+        frame.decompose(box.position, box.quaternion, box.scale);
         scene.add(box);
       } else if (body.shape === 'convex') {
         const points = [];
         body.edges.forEach(([i, j]) => points.push(vector(body.vertices[i]), vector(body.vertices[j])));
         const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({color: 0x555555}));
-        lines.applyMatrix4(frame);
+        frame.decompose(lines.position, lines.quaternion, lines.scale);
         scene.add(lines);
       }
     });
@@ -163,8 +165,8 @@ constexpr const char* kViewer = R"JS(
       draw();
     });
     draw();
-    document.getElementById('digest').textContent = JSON.stringify(
-        {status: data.status, points: n, faces: object.faces.length, contacts: contacts, regions: regions});
+    document.getElementById('digest').textContent = JSON.stringify({status: data.status, points: n,
+        faces: object.faces.length, contacts: contacts, regions: regions, bodies: drawnBodies});
     if (document.body.dataset.status !== 'error') document.body.dataset.status = 'drawn';
   } catch (e) {
     fail(e && e.stack ? e.stack : e);

@@ -24,7 +24,7 @@ std::optional<ThreeJs> find_three_js(std::string* why = nullptr);
 // collision bodies. Drag to turn, scroll to zoom. Once drawn it sets
 // document.body.dataset.status to "drawn" (or "error"), lists any error or console.error in
 // the element #errors, and writes in #digest what it drew, as JSON: status, points, faces,
-// contacts, regions (members per finger).
+// contacts, regions (members per finger), bodies (how many).
 std::string render_viewer_html(const std::string& result_json, const ThreeJs& three, const std::string& title);
 
 }  // namespace reachgrasp
