@@ -84,6 +84,7 @@ endif()
 # Mesh files (reachgrasp_mesh_io, assimp).
 if(TARGET reachgrasp_mesh_io)
   add_executable(mesh_io_tests mesh_io/mesh_file_test.cpp)
+  target_include_directories(mesh_io_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/framework")
   target_link_libraries(mesh_io_tests PRIVATE reachgrasp_mesh_io GTest::gtest_main)
   gtest_discover_tests(mesh_io_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -2,6 +2,7 @@
 // implicit surface, the volume, Euler's V - E + F = 2, inward normals), and each thing
 // that keeps a mesh from bounding a solid is named.
 #include "reachgrasp/mesh.hpp"
+#include "mesh_volume.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -18,12 +19,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-double volume(const TriangleMesh& mesh) {
-  double six = 0.0;
-  for (const auto& f : mesh.faces)
-    six += mesh.vertices.col(f[0]).dot(mesh.vertices.col(f[1]).cross(mesh.vertices.col(f[2])));
-  return six / 6.0;
-}
+using testing::enclosed_volume;
 
 long euler_characteristic(const TriangleMesh& mesh) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
@@ -46,7 +42,7 @@ TriangleMesh tetrahedron() {
 void expect_bounds_a_solid(const TriangleMesh& mesh, double expected_volume, double tolerance) {
   EXPECT_EQ(mesh_problem(mesh), std::nullopt);
   EXPECT_EQ(euler_characteristic(mesh), 2);
-  EXPECT_NEAR(volume(mesh), expected_volume, tolerance * expected_volume);
+  EXPECT_NEAR(enclosed_volume(mesh), expected_volume, tolerance * expected_volume);
   const ContactSurface surface = mesh_surface(mesh);
   ASSERT_EQ(surface.size(), static_cast<std::size_t>(mesh.vertices.cols()));
   // Convex and centred on the origin: every inward normal points to the inner side of the
@@ -64,7 +60,7 @@ TEST(MeshPrimitives, BoundTheSolidsTheyName) {
   // Boxy superquadrics (e -> 0) approach the box 2a x 2b x 2c, from inside.
   const TriangleMesh boxy = superquadric_mesh(Vector3d(1, 2, 3), 0.2, 0.2, 64, 32);
   expect_bounds_a_solid(boxy, 48.0, 0.1);
-  EXPECT_LT(volume(boxy), 48.0);
+  EXPECT_LT(enclosed_volume(boxy), 48.0);
 }
 
 TEST(MeshPrimitives, SuperquadricVerticesLieOnTheImplicitSurface) {

@@ -19,6 +19,7 @@
 #include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/spatial_icr.hpp"
 #include "reachgrasp/spatial_problem.hpp"
+#include "mesh_volume.hpp"
 #include "wrench_oracle.hpp"
 
 namespace reachgrasp {
@@ -27,12 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-double volume(const TriangleMesh& mesh) {
-  double six = 0.0;
-  for (const auto& f : mesh.faces)
-    six += mesh.vertices.col(f[0]).dot(mesh.vertices.col(f[1]).cross(mesh.vertices.col(f[2])));
-  return six / 6.0;
-}
+using testing::enclosed_volume;
 
 ObjectSpec spec_of(const std::string& shape, std::size_t points, std::set<std::string> keys = {}) {
   ObjectSpec spec;
@@ -75,7 +71,7 @@ TEST(SpatialObject, PrimitivesAreClosedCentredSolidsWithTheContactsAskedFor) {
     EXPECT_EQ(mesh_problem(object.mesh), std::nullopt);
     EXPECT_GE(static_cast<std::size_t>(object.mesh.vertices.cols()), c.spec.points);
     EXPECT_LT(static_cast<std::size_t>(object.mesh.vertices.cols()), 2 * c.spec.points);
-    EXPECT_NEAR(volume(object.mesh), c.volume, c.tolerance * c.volume);
+    EXPECT_NEAR(enclosed_volume(object.mesh), c.volume, c.tolerance * c.volume);
     EXPECT_LT(centre_of_mass(object.mesh).norm(), 1e-9);
     EXPECT_NE(object.description.find(std::to_string(object.mesh.vertices.cols()) + " points"), std::string::npos);
   }
@@ -92,7 +88,7 @@ TEST(SpatialObject, SubdivisionKeepsTheSolidAndReachesTheCount) {
   const TriangleMesh fine = subdivide_mesh(coarse, 100);
   EXPECT_EQ(mesh_problem(fine), std::nullopt);
   EXPECT_GE(fine.vertices.cols(), 100);
-  EXPECT_NEAR(volume(fine), 24.0, 1e-12);
+  EXPECT_NEAR(enclosed_volume(fine), 24.0, 1e-12);
   // Every new vertex lies on the box's surface: one coordinate at its half extent.
   for (Eigen::Index k = 0; k < fine.vertices.cols(); ++k) {
     const Vector3d outside = fine.vertices.col(k).cwiseAbs().cwiseQuotient(Vector3d(1, 1.5, 2));
@@ -129,7 +125,7 @@ TEST_F(SpatialObjectFile, IsReadInItsUnitScaledCentredAndSubdividedOnRequest) {
   spec.scale = 2;
   const SpatialObject object = make_spatial_object(spec);
   EXPECT_EQ(object.mesh.vertices.cols(), 8);  // no points key: as read
-  EXPECT_NEAR(volume(object.mesh), 24.0 * 20 * 20 * 20, 1e-6);
+  EXPECT_NEAR(enclosed_volume(object.mesh), 24.0 * 20 * 20 * 20, 1e-6);
   EXPECT_LT(centre_of_mass(object.mesh).norm(), 1e-9);
   spec.given_keys.insert("points");
   spec.points = 50;

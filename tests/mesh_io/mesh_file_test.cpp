@@ -12,18 +12,14 @@
 
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/mesh_file.hpp"
+#include "mesh_volume.hpp"
 
 namespace reachgrasp {
 namespace {
 
 namespace fs = std::filesystem;
 
-double volume(const TriangleMesh& mesh) {
-  double six = 0.0;
-  for (const auto& f : mesh.faces)
-    six += mesh.vertices.col(f[0]).dot(mesh.vertices.col(f[1]).cross(mesh.vertices.col(f[2])));
-  return six / 6.0;
-}
+using testing::enclosed_volume;
 
 class MeshFiles : public ::testing::Test {
  protected:
@@ -78,7 +74,7 @@ TEST_F(MeshFiles, ObjStlAndPlyReadBackAsTheSameClosedSolid) {
     const TriangleMesh read = read_closed_mesh_file(file, 10.0);
     EXPECT_EQ(read.vertices.cols(), box.vertices.cols()) << file << ": the STL's corners joined";
     EXPECT_EQ(read.faces.size(), box.faces.size()) << file;
-    EXPECT_NEAR(volume(read), 1000.0 * 3.0, 1e-3) << file << " (2 x 1.5 x 1, scaled by 10)";
+    EXPECT_NEAR(enclosed_volume(read), 1000.0 * 3.0, 1e-3) << file << " (2 x 1.5 x 1, scaled by 10)";
     EXPECT_FALSE(mesh_problem(read).has_value()) << file;
   }
 }
