@@ -6,7 +6,8 @@
 #   mesh_io/ libreachgrasp_mesh_io: mesh files (assimp).
 #   spatial/ libreachgrasp_spatial: 3-D objects' grasp problem and solid (qhull, FCL).
 #   app/    libreachgrasp_app: experiment files, the plugin loader, result.json, figures,
-#           the bench and its database; what the command links.
+#           the bench and its database; what the command links. Its libreachgrasp_sqlite
+#           (the database's connection) is loaded only by the commands that open one.
 #   cli/    the reachgrasp command.
 function(reachgrasp_framework_library target)
   add_library(reachgrasp::${target} ALIAS ${target})

@@ -1,6 +1,7 @@
 #pragma once
 // Libraries of the framework loaded only when a run needs them (a 3-D object's machinery,
-// mesh files): they cost milliseconds of every process start that links them.
+// mesh files, the bench database): they cost milliseconds of every process start that
+// links them.
 
 #include <filesystem>
 #include <string>
