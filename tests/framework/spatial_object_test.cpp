@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "reachgrasp/error.hpp"
+#include "reachgrasp/fcl_convex.hpp"
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/object_spec.hpp"
 #include "reachgrasp/spatial_icr.hpp"
@@ -74,6 +75,34 @@ TEST(SpatialObject, PrimitivesAreClosedCentredSolidsWithTheContactsAskedFor) {
     EXPECT_NEAR(enclosed_volume(object.mesh), c.volume, c.tolerance * c.volume);
     EXPECT_LT(centre_of_mass(object.mesh).norm(), 1e-9);
     EXPECT_NE(object.description.find(std::to_string(object.mesh.vertices.cols()) + " points"), std::string::npos);
+  }
+}
+
+// A primitive's closed-form solid (the sphere's ball, the box's, the cylinder's prism of
+// its rims) is the convex hull of its own mesh, asked of FCL (FclSolid), which shares no
+// code with them: the same signed distance of points in and out, within the mesh's
+// chordal error for the ball, and the same distance of separated segments.
+TEST(SpatialObject, PrimitiveSolidsAnswerAsTheHullOfTheirMesh) {
+  ObjectSpec sphere = spec_of("sphere", 1000, {"radius"});
+  sphere.radius = 30;
+  ObjectSpec box = spec_of("box", 1000, {"width", "height", "depth"});
+  box.width = 60, box.height = 40, box.depth = 30;
+  ObjectSpec cylinder = spec_of("cylinder", 1500, {"radius", "length"});
+  cylinder.radius = 25, cylinder.length = 80;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-60.0, 60.0), offset(-10.0, 10.0);
+  for (const auto& [spec, tolerance] : {std::pair{sphere, 0.5}, {box, 1e-6}, {cylinder, 1e-6}}) {
+    const SpatialObject object = make_spatial_object(spec);
+    SCOPED_TRACE(object.description);
+    ASSERT_NE(object.solid, nullptr);
+    const FclSolid hull(object.mesh.vertices);
+    for (int trial = 0; trial < 300; ++trial) {
+      const Vector3d x(coordinate(random), coordinate(random), coordinate(random));
+      EXPECT_NEAR(object.solid->point(x).distance, hull.point(x).distance, tolerance) << x.transpose();
+      const Vector3d y = x + Vector3d(offset(random), offset(random), offset(random));
+      const Solid::Distance fcl = hull.segment(x, y);
+      if (fcl.distance > 1.0) EXPECT_NEAR(object.solid->segment(x, y).distance, fcl.distance, tolerance);
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include "reachgrasp/contour.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/format.hpp"
+#include "reachgrasp/prism.hpp"
 
 namespace reachgrasp {
 namespace {
@@ -256,6 +257,11 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
     const auto around = static_cast<std::size_t>(std::max(8.0, std::ceil(circumference / cell)));
     const auto segments = static_cast<std::size_t>(std::max(1.0, std::ceil(points / static_cast<double>(around)) - 1.0));
     object.mesh = cylinder_mesh(spec.radius, spec.length, around, segments);
+    // Its convex hull, the prism of its rims' regular polygon, as a Prism (exact, and its
+    // queries ~10x faster than FCL's on the hull's vertices).
+    std::vector<Eigen::Vector2d> rim;
+    for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(around); ++j) rim.push_back(object.mesh.vertices.col(j).head<2>());
+    object.solid = std::make_shared<const Prism>(std::move(rim), spec.length);
     description = "cylinder radius " + format_number(spec.radius) + ", length " + format_number(spec.length);
   } else {
     try {
