@@ -48,9 +48,19 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
   ref::Solid solid;
   const bool spatial = r["object"]["dimension"] == 3;
-  if (spatial) {  // the sphere of the experiment's own keys
-    EXPECT_EQ(r["config"]["object"]["shape"], "sphere");
-    solid.ball_radius = std::stod(r["config"]["object"]["radius"].get<std::string>());
+  if (spatial) {  // the primitive of the experiment's own keys
+    const json& object = r["config"]["object"];
+    const auto key = [&](const char* name) { return std::stod(object[name].get<std::string>()); };
+    const std::string shape = object["shape"];
+    if (shape == "sphere") {
+      solid.ball_radius = key("radius");
+    } else if (shape == "box") {
+      solid.box_half = 0.5 * Vector3d(key("width"), key("height"), key("depth"));
+    } else {
+      EXPECT_EQ(shape, "cylinder");
+      solid.cylinder_radius = key("radius");
+      solid.cylinder_half_length = 0.5 * key("length");
+    }
   } else {
     for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
     solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
@@ -154,19 +164,23 @@ TEST_P(SahExample, WalksToAGraspTheRealHandCanExecute) {
 INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
 
-// The SAH in 3-D (experiments/3d/sphere_sah.ini): a sphere, with the same checks against
-// the ball of the experiment's radius.
-TEST(SahSpatialExample, WalksToAGraspOnTheSphereTheRealHandCanExecute) {
+// The SAH in 3-D (experiments/3d/*_sah.ini): a sphere, a box and a cylinder, with the same
+// checks against the primitive of the experiment's own keys.
+class SahSpatialExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SahSpatialExample, WalksToAGraspTheRealHandCanExecute) {
   const RunOutcome run =
-      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/sphere_sah.ini", {}, "sphere_sah");
+      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/" + GetParam() + ".ini", {}, GetParam());
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
   EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start or inside the first box: the walk was not exercised";
   expect_executable(r);
-  std::cout << "[ sah ] sphere_sah: " << r["search"]["icrs"].size() << " ICRS, " << r["search"]["evaluations"]
+  std::cout << "[ sah ] " << GetParam() << ": " << r["search"]["icrs"].size() << " ICRS, " << r["search"]["evaluations"]
             << " IK calls, " << r["timing"]["total"].get<double>() << " s" << std::endl;
 }
+
+INSTANTIATE_TEST_SUITE_P(Spatial, SahSpatialExample, ::testing::Values("sphere_sah", "box_sah", "cylinder_sah"));
 
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
 // hands/sah walks to: the same status and contacts as hands/sah with the same exact

@@ -114,12 +114,30 @@ inline std::array<Vector3d, 8> palm_corners(const Configuration& c) {
   return corners;
 }
 
-// The object as a prism: contour (either orientation) × [−h, h]; or, with a ball_radius,
-// the ball of that radius about the origin (a 3-D object).
+// The object as a prism: contour (either orientation) × [−h, h]; or a 3-D object about the
+// origin: with a ball_radius the ball of that radius, with a box_half the axis-aligned box
+// of those half extents, with a cylinder_radius the cylinder of that radius and
+// half-length along z.
 struct Solid {
   std::vector<Vector2d> contour;
   double half_thickness = 10.0;
   double ball_radius = 0.0;
+  Vector3d box_half = Vector3d::Zero();
+  double cylinder_radius = 0.0, cylinder_half_length = 0.0;
+
+  // Points of a 3-D object's solid that a box holding none of them, with no face meeting
+  // the solid, cannot meet: the ball's centre, the box's corners, the cylinder's rims.
+  std::vector<Vector3d> corners() const {
+    std::vector<Vector3d> points;
+    if (ball_radius > 0.0) points.push_back(Vector3d::Zero());
+    if (box_half.minCoeff() > 0.0)
+      for (int k = 0; k < 8; ++k) points.push_back(box_half.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
+    if (cylinder_radius > 0.0)
+      for (int k = 0; k < 64; ++k)
+        for (const double z : {-cylinder_half_length, cylinder_half_length})
+          points.emplace_back(cylinder_radius * std::cos(k * M_PI / 32), cylinder_radius * std::sin(k * M_PI / 32), z);
+    return points;
+  }
 
   bool inside_contour(const Vector2d& p) const {  // crossing number
     bool inside = false;
@@ -142,6 +160,14 @@ struct Solid {
   // Signed distance of a point (negative inside).
   double signed_distance(const Vector3d& x) const {
     if (ball_radius > 0.0) return x.norm() - ball_radius;
+    if (box_half.minCoeff() > 0.0) {
+      const Vector3d q = x.cwiseAbs() - box_half;
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    }
+    if (cylinder_radius > 0.0) {
+      const Vector2d d(x.head<2>().norm() - cylinder_radius, std::abs(x.z()) - cylinder_half_length);
+      return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+    }
     const double planar = contour_distance(x.head<2>()) * (inside_contour(x.head<2>()) ? -1.0 : 1.0);
     const double vertical = std::abs(x.z()) - half_thickness;
     if (planar > 0.0 && vertical > 0.0) return std::hypot(planar, vertical);
@@ -173,14 +199,15 @@ inline double segment_segment_lower_bound(const Vector3d& a0, const Vector3d& a1
 }
 
 // A lower bound on the distance from the palm box to the solid: its faces sampled on a
-// grid of `spacing`, and no contour vertex of the prism inside the box. Negative when the
+// grid of `spacing`, and no contour vertex of the prism (corner of a 3-D solid) inside
+// the box. Negative when the
 // box meets the solid.
 inline double palm_lower_bound(const Configuration& c, const Solid& solid, double spacing = 1.0) {
   const Matrix3d w = c.wrist.topLeftCorner<3, 3>();
   const Vector3d t = c.wrist.topRightCorner<3, 1>();
   const Vector3d size = kPalmMax - kPalmMin;
-  if (solid.ball_radius > 0.0) {  // the ball's centre in the box
-    const Vector3d local = w.transpose() * -t;
+  for (const Vector3d& corner : solid.corners()) {  // a 3-D solid's corners in the box
+    const Vector3d local = w.transpose() * (corner - t);
     if ((local.array() >= kPalmMin.array()).all() && (local.array() <= kPalmMax.array()).all()) return -1.0;
   }
   for (const Vector2d& v : solid.contour)
