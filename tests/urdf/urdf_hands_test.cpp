@@ -1,9 +1,12 @@
 // The Allegro and the Barrett (hands/, URDFs read by the urdf plugin) on the paper's
-// rectangle, ellipse and star (experiments/urdf/): each run is `found`, and the grasp it
-// reports is checked with geometry of this test's own. The hand's kinematics come from
-// KDL (kdl_parser builds its tree from the URDF), not from the plugin; the collision
-// geometry from the URDF's <collision> elements as urdfdom reads them, sampled on their
-// surfaces every millimetre at most; the object is the reported contour as a prism.
+// rectangle, ellipse and star (experiments/urdf/), and the Barrett on 3-D objects
+// (experiments/3d/*_barrett.ini): each run is `found`, and the grasp it reports is checked
+// with geometry of this test's own. The hand's kinematics come from KDL (kdl_parser builds
+// its tree from the URDF), not from the plugin; the collision geometry from the URDF's
+// <collision> elements as urdfdom reads them, sampled on their surfaces every millimetre
+// at most; the object is the reported contour as a prism, a 3-D primitive of the
+// experiment's own keys, or the reported mesh itself (a non-convex one included: the
+// framework's solid is its hull, so links outside the hull are outside it).
 // - each fingertip sphere centre (KDL, from the reported wrist and joints) within
 //   finger_tolerance of p − r n (a sphere touching the contact with the surface's normal),
 //   and no deeper in the object than penetration_tolerance;
@@ -11,11 +14,13 @@
 //   geometry the fingertip sphere stands for, aside);
 // - no point of one finger's geometry inside another finger's, and fingertip spheres apart;
 // - the joints within the URDF's limits;
-// - the contacts force closure by the brute-force oracle.
+// - the contacts force closure by the brute-force oracle (6-D for a 3-D object).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <map>
 #include <set>
 #include <sstream>
@@ -33,6 +38,7 @@
 
 #include "command.hpp"
 #include "sah_reference.hpp"
+#include "spatial_result.hpp"
 #include "urdf_hands.hpp"
 #include "wrench_oracle.hpp"
 
@@ -179,8 +185,116 @@ Shape sample(const urdf::Collision& collision, const Eigen::Isometry3d& link, do
   return shape;
 }
 
+// A reported point or normal, z = 0 for a planar object.
+Vector3d point_at(const json& list, std::size_t k) {
+  return Vector3d(list[k][0].get<double>(), list[k][1].get<double>(), list[k].size() > 2 ? list[k][2].get<double>() : 0.0);
+}
+
+// The distance from x to the triangle t (Ericson, Real-Time Collision Detection, 5.1.5:
+// the closest point by the Voronoi region of x).
+double triangle_distance(const Vector3d& x, const std::array<Vector3d, 3>& t) {
+  const Vector3d ab = t[1] - t[0], ac = t[2] - t[0], ap = x - t[0];
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Vector3d bp = x - t[1];
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (x - (t[0] + d1 / (d1 - d3) * ab)).norm();
+  const Vector3d cp = x - t[2];
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (x - (t[0] + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (x - (t[1] + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (t[2] - t[1]))).norm();
+  const double denominator = 1.0 / (va + vb + vc);
+  return (x - (t[0] + ab * vb * denominator + ac * vc * denominator)).norm();
+}
+
+// The object for this test: its signed distance (negative inside), and whether a point is
+// inside it, deeper than 1e-6. The reported contour as a prism of the reported thickness;
+// a 3-D sphere, box or cylinder of the experiment's own keys; any other 3-D object the
+// reported mesh: the distance to its nearest triangle, inside by the parity of the
+// crossings of a ray (its triangles bucketed on a grid across the ray, for the hundreds
+// of thousands of link samples).
+constexpr int kCells = 64;  // of the mesh's grid, each way
+
+struct ObjectModel {
+  std::function<double(const Vector3d&)> signed_distance;
+  std::function<bool(const Vector3d&)> inside;
+};
+
+ObjectModel object_model(const json& r) {
+  auto solid = std::make_shared<sah::Solid>();
+  const auto of_solid = [solid] {
+    return ObjectModel{[solid](const Vector3d& x) { return solid->signed_distance(x); },
+                       [solid](const Vector3d& x) { return solid->signed_distance(x) < -1e-6; }};
+  };
+  if (r["object"]["dimension"] != 3) {
+    for (const auto& p : r["object"]["points"]) solid->contour.emplace_back(p[0].get<double>(), p[1].get<double>());
+    solid->half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+    return of_solid();
+  }
+  const json& keys = r["config"]["object"];
+  const auto key = [&](const char* name) { return std::stod(keys[name].get<std::string>()); };
+  const std::string shape = keys["shape"];
+  if (shape == "sphere") solid->ball_radius = key("radius");
+  if (shape == "box") solid->box_half = 0.5 * Vector3d(key("width"), key("height"), key("depth"));
+  if (shape == "cylinder") solid->cylinder_radius = key("radius"), solid->cylinder_half_length = 0.5 * key("length");
+  if (shape == "sphere" || shape == "box" || shape == "cylinder") return of_solid();
+
+  struct Mesh {
+    std::vector<std::array<Vector3d, 3>> triangles;
+    Vector3d direction = Vector3d(0.5773, 0.5774, 0.5775).normalized();  // off every axis and diagonal
+    Vector3d u, v;                                                        // across the ray
+    double low_u = INFINITY, low_v = INFINITY, cell = 0.0;
+    std::vector<std::vector<std::size_t>> buckets = std::vector<std::vector<std::size_t>>(kCells * kCells);
+    int index(double value, double low) const { return std::clamp(static_cast<int>((value - low) / cell), 0, kCells - 1); }
+  };
+  auto mesh = std::make_shared<Mesh>();
+  mesh->u = mesh->direction.unitOrthogonal();
+  mesh->v = mesh->direction.cross(mesh->u);
+  for (const auto& f : r["object"]["faces"])
+    mesh->triangles.push_back({point_at(r["object"]["points"], f[0]), point_at(r["object"]["points"], f[1]),
+                               point_at(r["object"]["points"], f[2])});
+  double high = -INFINITY;
+  for (const auto& t : mesh->triangles)
+    for (const Vector3d& p : t) {
+      mesh->low_u = std::min(mesh->low_u, p.dot(mesh->u)), mesh->low_v = std::min(mesh->low_v, p.dot(mesh->v));
+      high = std::max({high, p.dot(mesh->u), p.dot(mesh->v)});
+    }
+  mesh->cell = (high - std::min(mesh->low_u, mesh->low_v)) / kCells + 1e-9;
+  for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
+    const auto& t = mesh->triangles[k];
+    const auto [u0, u1] = std::minmax({t[0].dot(mesh->u), t[1].dot(mesh->u), t[2].dot(mesh->u)});
+    const auto [v0, v1] = std::minmax({t[0].dot(mesh->v), t[1].dot(mesh->v), t[2].dot(mesh->v)});
+    for (int a = mesh->index(u0, mesh->low_u); a <= mesh->index(u1, mesh->low_u); ++a)
+      for (int b = mesh->index(v0, mesh->low_v); b <= mesh->index(v1, mesh->low_v); ++b)
+        mesh->buckets[static_cast<std::size_t>(a * kCells + b)].push_back(k);
+  }
+  const auto inside = [mesh](const Vector3d& x) {
+    const double xu = x.dot(mesh->u), xv = x.dot(mesh->v);
+    if (xu < mesh->low_u || xv < mesh->low_v) return false;
+    int crossings = 0;
+    for (const std::size_t k : mesh->buckets[static_cast<std::size_t>(mesh->index(xu, mesh->low_u) * kCells +
+                                                                       mesh->index(xv, mesh->low_v))])
+      crossings += ray_crosses(x, mesh->direction, mesh->triangles[k]);
+    return crossings % 2 == 1;
+  };
+  return ObjectModel{[mesh, inside](const Vector3d& x) {
+                       double nearest = INFINITY;
+                       for (const auto& t : mesh->triangles) nearest = std::min(nearest, triangle_distance(x, t));
+                       return inside(x) ? -nearest : nearest;
+                     },
+                     inside};
+}
+
 struct HandCase {
   std::string hand, shape;
+  bool spatial = false;  // experiments/3d/<shape>_<hand>.ini
+  bool walks = false;    // its start is one the hand does not reach (its file says so)
 };
 void PrintTo(const HandCase& c, std::ostream* os) { *os << c.hand << "_" << c.shape; }
 
@@ -188,15 +302,15 @@ class UrdfHand : public ::testing::TestWithParam<HandCase> {};
 
 TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   const HandCase& c = GetParam();
-  const std::string name = c.hand + "_" + c.shape;
-  const RunOutcome run =
-      run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/urdf/" + name + ".ini", {}, name);
+  const std::string name = c.spatial ? c.shape + "_" + c.hand : c.hand + "_" + c.shape;
+  const RunOutcome run = run_experiment(
+      std::string(REACHGRASP_SOURCE_DIR) + (c.spatial ? "/experiments/3d/" : "/experiments/urdf/") + name + ".ini", {}, name);
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
   // An experiment that gives its start gives one the hand cannot reach: the walk must run.
-  if (r["config"]["search"]["start"] != "random")
-    EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the given start: the walk was not exercised";
+  if (r["config"]["search"]["start"] != "random" || c.walks)
+    EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start: the walk was not exercised";
   const json& grasp = r["grasp"];
   const json& reported = grasp["hand"];
 
@@ -244,9 +358,12 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
     return wrist * to_eigen(f, scale);
   };
 
-  sah::Solid solid;
-  for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
-  solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+  const ObjectModel object = object_model(r);
+  // The model itself: inside just past a contact along its (inward) normal, outside before it.
+  for (std::size_t k = 0; k < r["object"]["points"].size(); k += 97) {
+    const Vector3d p = point_at(r["object"]["points"], k), n = point_at(r["object"]["normals"], k);
+    ASSERT_TRUE(object.inside(p + 0.2 * n) && !object.inside(p - 0.2 * n)) << "the test's object model at point " << k;
+  }
   const json& criterion = r["config"]["search"];
   const double finger_tolerance = std::stod(criterion["finger_tolerance"].get<std::string>());
   const double penetration_tolerance = std::stod(criterion["penetration_tolerance"].get<std::string>());
@@ -255,11 +372,10 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   std::vector<Vector3d> centres;
   for (std::size_t i = 0; i < tips.size(); ++i) {
     const std::size_t k = grasp["contacts"][i];
-    const Vector3d p(r["object"]["points"][k][0], r["object"]["points"][k][1], 0.0);
-    const Vector3d n(r["object"]["normals"][k][0], r["object"]["normals"][k][1], 0.0);
+    const Vector3d p = point_at(r["object"]["points"], k), n = point_at(r["object"]["normals"], k);
     const Vector3d centre = frame_of(tips[i]) * (scale * offset);
     EXPECT_LE((centre - (p - radius * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
-    EXPECT_GE(solid.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
+    EXPECT_GE(object.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
     centres.push_back(centre);
   }
   for (std::size_t i = 0; i < centres.size(); ++i)
@@ -290,7 +406,7 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
     for (const Shape& shape : list)
       for (const Vector3d& x : shape.surface) {
         ++sampled;
-        ASSERT_GE(solid.signed_distance(x), -1e-6) << "link " << link << " is in the object at " << x.transpose();
+        ASSERT_FALSE(object.inside(x)) << "link " << link << " is in the object at " << x.transpose();
       }
   for (const auto& [a, list_a] : shapes)
     for (const auto& [b, list_b] : shapes) {
@@ -302,6 +418,12 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   EXPECT_GT(sampled, 1000);
 
   // Force closure, by the oracle.
+  if (c.spatial) {
+    EXPECT_GT(brute_force_epsilon_6d(wrenches_of(r, grasp["contacts"])), 0.0) << "the contacts are not force closure";
+    std::cout << "[ urdf ] " << name << ": " << r["search"]["icrs"].size() << " ICRS, search "
+              << r["timing"]["search"].get<double>() << " s, " << sampled << " surface samples checked" << std::endl;
+    return;
+  }
   const double mu = r["contact"]["friction"];
   const double rho = r["object"]["torque_scale"];
   Eigen::Matrix3Xd wrenches(3, 2 * static_cast<Eigen::Index>(tips.size()));
@@ -323,7 +445,11 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
 INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                          ::testing::Values(HandCase{"allegro", "rectangle"}, HandCase{"allegro", "ellipse"},
                                            HandCase{"allegro", "star"}, HandCase{"barrett", "rectangle"},
-                                           HandCase{"barrett", "ellipse"}, HandCase{"barrett", "star"}),
+                                           HandCase{"barrett", "ellipse"}, HandCase{"barrett", "star"},
+                                           HandCase{"barrett", "sphere", true, true}, HandCase{"barrett", "box", true},
+                                           HandCase{"barrett", "cylinder", true},
+                                           HandCase{"barrett", "torus", true, true},
+                                           HandCase{"barrett", "l_block", true, true}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
 
 }  // namespace
