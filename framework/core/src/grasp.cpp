@@ -69,8 +69,9 @@ ContactRegion::ContactRegion(const CircularInterval& interval)
     : interval_(interval), ends_{interval.lo(), interval.hi()}, surface_size_(interval.ring_size()) {}
 
 ContactRegion::ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives,
-                             std::size_t surface_size)
+                             std::size_t surface_size, std::size_t first_direction)
     : members_(std::move(members)), sorted_(members_), representatives_(std::move(representatives)),
+      first_direction_(first_direction == 0 ? static_cast<std::size_t>(-1) : first_direction),
       surface_size_(surface_size) {
   std::sort(sorted_.begin(), sorted_.end());
   if (sorted_.empty() || sorted_.back() >= surface_size ||
@@ -102,14 +103,20 @@ double RegionSet::grasp_count() const {
 void RegionSet::representatives(std::vector<Grasp>& out) const {
   out.clear();
   const std::size_t n = regions_.size();
-  std::vector<std::size_t> choice(n, 0);
-  for (;;) {
-    Grasp grasp;
-    for (std::size_t i = 0; i < n; ++i) grasp.push_back(regions_[i].representatives()[choice[i]]);
-    out.push_back(grasp);
-    std::size_t i = 0;
-    for (; i < n && ++choice[i] == regions_[i].representatives().size(); ++i) choice[i] = 0;
-    if (i == n) return;
+  const bool two_directions = std::any_of(regions_.begin(), regions_.end(), [](const ContactRegion& region) {
+    return region.representatives(0).size() < region.representatives().size();
+  });
+  for (int direction = 0; direction < (two_directions ? 2 : 1); ++direction) {
+    const auto of = [&](std::size_t i) { return two_directions ? regions_[i].representatives(direction) : regions_[i].representatives(); };
+    std::vector<std::size_t> choice(n, 0);
+    for (;;) {
+      Grasp grasp;
+      for (std::size_t i = 0; i < n; ++i) grasp.push_back(of(i)[choice[i]]);
+      if (direction == 0 || std::find(out.begin(), out.end(), grasp) == out.end()) out.push_back(grasp);
+      std::size_t i = 0;
+      for (; i < n && ++choice[i] == of(i).size(); ++i) choice[i] = 0;
+      if (i == n) break;
+    }
   }
 }
 

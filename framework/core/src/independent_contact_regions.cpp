@@ -55,10 +55,10 @@ class FingerZones {
 };
 
 // The members farthest either way along the two principal directions of widest spread of
-// the members' points (those of non-negligible spread, widest first), each once; the
-// first member when they all coincide. The third direction of a region on a surface is
-// about its normal: its extremes would square the representative grasps for little ground.
-std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const std::vector<std::size_t>& members) {
+// the members' points (those of non-negligible spread, widest first), each once, and how
+// many of them lie along the first; the first member when they all coincide. The third
+// direction of a region on a surface is about its normal.
+ContactRegion region_of(const ContactSurface& surface, std::vector<std::size_t> members) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const std::size_t k : members) mean += surface.point(k);
   mean /= static_cast<double>(members.size());
@@ -69,15 +69,18 @@ std::vector<std::size_t> principal_extremes(const ContactSurface& surface, const
   const auto add = [&](std::size_t k) {
     if (std::find(extremes.begin(), extremes.end(), k) == extremes.end()) extremes.push_back(k);
   };
+  std::size_t first_direction = 0;
   for (int axis = 2; axis >= 1; --axis) {
     if (!(principal.eigenvalues()[axis] > 1e-12 * principal.eigenvalues()[2])) break;
     const Eigen::Vector3d direction = principal.eigenvectors().col(axis);
     const auto along = [&](std::size_t k) { return direction.dot(surface.point(k)); };
     add(*std::min_element(members.begin(), members.end(), [&](auto a, auto b) { return along(a) < along(b); }));
     add(*std::max_element(members.begin(), members.end(), [&](auto a, auto b) { return along(a) < along(b); }));
+    if (axis == 2) first_direction = extremes.size();
   }
   if (extremes.empty()) extremes.push_back(members.front());
-  return extremes;
+  const std::size_t n = surface.size();
+  return ContactRegion(std::move(members), std::move(extremes), n, first_direction);
 }
 
 // grow_region, with the predicate inlined where the ICR calls it.
@@ -117,7 +120,7 @@ ContactRegion grow(const ContactSurface& surface, std::size_t seed, const Qualif
         stamp[j] = epoch;
         members.push_back(j);
       }
-  return ContactRegion(members, principal_extremes(surface, members), n);
+  return region_of(surface, members);
 }
 
 }  // namespace

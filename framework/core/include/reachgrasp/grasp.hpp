@@ -81,8 +81,11 @@ class ContactRegion {
  public:
   ContactRegion(const CircularInterval& interval);  // implicit: a contour's regions are intervals
   // members: distinct, each < surface_size, not empty, in the order at() gives them;
-  // representatives: members, not empty (std::invalid_argument else).
-  ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives, std::size_t surface_size);
+  // representatives: members, not empty (std::invalid_argument else). When they lie along
+  // two directions (a region on a surface), the first `first_direction` lie along the
+  // first and the rest along the second; by default all along one.
+  ContactRegion(std::vector<std::size_t> members, std::vector<std::size_t> representatives, std::size_t surface_size,
+                std::size_t first_direction = static_cast<std::size_t>(-1));
 
   std::size_t size() const { return interval_ ? interval_->length() : members_.size(); }
   std::size_t surface_size() const { return surface_size_; }
@@ -92,6 +95,13 @@ class ContactRegion {
   std::span<const std::size_t> representatives() const {
     if (interval_) return {ends_.data(), interval_->length() > 1 ? 2u : 1u};
     return representatives_;
+  }
+  // Those along direction 0 or 1; a region whose representatives lie along one direction
+  // gives them all for both.
+  std::span<const std::size_t> representatives(int direction) const {
+    const std::span<const std::size_t> all = representatives();
+    if (first_direction_ >= all.size()) return all;
+    return direction == 0 ? all.first(first_direction_) : all.subspan(first_direction_);
   }
   // The interval of a contour region (result.json's [lo, hi], figures); null otherwise.
   const CircularInterval* interval() const { return interval_ ? &*interval_ : nullptr; }
@@ -103,6 +113,7 @@ class ContactRegion {
   std::vector<std::size_t> members_;  // not for intervals
   std::vector<std::size_t> sorted_;   // members_, sorted: contains()
   std::vector<std::size_t> representatives_;  // not for intervals: theirs are ends_
+  std::size_t first_direction_ = static_cast<std::size_t>(-1);
   std::array<std::size_t, 2> ends_{};          // an interval's lo and hi
   std::size_t surface_size_ = 0;
 };
@@ -122,7 +133,10 @@ class RegionSet {
   double grasp_count() const;
   // The grasps of representatives: every combination of the regions' representatives,
   // finger 0 varying fastest, each region's in its order. For contour regions, the
-  // distinct corners of the box, at most 2^n, lo before hi.
+  // distinct corners of the box, at most 2^n, lo before hi. When regions have
+  // representatives along two directions (surface regions), the combinations of those
+  // along the first direction, then of those along the second: the corners of the box's
+  // two principal sections, at most 2 · 2^n, not the 4^n of every mix.
   void representatives(std::vector<Grasp>& out) const;
 
  private:

@@ -22,7 +22,8 @@ namespace reachgrasp {
 // 5: ForceClosureTest::do_evaluate receives the contacts (GraspContacts); samplers take a
 //    RegionSet (contact regions of any kind) instead of a GraspBox of intervals.
 // 6: Plugin::configure, a plugin's own files read once its options are valid (PluginContext).
-inline constexpr std::uint32_t kPluginAbiVersion = 6;
+// 7: ContactRegion records along which of two directions its representatives lie.
+inline constexpr std::uint32_t kPluginAbiVersion = 7;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {
