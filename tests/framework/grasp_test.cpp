@@ -77,6 +77,30 @@ TEST(RegionSet, TheRepresentativesOfGeneralRegionsAreEveryCombinationFingerZeroF
   EXPECT_FALSE(set.contains(Grasp({8, 0, 11})));
 }
 
+// Surface regions with representatives along two directions: the combinations along the
+// first direction, then the new ones along the second (a region with one direction gives
+// its own to both), never a mix of directions.
+TEST(RegionSet, RepresentativesAlongTwoDirectionsAreTheCornersOfTheTwoSections) {
+  // Region 0: 1, 2 along its first direction, 3, 4 along its second; region 1: 5, 6 along
+  // its first, 7 along its second; region 2: one direction, 8 and 9.
+  const RegionSet set({ContactRegion({1, 2, 3, 4, 10}, {1, 2, 3, 4}, 50, 2), ContactRegion({5, 6, 7}, {5, 6, 7}, 50, 2),
+                       ContactRegion({8, 9}, {8, 9}, 50)});
+  EXPECT_EQ(std::vector<std::size_t>(set.region(0).representatives(1).begin(), set.region(0).representatives(1).end()),
+            (std::vector<std::size_t>{3, 4}));
+  EXPECT_EQ(set.region(2).representatives(1).size(), 2u);
+  std::vector<Grasp> grasps;
+  set.representatives(grasps);
+  const std::vector<Grasp> expected = {
+      Grasp({1, 5, 8}), Grasp({2, 5, 8}), Grasp({1, 6, 8}), Grasp({2, 6, 8}),  // first direction
+      Grasp({1, 5, 9}), Grasp({2, 5, 9}), Grasp({1, 6, 9}), Grasp({2, 6, 9}),
+      Grasp({3, 7, 8}), Grasp({4, 7, 8}), Grasp({3, 7, 9}), Grasp({4, 7, 9})};  // second
+  EXPECT_EQ(grasps, expected);
+  // first_direction 0, or the whole list: one direction, the full product.
+  const RegionSet one({ContactRegion({1, 2, 3}, {1, 2, 3}, 50, 0), ContactRegion({5, 6}, {5, 6}, 50, 2)});
+  one.representatives(grasps);
+  EXPECT_EQ(grasps.size(), 6u);
+}
+
 TEST(Grasp, PermutedGivesFingerIItsAssignedContact) {
   const Grasp g({4, 8, 15});
   EXPECT_EQ(g.permuted({2, 0, 1}), Grasp({15, 4, 8}));

@@ -93,10 +93,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       }
       point.cost = 0.5 * point.r.squaredNorm();
       // Reachability checks the residuals. Of the Jacobian only the live rows can be
-      // non-finite: a hinge's row is zero wherever its residual is.
-      for (Index row = 0; row < m; ++row)
-        if ((row < objective || point.r[row] != 0.0) && !point.jacobian.row(row).allFinite()) return false;
-      return true;
+      // non-finite: a hinge's row is zero wherever its residual is, so the whole matrix
+      // is checked at once (contiguous, where a row is strided).
+      return point.jacobian.allFinite();
     };
 
     LocalResult local;
