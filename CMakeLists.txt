@@ -60,6 +60,10 @@ if(REACHGRASP_FUZZ)
 endif()
 
 # --- install: headers, library, plugins, CMake package ----------------------
+# The experiments (the paper's and the others), the example plugin and the hands' URDF
+# descriptions they include, as in the source tree: share/reachgrasp/{experiments,
+# examples,hands}, so that an experiment's relative paths (../../hands/...) hold.
+install(DIRECTORY experiments examples hands DESTINATION "${CMAKE_INSTALL_DATADIR}/reachgrasp")
 include(CMakePackageConfigHelpers)
 install(EXPORT reachgraspTargets NAMESPACE reachgrasp::
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/reachgrasp")

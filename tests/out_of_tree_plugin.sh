@@ -32,6 +32,32 @@ cmake --install "$binary_dir" --prefix "$tmp/prefix" >"$tmp/install.log" 2>&1 ||
 command="$tmp/prefix/bin/reachgrasp"
 [[ -x "$command" ]] || fail "the install has no executable bin/reachgrasp"
 
+step "the install's own parts: share/, the plugins' library path, --version"
+share="$tmp/prefix/share/reachgrasp"
+papers=("$share"/experiments/paper/*.ini)
+[[ ${#papers[@]} -ge 6 && -f "${papers[0]}" ]] || fail "the install has no share/reachgrasp/experiments/paper/*.ini"
+[[ -f "$share/hands/barrett/hand.ini" && -f "$share/examples/out_of_tree_hand/CMakeLists.txt" ]] ||
+  fail "the install has no share/reachgrasp/hands or share/reachgrasp/examples"
+plugins=("$tmp/prefix"/lib*/reachgrasp/plugins/*.so)
+[[ -f "${plugins[0]}" ]] || fail "the install has no plugins under lib*/reachgrasp/plugins"
+for plugin in "${plugins[@]}"; do
+  # With no LD_LIBRARY_PATH: each plugin finds libreachgrasp by its own RPATH.
+  libraries=$(env -u LD_LIBRARY_PATH ldd "$plugin")
+  grep -q "not found" <<<"$libraries" && fail "ldd $plugin: $(grep 'not found' <<<"$libraries")"
+  grep -q "libreachgrasp.so.* => $tmp/prefix/" <<<"$libraries" ||
+    fail "ldd $plugin does not resolve libreachgrasp in the install: $libraries"
+done
+version=$(env -u REACHGRASP_PLUGIN_PATH "$command" --version)
+grep -qxF "prefix: $tmp/prefix" <<<"$version" || fail "--version does not name the prefix $tmp/prefix: $version"
+grep -qxF "experiments: $share/experiments" <<<"$version" || fail "--version does not name $share/experiments: $version"
+grep -qE "^plugin path: $tmp/prefix/lib[^ ]*/reachgrasp/plugins$" <<<"$version" ||
+  fail "--version does not name the installed plugin directory: $version"
+
+step "run the installed paper example with the installed command, no plugin path"
+(cd "$tmp" && env -u REACHGRASP_PLUGIN_PATH "$command" run "$share/experiments/paper/ex1a_rectangle_open6.1.ini" \
+   --out "$tmp/ex1a" >/dev/null) || fail "the installed command did not find ex1a's grasp from share/"
+grep -Eq '^ *"status": *"found"' "$tmp/ex1a/result.json" || fail "ex1a from share/: not found"
+
 step "configure the example against the installed package"
 # Only the temporary prefix: the example must not pick up the build tree's package.
 cmake -S "$example" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release \

@@ -287,7 +287,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "--version") {
-      std::cout << "reachgrasp " << REACHGRASP_VERSION_STRING << "\n";
+      // Where this command lives and finds its plugins and experiments: <prefix>/bin.
+      const std::filesystem::path prefix = PluginLoader::installation_prefix();
+      const std::filesystem::path experiments = prefix / "share/reachgrasp/experiments";
+      std::cout << "reachgrasp " << REACHGRASP_VERSION_STRING << "\nprefix: " << prefix.string() << "\n";
+      if (std::filesystem::is_directory(experiments)) std::cout << "experiments: " << experiments.string() << "\n";
+      std::cout << "plugin path:";
+      for (const std::filesystem::path& dir : PluginLoader::default_search_path({})) std::cout << " " << dir.string();
+      std::cout << "\n";
       return 0;
     }
     if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary")) {

@@ -140,9 +140,12 @@ std::vector<fs::path> PluginLoader::default_search_path(const std::vector<fs::pa
     for (std::string dir; std::getline(dirs, dir, ':');)
       if (!dir.empty()) path.emplace_back(dir);
   }
-  const fs::path program = boost::dll::program_location();
-  path.push_back((program.parent_path() / REACHGRASP_PLUGIN_DIR_FROM_BIN).lexically_normal());
+  path.push_back((boost::dll::program_location().parent_path() / REACHGRASP_PLUGIN_DIR_FROM_BIN).lexically_normal());
   return path;
+}
+
+fs::path PluginLoader::installation_prefix() {
+  return boost::dll::program_location().parent_path().parent_path();
 }
 
 PluginPtr<Plugin> PluginLoader::load_plugin(const std::string& kind, const std::string& name) const {

@@ -49,6 +49,9 @@ class PluginLoader {
   // the running program (<bindir>/../<libdir>/reachgrasp/plugins).
   static std::vector<std::filesystem::path> default_search_path(
       const std::vector<std::filesystem::path>& extra = {});
+  // The directory above the running program's: an install's prefix (<prefix>/bin/reachgrasp),
+  // whose share/reachgrasp holds the experiments; the build tree for a built command.
+  static std::filesystem::path installation_prefix();
 
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
 
