@@ -201,10 +201,11 @@ int run(const CommandLine& line) {
 
   const bool found = result.status == SearchStatus::found;
   std::ostringstream summary;
-  summary << (found ? "found" : "not found") << " (" << to_string(result.status) << "): " << result.message << ".";
+  // One statement of the outcome: found, the grasp; else why not, and the cheapest grasp.
+  if (found) summary << "found: grasp ";
+  else summary << "not found (" << to_string(result.status) << "): " << result.message << "." << (result.has_grasp ? " Cheapest grasp evaluated " : "");
   if (result.has_grasp)
-    summary << " " << (found ? "Grasp" : "Cheapest grasp evaluated") << " " << result.grasp.to_string() << ", R = "
-            << result.ik.cost << ", epsilon = " << result.quality.epsilon << ".";
+    summary << result.grasp.to_string() << ", R = " << result.ik.cost << ", epsilon = " << result.quality.epsilon << ".";
   summary << " " << result.icrs.size() << " ICRS from " << result.starts.size() << " start(s), "
           << result.evaluations << " cost evaluations, " << result.fc_calls << " FC tests; search "
           << result.timing.back().seconds << " s, total " << total_seconds << " s. Wrote " << (out / "result.json").string()

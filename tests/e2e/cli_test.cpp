@@ -176,11 +176,28 @@ TEST(Cli, PluginsRefusesABrokenLibraryInTheSearchPathNamingIt) {
   EXPECT_NE(result.err.find("libreachgrasp_hand_bad_abi.so"), std::string::npos) << result.err;
 }
 
+// `run` states its outcome once: found and the grasp, or why not and the cheapest grasp.
+TEST(Cli, RunSummarisesItsOutcomeInOneStatement) {
+  const std::string out = "/tmp/reachgrasp_e2e_summary_" + std::to_string(::getpid());
+  const CommandResult found = run_command({"run", paper_experiment(kEx1a), "--out", out});
+  EXPECT_EQ(found.exit_code, 0);
+  EXPECT_EQ(found.out.rfind("found: grasp (44, 122), R = ", 0), 0u) << found.out;
+  EXPECT_EQ(found.out.find("(44, 122)"), found.out.rfind("(44, 122)")) << "the grasp said twice: " << found.out;
+  const CommandResult stopped =
+      run_command({"run", paper_experiment(kEx1a), "--set", "hand.max_opening=2", "--set", "search.max_evaluations=1", "--out", out});
+  EXPECT_EQ(stopped.exit_code, 1);
+  EXPECT_EQ(stopped.out.rfind("not found (evaluation_limit): stopped after max_evaluations = 1. Cheapest grasp evaluated (", 0), 0u)
+      << stopped.out;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, HelpVersionAndUnknownCommand) {
   EXPECT_EQ(run_command({"--help"}).exit_code, 0);
   const CommandResult version = run_command({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("reachgrasp "), std::string::npos);
+  EXPECT_NE(version.out.find("\nprefix: "), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("\nplugin path: "), std::string::npos) << version.out;
   const CommandResult unknown = run_command({"fly"});
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("unknown command 'fly'"), std::string::npos);
