@@ -51,18 +51,25 @@ std::string error_of(const ObjectSpec& spec) {
   return {};
 }
 
+// A 30 mm ball, a 60 x 40 x 30 box and a cylinder of radius 25, length 80.
+struct Primitives {
+  ObjectSpec sphere = spec_of("sphere", 1000, {"radius"});
+  ObjectSpec box = spec_of("box", 1000, {"width", "height", "depth"});
+  ObjectSpec cylinder = spec_of("cylinder", 1500, {"radius", "length"});
+  Primitives() {
+    sphere.radius = 30;
+    box.width = 60, box.height = 40, box.depth = 30;
+    cylinder.radius = 25, cylinder.length = 80;
+  }
+};
+
 TEST(SpatialObject, PrimitivesAreClosedCentredSolidsWithTheContactsAskedFor) {
   constexpr double kPi = std::numbers::pi;
   struct Case {
     ObjectSpec spec;
     double volume, tolerance;
   };
-  ObjectSpec sphere = spec_of("sphere", 1000, {"radius"});
-  sphere.radius = 30;
-  ObjectSpec box = spec_of("box", 1000, {"width", "height", "depth"});
-  box.width = 60, box.height = 40, box.depth = 30;
-  ObjectSpec cylinder = spec_of("cylinder", 1500, {"radius", "length"});
-  cylinder.radius = 25, cylinder.length = 80;
+  const auto [sphere, box, cylinder] = Primitives();
   ObjectSpec egg = spec_of("superquadric", 500, {"a", "b", "c"});
   egg.a = 10, egg.b = 20, egg.c = 30;
   for (const Case& c : {Case{sphere, 4.0 / 3.0 * kPi * 27000, 0.01}, Case{box, 72000, 1e-12},
@@ -83,12 +90,7 @@ TEST(SpatialObject, PrimitivesAreClosedCentredSolidsWithTheContactsAskedFor) {
 // code with them: the same signed distance of points in and out, within the mesh's
 // chordal error for the ball, and the same distance of separated segments.
 TEST(SpatialObject, PrimitiveSolidsAnswerAsTheHullOfTheirMesh) {
-  ObjectSpec sphere = spec_of("sphere", 1000, {"radius"});
-  sphere.radius = 30;
-  ObjectSpec box = spec_of("box", 1000, {"width", "height", "depth"});
-  box.width = 60, box.height = 40, box.depth = 30;
-  ObjectSpec cylinder = spec_of("cylinder", 1500, {"radius", "length"});
-  cylinder.radius = 25, cylinder.length = 80;
+  const auto [sphere, box, cylinder] = Primitives();
   std::mt19937 random(5);
   std::uniform_real_distribution<double> coordinate(-60.0, 60.0), offset(-10.0, 10.0);
   for (const auto& [spec, tolerance] : {std::pair{sphere, 0.5}, {box, 1e-6}, {cylinder, 1e-6}}) {
