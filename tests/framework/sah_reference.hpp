@@ -200,8 +200,7 @@ inline double segment_segment_lower_bound(const Vector3d& a0, const Vector3d& a1
 
 // A lower bound on the distance from the palm box to the solid: its faces sampled on a
 // grid of `spacing`, and no contour vertex of the prism (corner of a 3-D solid) inside
-// the box. Negative when the
-// box meets the solid.
+// the box. Negative when the box meets the solid.
 inline double palm_lower_bound(const Configuration& c, const Solid& solid, double spacing = 1.0) {
   const Matrix3d w = c.wrist.topLeftCorner<3, 3>();
   const Vector3d t = c.wrist.topRightCorner<3, 1>();

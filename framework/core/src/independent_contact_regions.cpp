@@ -55,9 +55,10 @@ class FingerZones {
 };
 
 // The members farthest either way along the two principal directions of widest spread of
-// the members' points (those of non-negligible spread, widest first), each once, and how
-// many of them lie along the first; the first member when they all coincide. The third
-// direction of a region on a surface is about its normal.
+// the members' points (those of non-negligible spread, widest first), each once (a member
+// extreme along both counts for the first), and how many of them lie along the first; the
+// first member when they all coincide. The third direction of a region on a surface is
+// about its normal.
 ContactRegion region_of(const ContactSurface& surface, std::vector<std::size_t> members) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const std::size_t k : members) mean += surface.point(k);
