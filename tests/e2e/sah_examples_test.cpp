@@ -49,18 +49,7 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   ref::Solid solid;
   const bool spatial = r["object"]["dimension"] == 3;
   if (spatial) {  // the primitive of the experiment's own keys
-    const json& object = r["config"]["object"];
-    const auto key = [&](const char* name) { return std::stod(object[name].get<std::string>()); };
-    const std::string shape = object["shape"];
-    if (shape == "sphere") {
-      solid.ball_radius = key("radius");
-    } else if (shape == "box") {
-      solid.box_half = 0.5 * Vector3d(key("width"), key("height"), key("depth"));
-    } else {
-      EXPECT_EQ(shape, "cylinder");
-      solid.cylinder_radius = key("radius");
-      solid.cylinder_half_length = 0.5 * key("length");
-    }
+    EXPECT_TRUE(primitive_of_keys(r, solid)) << r["config"]["object"]["shape"] << " is not a sphere, box or cylinder";
   } else {
     for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
     solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
@@ -68,9 +57,8 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   std::array<Vector3d, 4> points, normals;
   for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t k = r["grasp"]["contacts"][i];
-    const json &p = r["object"]["points"][k], &n = r["object"]["normals"][k];
-    points[i] << p[0], p[1], spatial ? p[2].get<double>() : 0.0;
-    normals[i] << n[0], n[1], spatial ? n[2].get<double>() : 0.0;
+    points[i] = vector_at(r["object"]["points"], k);
+    normals[i] = vector_at(r["object"]["normals"], k);
   }
   return ref::measure(c, points, normals, &solid);
 }

@@ -3,14 +3,32 @@
 // wrenches of a grasp built from the reported points, normals and cone frames.
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "sah_reference.hpp"
+
 namespace reachgrasp::testing {
 
+// Entry k of a list of vectors; z = 0 for a planar object's two coordinates.
 inline Eigen::Vector3d vector_at(const nlohmann::json& list, std::size_t k) {
-  return Eigen::Vector3d(list[k][0].get<double>(), list[k][1].get<double>(), list[k][2].get<double>());
+  return Eigen::Vector3d(list[k][0].get<double>(), list[k][1].get<double>(),
+                         list[k].size() > 2 ? list[k][2].get<double>() : 0.0);
+}
+
+// The sphere, box or cylinder of a 3-D experiment's own [object] keys as the test's solid
+// (sah_reference.hpp); false for any other shape.
+inline bool primitive_of_keys(const nlohmann::json& r, sah::Solid& solid) {
+  const nlohmann::json& keys = r["config"]["object"];
+  const auto key = [&](const char* name) { return std::stod(keys[name].get<std::string>()); };
+  const std::string shape = keys["shape"];
+  if (shape == "sphere") solid.ball_radius = key("radius");
+  else if (shape == "box") solid.box_half = 0.5 * Eigen::Vector3d(key("width"), key("height"), key("depth"));
+  else if (shape == "cylinder") solid.cylinder_radius = key("radius"), solid.cylinder_half_length = 0.5 * key("length");
+  else return false;
+  return true;
 }
 
 // Edge j of contact k along n + μ (cos θ_j t + sin θ_j (n × t)), normalised, θ_j = 2πj/m,

@@ -185,11 +185,6 @@ Shape sample(const urdf::Collision& collision, const Eigen::Isometry3d& link, do
   return shape;
 }
 
-// A reported point or normal, z = 0 for a planar object.
-Vector3d point_at(const json& list, std::size_t k) {
-  return Vector3d(list[k][0].get<double>(), list[k][1].get<double>(), list[k].size() > 2 ? list[k][2].get<double>() : 0.0);
-}
-
 // The distance from x to the triangle t (Ericson, Real-Time Collision Detection, 5.1.5:
 // the closest point by the Voronoi region of x).
 double triangle_distance(const Vector3d& x, const std::array<Vector3d, 3>& t) {
@@ -237,13 +232,7 @@ ObjectModel object_model(const json& r) {
     solid->half_thickness = 0.5 * r["object"]["thickness"].get<double>();
     return of_solid();
   }
-  const json& keys = r["config"]["object"];
-  const auto key = [&](const char* name) { return std::stod(keys[name].get<std::string>()); };
-  const std::string shape = keys["shape"];
-  if (shape == "sphere") solid->ball_radius = key("radius");
-  if (shape == "box") solid->box_half = 0.5 * Vector3d(key("width"), key("height"), key("depth"));
-  if (shape == "cylinder") solid->cylinder_radius = key("radius"), solid->cylinder_half_length = 0.5 * key("length");
-  if (shape == "sphere" || shape == "box" || shape == "cylinder") return of_solid();
+  if (primitive_of_keys(r, *solid)) return of_solid();
 
   struct Mesh {
     std::vector<std::array<Vector3d, 3>> triangles;
@@ -257,8 +246,8 @@ ObjectModel object_model(const json& r) {
   mesh->u = mesh->direction.unitOrthogonal();
   mesh->v = mesh->direction.cross(mesh->u);
   for (const auto& f : r["object"]["faces"])
-    mesh->triangles.push_back({point_at(r["object"]["points"], f[0]), point_at(r["object"]["points"], f[1]),
-                               point_at(r["object"]["points"], f[2])});
+    mesh->triangles.push_back({vector_at(r["object"]["points"], f[0]), vector_at(r["object"]["points"], f[1]),
+                               vector_at(r["object"]["points"], f[2])});
   double high = -INFINITY;
   for (const auto& t : mesh->triangles)
     for (const Vector3d& p : t) {
@@ -361,7 +350,7 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   const ObjectModel object = object_model(r);
   // The model itself: inside just past a contact along its (inward) normal, outside before it.
   for (std::size_t k = 0; k < r["object"]["points"].size(); k += 97) {
-    const Vector3d p = point_at(r["object"]["points"], k), n = point_at(r["object"]["normals"], k);
+    const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k);
     ASSERT_TRUE(object.inside(p + 0.2 * n) && !object.inside(p - 0.2 * n)) << "the test's object model at point " << k;
   }
   const json& criterion = r["config"]["search"];
@@ -372,7 +361,7 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   std::vector<Vector3d> centres;
   for (std::size_t i = 0; i < tips.size(); ++i) {
     const std::size_t k = grasp["contacts"][i];
-    const Vector3d p = point_at(r["object"]["points"], k), n = point_at(r["object"]["normals"], k);
+    const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k);
     const Vector3d centre = frame_of(tips[i]) * (scale * offset);
     EXPECT_LE((centre - (p - radius * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
     EXPECT_GE(object.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";

@@ -107,7 +107,7 @@ void RegionSet::representatives(std::vector<Grasp>& out) const {
     return region.representatives(0).size() < region.representatives().size();
   });
   for (int direction = 0; direction < (two_directions ? 2 : 1); ++direction) {
-    const auto of = [&](std::size_t i) { return two_directions ? regions_[i].representatives(direction) : regions_[i].representatives(); };
+    const auto of = [&](std::size_t i) { return regions_[i].representatives(direction); };
     std::vector<std::size_t> choice(n, 0);
     for (;;) {
       Grasp grasp;
