@@ -433,10 +433,18 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   // hinge: no exact distance is needed. Against the solid: the sphere against its
   // bounding box, then against the solid itself (sd of the centre, a point query, is a
   // fraction of a segment's or a box's).
-  const auto clear_of_solid = [&](std::size_t k) {
+  // Each body's bounding sphere once: the pairs ask for every body many times.
+  std::vector<Eigen::Vector4d>& spheres = workspace.bounding_spheres;
+  spheres.resize(bodies_.size());
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const BoundingSphere sphere = bounding_sphere(bodies_[k], bodies.poses[k]);
-    const Vector3d outside = (sphere.centre - solid_->upper()).cwiseMax(solid_->lower() - sphere.centre).cwiseMax(0.0);
-    return outside.norm() - sphere.radius > margin || solid_->point(sphere.centre).distance - sphere.radius > margin;
+    spheres[k] << sphere.centre, sphere.radius;
+  }
+  const auto clear_of_solid = [&](std::size_t k) {
+    const Vector3d centre = spheres[k].head<3>();
+    const double radius = spheres[k][3];
+    const Vector3d outside = (centre - solid_->upper()).cwiseMax(solid_->lower() - centre).cwiseMax(0.0);
+    return outside.norm() - radius > margin || solid_->point(centre).distance - radius > margin;
   };
   if (solid_ && c.check_hand_object)
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
@@ -453,9 +461,9 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
     }
   const auto pair_hinges = [&](const std::vector<BodyPair>& pairs) {
     for (const BodyPair& pair : pairs) {
-      const BoundingSphere a = bounding_sphere(bodies_[pair.first], bodies.poses[pair.first]);
-      const BoundingSphere b = bounding_sphere(bodies_[pair.second], bodies.poses[pair.second]);
-      if ((a.centre - b.centre).norm() - a.radius - b.radius > margin) {
+      const Eigen::Vector4d& a = spheres[pair.first];
+      const Eigen::Vector4d& b = spheres[pair.second];
+      if ((a.head<3>() - b.head<3>()).norm() - a[3] - b[3] > margin) {
         residuals[row++] = 0.0;
         continue;
       }

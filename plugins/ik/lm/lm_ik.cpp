@@ -92,10 +92,11 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         return false;
       }
       point.cost = 0.5 * point.r.squaredNorm();
-      // Reachability checks the residuals. Of the Jacobian only the live rows can be
-      // non-finite: a hinge's row is zero wherever its residual is, so the whole matrix
-      // is checked at once (contiguous, where a row is strided).
-      return point.jacobian.allFinite();
+      // Reachability checks the residuals; of the Jacobian only the live rows are read.
+      if (!point.jacobian.topRows(objective).allFinite()) return false;
+      for (Index row = objective; row < m; ++row)
+        if (point.r[row] != 0.0 && !point.jacobian.row(row).allFinite()) return false;
+      return true;
     };
 
     LocalResult local;

@@ -23,7 +23,8 @@ namespace reachgrasp {
 //    RegionSet (contact regions of any kind) instead of a GraspBox of intervals.
 // 6: Plugin::configure, a plugin's own files read once its options are valid (PluginContext).
 // 7: ContactRegion records along which of two directions its representatives lie.
-inline constexpr std::uint32_t kPluginAbiVersion = 7;
+// 8: ReachWorkspace holds the bodies' bounding spheres.
+inline constexpr std::uint32_t kPluginAbiVersion = 8;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {

@@ -95,6 +95,7 @@ struct ReachReport {
 struct ReachWorkspace {
   FingertipKinematics kinematics;
   BodyPoses bodies;
+  std::vector<Eigen::Vector4d> bounding_spheres;  // per body: centre, radius (residuals' pruning)
 };
 
 // The criterion applied to one hand on one object. Immutable after construction and
