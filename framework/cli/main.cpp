@@ -112,6 +112,7 @@ const char* kUsage =
     "       reachgrasp bench BENCH.ini [--out DIR] [--shard K/N] [--jobs J] [--plugin-path DIR]...\n"
     "       reachgrasp bench merge [--allow-missing] OUT.db IN.db...\n"
     "       reachgrasp bench summary BENCH.db\n"
+    "       reachgrasp bench report BENCH.db [--out FILE.html]\n"
     "       reachgrasp --help | --version\n";
 
 struct CommandLine {
@@ -298,22 +299,32 @@ int main(int argc, char** argv) {
       std::cout << "\n";
       return 0;
     }
-    if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary")) {
+    if (command == "bench" && args.size() > 1 && (args[1] == "merge" || args[1] == "summary" || args[1] == "report")) {
       std::vector<std::string> files;
       bool allow_missing = false;
+      std::string report;
       for (auto arg = args.begin() + 2; arg != args.end(); ++arg) {
         if (*arg == "--help" || *arg == "-h") {
           std::cout << kUsage;
           return 0;
         }
         if (*arg == "--allow-missing" && args[1] == "merge") allow_missing = true;
-        else if (arg->rfind('-', 0) == 0)  // an option, not a database: never a file named so
+        else if (*arg == "--out" && args[1] == "report" && report.empty()) {
+          if (++arg == args.end() || arg->empty())
+            throw InputError(std::string("reachgrasp bench report: --out needs a file name\n") + kUsage);
+          report = *arg;
+        } else if (arg->rfind('-', 0) == 0)  // an option, not a database: never a file named so
           throw InputError("reachgrasp bench " + args[1] + ": unknown option '" + *arg + "'\n" + kUsage);
         else files.push_back(*arg);
       }
+      if (args[1] != "merge" && files.size() != 1)
+        throw InputError("reachgrasp bench " + args[1] + ": expected one BENCH.db\n" + kUsage);
       if (args[1] == "summary") {
-        if (files.size() != 1) throw InputError(std::string("reachgrasp bench summary: expected one BENCH.db\n") + kUsage);
         summarise_bench_database(files[0], std::cout);
+        return 0;
+      }
+      if (args[1] == "report") {
+        std::cout << "Wrote " << write_bench_report(files[0], report).string() << ".\n";
         return 0;
       }
       if (files.size() < 2) throw InputError(std::string("reachgrasp bench merge: expected OUT.db IN.db...\n") + kUsage);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <future>
+#include <iterator>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -17,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Every run, timings and the header aside, as text rows in a fixed order.
-std::vector<std::string> runs_without_timings(const fs::path& database) {
+// The rows of SQL statements on a database, each as "v1|v2|...|" (NULL as NULL).
+std::vector<std::string> query_rows(const fs::path& database, const std::vector<std::string>& statements) {
   sqlite3* db = nullptr;
   EXPECT_EQ(sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK) << database;
   std::vector<std::string> rows;
@@ -28,13 +29,17 @@ std::vector<std::string> runs_without_timings(const fs::path& database) {
     static_cast<std::vector<std::string>*>(out)->push_back(row);
     return 0;
   };
-  sqlite3_exec(db,
-               "SELECT cell, run, experiment, combination, config, status, termination, icrs, evaluations, "
-               "ik_solves, fc_calls, cost, epsilon FROM runs ORDER BY cell, run",
-               collect, &rows, nullptr);
-  sqlite3_exec(db, "SELECT 'skipped', cell, combination, reason FROM skipped ORDER BY cell", collect, &rows, nullptr);
+  for (const std::string& sql : statements)
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), collect, &rows, nullptr), SQLITE_OK) << sql;
   sqlite3_close(db);
   return rows;
+}
+
+// Every run, timings and the header aside, as text rows in a fixed order.
+std::vector<std::string> runs_without_timings(const fs::path& database) {
+  return query_rows(database, {"SELECT cell, run, seed, experiment, combination, config, status, termination, icrs, "
+                               "evaluations, ik_solves, fc_calls, cost, epsilon FROM runs ORDER BY cell, run",
+                               "SELECT 'skipped', cell, combination, reason FROM skipped ORDER BY cell"});
 }
 
 fs::path write_bench_file(const fs::path& dir, const std::string& text) {
@@ -174,6 +179,16 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
            {ex1a + "colour = red\n", "bench.ini:2: colour = red: unknown key 'colour'"},
            {ex1a + "runs = 0\n", "bench.ini:2: runs = 0: expected an integer >= 1"},
+           {ex1a + "runs = 2\nruns = 3\n", "bench.ini:3: runs = 3: runs is set twice"},
+           {ex1a + "warmup = -1\n", "bench.ini:2: warmup = -1: expected an integer >= 0"},
+           {ex1a + "seeds = -3..2\n", "expected seeds >= 0 (integers, or a range A..B), got '-3'"},
+           {ex1a + "seeds = 1.5\n", "expected seeds >= 0 (integers, or a range A..B), got '1.5'"},
+           {ex1a + "seeds = 1..3\nsearch.seed = 4 5\n", "both seeds and search.seed are given"},
+           {ex1a + "hand.max_opening = 6..5:0.5\n", "'6..5:0.5': FIRST > LAST"},
+           {ex1a + "hand.max_opening = 5..6:0\n", "'5..6:0': the step must be > 0"},
+           {ex1a + "hand.max_opening = 5..6:-1\n", "'5..6:-1': the step must be > 0"},
+           {ex1a + "hand.max_opening = 5..x:0.5\n", "'5..x:0.5': not numbers"},
+           {ex1a + "hand.max_opening = 0..1:1e-9\n", "more than 100000 values"},
            {ex1a + "search.seed = 5..2\n", "expected a range FIRST..LAST"},
            {ex1a + "hand.max_openin = 3\n", "unknown key 'max_openin'"},
            {ex1a + "search.seed = 1..100000\nsampler.samples = 1..100\n", "make more than 1000000 cells"},
@@ -186,6 +201,76 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
     EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << text;
   }
+  fs::remove_all(dir);
+}
+
+// Issue 15: `runs = 5` repeated one seed, ranges were integers only, the first cell paid
+// the warm-up, the configuration was text, and the plot had one bar per cell.
+TEST(Bench, SeedsGiveDifferentSearchesAndTheSummaryGroupsByAlternative) {
+  const fs::path dir = scratch_directory("bench_seeds");
+  const fs::path bench = write_bench_file(dir, "experiment = " + paper_experiment("ex2_trapezium_open6.1") +
+                                                   "\nseeds = 1..10\nwarmup = 2\nsampler.plugin = random halton\n"
+                                                   "hand.max_opening = 5.5..6.5:0.5\n");
+  const CommandResult r = run_command({"bench", bench.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path db = dir / "out" / "bench.db";
+  // 2 samplers x 3 openings, each with the 10 seeds recorded once (the warm-ups are not).
+  EXPECT_EQ(query_rows(db, {"SELECT DISTINCT combination FROM runs ORDER BY cell"}),
+            (std::vector<std::string>{"sampler.plugin=random hand.max_opening=5.5|",
+                                      "sampler.plugin=random hand.max_opening=6|",
+                                      "sampler.plugin=random hand.max_opening=6.5|",
+                                      "sampler.plugin=halton hand.max_opening=5.5|",
+                                      "sampler.plugin=halton hand.max_opening=6|",
+                                      "sampler.plugin=halton hand.max_opening=6.5|"}));
+  EXPECT_EQ(query_rows(db, {"SELECT COUNT(*), COUNT(DISTINCT seed), MIN(seed), MAX(seed), MIN(run), MAX(run) FROM runs "
+                            "GROUP BY cell"}),
+            std::vector<std::string>(6, "10|10|1|10|1|10|"));
+  // Each run's configuration holds its seed, typed: SQL compares it without CAST.
+  EXPECT_EQ(query_rows(db, {"SELECT COUNT(*) FROM runs WHERE json_extract(config, '$.search.seed') = seed AND "
+                            "typeof(json_extract(config, '$.search.seed')) = 'integer' AND "
+                            "typeof(json_extract(config, '$.hand.max_opening')) = 'real' AND "
+                            "typeof(json_extract(config, '$.sampler.plugin')) = 'text'"}),
+            std::vector<std::string>{"60|"});
+  // The seeds are different searches: the random sampler's ten differ in what they find.
+  const std::vector<std::string> random_outcomes =
+      query_rows(db, {"SELECT DISTINCT evaluations, cost FROM runs WHERE cell = 0"});
+  EXPECT_GE(random_outcomes.size(), 5u) << ::testing::PrintToString(random_outcomes);
+  EXPECT_EQ(query_rows(db, {"SELECT value FROM header WHERE key IN ('runs_per_cell', 'warmup') ORDER BY key"}),
+            (std::vector<std::string>{"10|", "2|"}));
+  // The summary: a table per varied key, each value over all its runs (3 openings x 10
+  // seeds per sampler).
+  const auto line_of = [&](const std::string& start) {
+    const auto at = r.out.find("\nex2_trapezium_open6.1  " + start);
+    return at == std::string::npos ? std::string() : r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+  };
+  EXPECT_NE(r.out.find("by sampler.plugin (every other key's values and every seed):"), std::string::npos) << r.out;
+  EXPECT_NE(line_of("random ").find(" 30 "), std::string::npos) << r.out;
+  EXPECT_NE(line_of("5.5 ").find(" 20 "), std::string::npos) << r.out;
+  // bench.svg: one panel per key, a box (quartiles) and a median line per value.
+  std::ifstream svg_file(dir / "out" / "bench.svg");
+  const std::string svg((std::istreambuf_iterator<char>(svg_file)), std::istreambuf_iterator<char>());
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(svg, ">by sampler.plugin<"), 1u);
+  EXPECT_EQ(count(svg, ">by hand.max_opening<"), 1u);
+  EXPECT_EQ(count(svg, "class=\"time\""), 2u + 3u);
+  EXPECT_EQ(count(svg, "class=\"median\""), 2u + 3u);
+  EXPECT_EQ(count(svg, "class=\"success\""), 2u + 3u);
+  // bench report: one HTML page with the header, the plot and the tables.
+  const CommandResult report = run_command({"bench", "report", db.string(), "--out", (dir / "page.html").string()});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  std::ifstream page_file(dir / "page.html");
+  const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(count(page, "<svg"), 1u);
+  EXPECT_EQ(count(page, "<table"), 1u + 1u + 2u) << "header, combinations, one per key";
+  EXPECT_NE(page.find("<td>runs_per_cell</td><td>10</td>"), std::string::npos);
+  EXPECT_NE(page.find("<td>sampler.plugin=halton hand.max_opening=6.5</td><td>10</td>"), std::string::npos);
+  const CommandResult missing = run_command({"bench", "report", (dir / "none.db").string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("none.db: no such database"), std::string::npos) << missing.err;
   fs::remove_all(dir);
 }
 

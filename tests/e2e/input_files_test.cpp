@@ -70,11 +70,11 @@ TEST(InputFiles, IncludeFilesGiveASectionTheKeysItDoesNotGiveItself) {
     const CommandResult r = run_command(args);
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
     const auto result = nlohmann::json::parse(read_file(dir / ("out_" + file) / "result.json"));
-    return result["config"]["hand"]["max_opening"].get<std::string>();
+    return result["config"]["hand"]["max_opening"].get<double>();
   };
-  EXPECT_EQ(opening("a.ini", {}), "2");
-  EXPECT_EQ(opening("b.ini", {}), "3");
-  EXPECT_EQ(opening("a.ini", {"--set", "hand.max_opening=4"}), "4");
+  EXPECT_EQ(opening("a.ini", {}), 2.0);
+  EXPECT_EQ(opening("b.ini", {}), 3.0);
+  EXPECT_EQ(opening("a.ini", {"--set", "hand.max_opening=4"}), 4.0);
 
   std::ofstream(dir / "headed.ini") << "[hand]\nmax_opening = 2\n";
   std::ofstream(dir / "c.ini") << "[object]\nshape = rectangle\ninclude = hand.ini\n[hand]\nplugin = two_finger_opening\n";

@@ -108,7 +108,7 @@ TEST(OutputDirectory, ASecondRunOnTheSameOutIsRefusedWhileTheFirstWrites) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const nlohmann::json result = nlohmann::json::parse(read_file(out / "result.json"));
-  EXPECT_EQ(result["config"]["hand"]["max_opening"], "2") << "the first run's result, alone";
+  EXPECT_EQ(result["config"]["hand"]["max_opening"], 2.0) << "the first run's result, alone";
   fs::remove_all(out);
   fs::remove_all(capture);
 }

@@ -152,7 +152,7 @@ TEST(ResultFile, HoldsEveryFieldTheDesignLists) {
   const json r = run_paper_example("ex1a_rectangle_open6.1").result;
   for (const char* key : {"status", "object", "contact", "grasp", "search", "timing", "config"})
     EXPECT_TRUE(r.contains(key)) << key;
-  EXPECT_EQ(r["schema_version"], 2);
+  EXPECT_EQ(r["schema_version"], 3);
   EXPECT_EQ(r["object"]["dimension"], 2);  // a contour: [x, y] points and normals
   EXPECT_EQ(r["object"]["points"].size(), 200u);
   EXPECT_EQ(r["object"]["normals"].size(), 200u);
@@ -166,8 +166,11 @@ TEST(ResultFile, HoldsEveryFieldTheDesignLists) {
   EXPECT_EQ(icrs["seed"], r["search"]["starts"][0]);
   EXPECT_EQ(icrs["regions"].size(), 2u);
   // The effective configuration, defaults included.
-  EXPECT_EQ(r["config"]["hand"]["max_opening"], "6.1");
-  EXPECT_EQ(r["config"]["search"]["max_starts"], "10");
+  EXPECT_EQ(r["config"]["hand"]["max_opening"], 6.1);  // typed (schema 3)
+  EXPECT_EQ(r["config"]["search"]["max_starts"], 10);
+  EXPECT_TRUE(r["config"]["search"]["max_starts"].is_number_integer());
+  EXPECT_EQ(r["config"]["search"]["check_normal"], true);
+  EXPECT_EQ(r["config"]["search"]["finger_tolerance"], "inf") << "JSON has no infinity";
   EXPECT_EQ(r["config"]["fc_test"]["plugin"], "qhull");
   EXPECT_TRUE(r["timing"].contains("search"));
 }

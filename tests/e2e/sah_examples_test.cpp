@@ -31,9 +31,7 @@ namespace ref = sah;
 
 constexpr double kDegree = M_PI / 180.0;
 
-double config_number(const json& r, const char* key) {
-  return std::stod(r["config"]["search"][key].get<std::string>());
-}
+double config_number(const json& r, const char* key) { return r["config"]["search"][key].get<double>(); }
 
 // The configuration a result reports, and what it does against the object read as a
 // prism of the reported thickness (sah_reference.hpp).
@@ -41,7 +39,7 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   const json& hand = r["grasp"]["hand"];
   // The exact thumb frame: the SAH's URDF (hands/sah) or hands/sah with rigid_thumb.
   const json& keys = r["config"]["hand"];
-  c.rigid_thumb = keys.value("plugin", "") == "urdf" || keys.value("rigid_thumb", "") == "true";
+  c.rigid_thumb = keys.value("plugin", "") == "urdf" || keys.value("rigid_thumb", false);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) c.wrist(i, j) = hand["wrist"][i][j];
   for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];

@@ -37,7 +37,7 @@ std::vector<Vector3d> anchors_of(const json& r) {
   }
   return anchors;
 }
-double reach_of(const json& r) { return std::stod(r["config"]["hand"]["reach"].get<std::string>()); }
+double reach_of(const json& r) { return r["config"]["hand"]["reach"].get<double>(); }
 
 bool in_cube(const Vector3d& p, const Vector3d& centre, double half_edge) {
   return ((p - centre).cwiseAbs().array() <= half_edge + 1e-9).all();
@@ -51,7 +51,7 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
   ASSERT_EQ(run.command.exit_code, 0) << run.command.out << run.command.err;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found") << r["message"];
-  EXPECT_EQ(r["schema_version"], 2);
+  EXPECT_EQ(r["schema_version"], 3);
   ASSERT_EQ(r["object"]["dimension"], 3);
   const json& points = r["object"]["points"];
   EXPECT_EQ(r["object"]["normals"].size(), points.size());

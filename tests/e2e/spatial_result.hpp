@@ -22,7 +22,7 @@ inline Eigen::Vector3d vector_at(const nlohmann::json& list, std::size_t k) {
 // (sah_reference.hpp); false for any other shape.
 inline bool primitive_of_keys(const nlohmann::json& r, sah::Solid& solid) {
   const nlohmann::json& keys = r["config"]["object"];
-  const auto key = [&](const char* name) { return std::stod(keys[name].get<std::string>()); };
+  const auto key = [&](const char* name) { return keys[name].get<double>(); };
   const std::string shape = keys["shape"];
   if (shape == "sphere") solid.ball_radius = key("radius");
   else if (shape == "box") solid.box_half = 0.5 * Eigen::Vector3d(key("width"), key("height"), key("depth"));

@@ -354,8 +354,8 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
     ASSERT_TRUE(object.inside(p + 0.2 * n) && !object.inside(p - 0.2 * n)) << "the test's object model at point " << k;
   }
   const json& criterion = r["config"]["search"];
-  const double finger_tolerance = std::stod(criterion["finger_tolerance"].get<std::string>());
-  const double penetration_tolerance = std::stod(criterion["penetration_tolerance"].get<std::string>());
+  const double finger_tolerance = criterion["finger_tolerance"].get<double>();
+  const double penetration_tolerance = criterion["penetration_tolerance"].get<double>();
 
   // Fingertips.
   std::vector<Vector3d> centres;

@@ -37,7 +37,6 @@ using text::trim;
 using bench::Database;
 using bench::Row;
 using bench::Value;
-using bench::as_text;
 
 std::string header_value(const char* key) {
   if (std::string(key) == "host") {
@@ -128,7 +127,8 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       {"command_line", options.command_line},
       {"bench_file_hash", spec.hash},
       {"cells", std::to_string(cell_count)},
-      {"runs_per_cell", std::to_string(spec.runs)}};
+      {"runs_per_cell", std::to_string(spec.runs_per_cell())},
+      {"warmup", std::to_string(spec.warmup)}};
   for (const auto& [key, value] : header) db.query(insert_sql("header", 3), {shard, key, value});
   for (const auto& [name, seconds] : spec.reference_seconds)
     db.query(insert_sql("header", 3), {shard, std::string("reference"), name + ":" + format_number(seconds)});
@@ -136,13 +136,21 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
     db.query(insert_sql("skipped", 4), {static_cast<std::int64_t>(cell.index), cell.experiment.stem().string(),
                                         cell.combination, reason});
 
+  // Each cell's warm-up runs (run 0, unrecorded, with its first seed), then its runs
+  // seed by seed. With --jobs > 1 a warm-up may overlap the cell's first runs.
   struct Job {
     const BenchCell* cell;
-    std::size_t run;
+    std::size_t run;    // 0: a warm-up
+    std::string seed;   // "": the experiment's own
   };
+  const std::vector<std::string> seeds = spec.seeds.empty() ? std::vector<std::string>{""} : spec.seeds;
   std::vector<Job> jobs;
-  for (const BenchCell& cell : cells)
-    for (std::size_t run = 1; run <= spec.runs; ++run) jobs.push_back({&cell, run});
+  for (const BenchCell& cell : cells) {
+    for (std::size_t w = 0; w < spec.warmup; ++w) jobs.push_back({&cell, 0, seeds.front()});
+    std::size_t run = 0;
+    for (const std::string& seed : seeds)
+      for (std::size_t r = 0; r < spec.runs; ++r) jobs.push_back({&cell, ++run, seed});
+  }
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> failures{0};
   std::mutex write;                // guards db, bar and write_error
@@ -165,19 +173,25 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
   };
   const auto worker = [&] {
     for (std::size_t j; !stopped() && (j = next++) < jobs.size();) {
-      const BenchCell& cell = *jobs[j].cell;
-      Row row = {static_cast<std::int64_t>(cell.index), static_cast<std::int64_t>(jobs[j].run),
+      const Job& job = jobs[j];
+      const BenchCell& cell = *job.cell;
+      std::vector<std::string> overrides = cell.overrides;
+      if (!job.seed.empty()) overrides.push_back("search.seed=" + job.seed);
+      Row row = {static_cast<std::int64_t>(cell.index), static_cast<std::int64_t>(job.run),
+                 job.seed.empty() ? Value(nullptr) : Value(static_cast<std::int64_t>(std::stoll(job.seed))),
                  cell.experiment.stem().string(), cell.combination};
-      bool failed = false;
+      std::string status = "error";
       try {
         const auto begin = std::chrono::steady_clock::now();
-        const Experiment experiment = load_experiment(cell.experiment, cell.overrides, loader, loading_stop(options));
+        const Experiment experiment = load_experiment(cell.experiment, overrides, loader, loading_stop(options));
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         const SearchResult result = run_search(experiment);
         if (result.status == SearchStatus::interrupted) return;  // not a finished run
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        status = result.status == SearchStatus::found ? "found" : "not_found";
+        row[2] = static_cast<std::int64_t>(experiment.search.seed);
         row.insert(row.end(),
-                   {effective_configuration_json(experiment), std::string(result.status == SearchStatus::found ? "found" : "not_found"),
+                   {effective_configuration_json(experiment), status,
                     std::string(to_string(result.status)), static_cast<std::int64_t>(result.icrs.size()),
                     static_cast<std::int64_t>(result.evaluations), static_cast<std::int64_t>(result.ik_solves),
                     static_cast<std::int64_t>(result.fc_calls),
@@ -188,18 +202,21 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       } catch (const Interrupted&) {
         return;  // not a finished run
       } catch (const std::exception& error) {
-        failed = true;
-        row.resize(4);
-        row.insert(row.end(), {std::string("{}"), std::string("error"), std::string(error.what())});
+        row.resize(5);
+        row.insert(row.end(), {std::string("{}"), status, std::string(error.what())});
         row.resize(bench::kRunColumns.size(), nullptr);
       }
-      failures += failed;
+      const bool failed = status == "error";
       const std::lock_guard<std::mutex> lock(write);
-      if (!record("runs", row)) return;
-      any_run = true;
-      bar.finished(cell.experiment.stem().string() + " " + cell.combination + " run " + std::to_string(jobs[j].run) +
-                       ": " + as_text(row[5]),
-                   failed);
+      if (job.run > 0) {
+        failures += failed;
+        if (!record("runs", row)) return;
+        any_run = true;
+      }
+      bar.finished(cell.experiment.stem().string() + " " + cell.combination +
+                       (job.run > 0 ? " run " + std::to_string(job.run) : std::string(" warm-up")) +
+                       (job.seed.empty() ? "" : " seed " + job.seed) + ": " + status,
+                   failed && job.run > 0);
     }
   };
   // Threads the system cannot give (a memory limit) leave fewer in parallel: the runs and

@@ -11,7 +11,8 @@ CREATE TABLE header(
   value TEXT NOT NULL);
 CREATE TABLE runs(
   cell INTEGER NOT NULL,          -- index of the combination in the benchmark's Cartesian product
-  run INTEGER NOT NULL,           -- 1..runs
+  run INTEGER NOT NULL,           -- 1..(runs per cell): seed by seed, each seed's runs together
+  seed INTEGER,                   -- the run's search.seed (NULL: an error before it was read)
   experiment TEXT NOT NULL,       -- experiment file stem
   combination TEXT NOT NULL,      -- the varied keys, "section.key=value ..."
   config TEXT NOT NULL,           -- the effective configuration (JSON), defaults included
@@ -28,7 +29,7 @@ CREATE TABLE skipped(
 )sql";
 
 const std::vector<std::string> kRunColumns = {
-    "cell", "run", "experiment", "combination", "config", "status", "termination", "icrs", "evaluations",
+    "cell", "run", "seed", "experiment", "combination", "config", "status", "termination", "icrs", "evaluations",
     "ik_solves", "fc_calls", "cost", "epsilon", "seconds_total", "seconds_setup", "seconds_search",
     "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost"};
 

@@ -2,8 +2,11 @@
 
 #include "reachgrasp/bench.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -15,24 +18,52 @@ namespace fs = std::filesystem;
 namespace reachgrasp {
 namespace {
 
-// "1..20" → 1 2 ... 20; anything else is itself.
+// A number of the whole of `text`, or nothing.
+template <class Number>
+std::optional<Number> parse_number(const std::string& text) {
+  Number value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// "1..20" → 1 2 ... 20; "5.5..6.5:0.25" → 5.5 5.75 6 6.25 6.5 (integers when all three
+// are); anything else is itself.
 void expand_value(const std::string& word, const std::string& where, std::vector<std::string>& out) {
   const auto dots = word.find("..");
   if (dots == std::string::npos) {
     out.push_back(word);
     return;
   }
-  long first = 0, last = 0;
-  std::size_t used_first = 0, used_last = 0;
-  try {
-    first = std::stol(word.substr(0, dots), &used_first);
-    last = std::stol(word.substr(dots + 2), &used_last);
-  } catch (const std::exception&) {
-    used_first = 0;
+  constexpr std::size_t kMaxValues = 100000;
+  const auto colon = word.find(':', dots + 2);
+  const std::string first = word.substr(0, dots), last = word.substr(dots + 2, colon - dots - 2),
+                    step = colon == std::string::npos ? "1" : word.substr(colon + 1);
+  const auto refuse = [&](const std::string& why) {
+    return InputError(where + ": '" + word + "': " + why +
+                      " (expected a range FIRST..LAST of integers, or FIRST..LAST:STEP, e.g. 5.5..6.5:0.25)");
+  };
+  const auto a = parse_number<long>(first), b = parse_number<long>(last), s = parse_number<long>(step);
+  if (a && b && s) {
+    if (*a > *b) throw refuse("FIRST > LAST");
+    if (*s <= 0) throw refuse("the step must be > 0");
+    if (static_cast<unsigned long>(*b - *a) / static_cast<unsigned long>(*s) >= kMaxValues)
+      throw refuse("more than " + std::to_string(kMaxValues) + " values");
+    for (long v = *a; v <= *b; v += *s) out.push_back(std::to_string(v));
+    return;
   }
-  if (used_first != dots || used_last != word.size() - dots - 2 || first > last || last - first > 100000)
-    throw InputError(where + ": expected a range FIRST..LAST of integers with FIRST <= LAST, got '" + word + "'");
-  for (long v = first; v <= last; ++v) out.push_back(std::to_string(v));
+  const auto x = parse_number<double>(first), y = parse_number<double>(last), h = parse_number<double>(step);
+  if (!x || !y || !h || !std::isfinite(*x) || !std::isfinite(*y) || !std::isfinite(*h)) throw refuse("not numbers");
+  if (*x > *y) throw refuse("FIRST > LAST");
+  if (!(*h > 0.0)) throw refuse("the step must be > 0");
+  // The count within a relative 1e-9 of the step, so that 0.1 steps reach LAST.
+  const double count = std::floor((*y - *x) / *h + 1e-9) + 1.0;
+  if (count > static_cast<double>(kMaxValues)) throw refuse("more than " + std::to_string(kMaxValues) + " values");
+  for (long i = 0; i < static_cast<long>(count); ++i) {
+    std::ostringstream value;
+    value << std::setprecision(12) << *x + static_cast<double>(i) * *h;  // 0.1 * 3 as 0.3
+    out.push_back(value.str());
+  }
 }
 
 }  // namespace
@@ -48,7 +79,7 @@ BenchSpec read_bench_file(const fs::path& file) {
   hex << std::hex << std::setw(16) << std::setfill('0') << hash;
   spec.hash = hex.str();
   std::set<std::string> axis_keys;
-  bool runs_given = false;
+  std::set<std::string> given;  // runs, warmup, seeds: once each
   for (const text::KeyValue& line : text::read_key_values(content, file.string())) {
     const std::string& key = line.key;
     const std::string& value = line.value;
@@ -64,18 +95,23 @@ BenchSpec read_bench_file(const fs::path& file) {
           throw InputError(at + ": another experiment file is also named '" + path.stem().string() + "' (" +
                            earlier.string() + "); runs are recorded by that name, so rename one");
       spec.experiments.push_back(path);
-    } else if (key == "runs") {
-      std::size_t used = 0;
-      long runs = 0;
-      try {
-        runs = std::stol(value, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != value.size() || runs < 1 || runs > 100000 || runs_given)
-        throw InputError(at + (runs_given ? ": runs is set twice" : ": expected an integer >= 1"));
-      spec.runs = static_cast<std::size_t>(runs);
-      runs_given = true;
+    } else if (key == "runs" || key == "warmup") {
+      if (!given.insert(key).second) throw InputError(at + ": " + key + " is set twice");
+      constexpr std::size_t kMost = 100000;
+      const std::size_t least = key == "runs" ? 1 : 0,
+                        count = value.find('-') == std::string::npos
+                                    ? parse_number<std::size_t>(value).value_or(kMost + 1)
+                                    : kMost + 1;
+      if (count < least || count > kMost)
+        throw InputError(at + ": expected an integer " + (least ? ">= 1" : ">= 0") + " and <= 100000");
+      (key == "runs" ? spec.runs : spec.warmup) = count;
+    } else if (key == "seeds") {
+      if (!given.insert(key).second) throw InputError(at + ": seeds is set twice");
+      std::istringstream words(value);
+      for (std::string word; words >> word;) expand_value(word, at, spec.seeds);
+      for (const std::string& seed : spec.seeds)
+        if (!parse_number<std::int64_t>(seed) || seed.front() == '-')
+          throw InputError(at + ": expected seeds >= 0 (integers, or a range A..B), got '" + seed + "'");
     } else if (key == "reference") {
       const auto colon = value.find(':');
       double seconds = 0;
@@ -93,10 +129,13 @@ BenchSpec read_bench_file(const fs::path& file) {
       spec.axes.emplace_back(key, std::move(values));
     } else {
       throw InputError(at + ": unknown key '" + key +
-                       "' (expected experiment, runs, reference or an experiment key section.key)");
+                       "' (expected experiment, seeds, runs, warmup, reference or an experiment key section.key)");
     }
   }
   if (spec.experiments.empty()) throw InputError(file.string() + ": no 'experiment = PATH' line");
+  if (!spec.seeds.empty() && axis_keys.count("search.seed"))
+    throw InputError(file.string() + ": both seeds and search.seed are given; seeds sets search.seed per run "
+                                     "(use one of them)");
   // Every cell is loaded before anything runs: a product beyond this is a typing slip.
   constexpr std::size_t kMaxCells = 1000000;
   std::size_t cells = spec.experiments.size();
@@ -104,6 +143,8 @@ BenchSpec read_bench_file(const fs::path& file) {
     if (cells > kMaxCells / values.size() + 1 || (cells *= values.size()) > kMaxCells)
       throw InputError(file.string() + ": the experiments and the alternatives of its keys make more than " +
                        std::to_string(kMaxCells) + " cells (at " + key + ")");
+  if (static_cast<double>(cells) * static_cast<double>(spec.runs_per_cell() + spec.warmup) > 1e7)
+    throw InputError(file.string() + ": its cells, seeds, runs and warm-up runs make more than 10^7 runs");
   return spec;
 }
 

@@ -150,16 +150,18 @@ bool is_unsigned(const po::value_semantic* semantic) {
   return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
 }
 
-std::string any_to_string(const boost::any& value) {
-  if (const auto* v = boost::any_cast<double>(&value)) return format_number(*v);
-  if (const auto* v = boost::any_cast<int>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned long long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<bool>(&value)) return *v ? "true" : "false";
-  if (const auto* v = boost::any_cast<std::string>(&value)) return *v;
-  return "?";
+// A stored value as text, with the type it was declared with.
+std::pair<std::string, ConfigEntry::Type> any_to_text(const boost::any& value) {
+  using Type = ConfigEntry::Type;
+  if (const auto* v = boost::any_cast<double>(&value)) return {format_number(*v), Type::real};
+  if (const auto* v = boost::any_cast<int>(&value)) return {std::to_string(*v), Type::integer};
+  if (const auto* v = boost::any_cast<long>(&value)) return {std::to_string(*v), Type::integer};
+  if (const auto* v = boost::any_cast<unsigned>(&value)) return {std::to_string(*v), Type::integer};
+  if (const auto* v = boost::any_cast<unsigned long>(&value)) return {std::to_string(*v), Type::integer};
+  if (const auto* v = boost::any_cast<unsigned long long>(&value)) return {std::to_string(*v), Type::integer};
+  if (const auto* v = boost::any_cast<bool>(&value)) return {*v ? "true" : "false", Type::boolean};
+  if (const auto* v = boost::any_cast<std::string>(&value)) return {*v, Type::text};
+  return {"?", Type::text};
 }
 
 std::string known_keys(const po::options_description& options) {
@@ -214,8 +216,8 @@ std::set<std::string> store_section(const std::string& section, const po::option
   for (const auto& option : options.options()) {
     const std::string& key = option->long_name();
     if (!values.count(key)) continue;
-    config.push_back({section, key, any_to_string(values[key].value()),
-                      origins.count(key) ? origins[key] : std::string("default")});
+    const auto [text, type] = any_to_text(values[key].value());
+    config.push_back({section, key, text, origins.count(key) ? origins[key] : std::string("default"), type});
   }
   return given;
 }

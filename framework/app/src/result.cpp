@@ -1,6 +1,7 @@
 #include "reachgrasp/result.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -123,7 +124,22 @@ std::string dump_json(const json& doc, int indent = -1) {
 
 json config_json(const Experiment& experiment) {
   json out = json::object();
-  for (const ConfigEntry& entry : experiment.config) out[entry.section][entry.key] = entry.value;
+  for (const ConfigEntry& entry : experiment.config) {
+    json& value = out[entry.section][entry.key];
+    switch (entry.type) {
+      case ConfigEntry::Type::integer:
+        value = entry.value.front() == '-' ? json(std::stoll(entry.value)) : json(std::stoull(entry.value));
+        break;
+      case ConfigEntry::Type::real: {
+        double number = 0.0;  // format_number's text: read back exactly
+        std::from_chars(entry.value.data(), entry.value.data() + entry.value.size(), number);
+        value = std::isfinite(number) ? json(number) : json(entry.value);  // JSON has no inf
+        break;
+      }
+      case ConfigEntry::Type::boolean: value = entry.value == "true"; break;
+      case ConfigEntry::Type::text: value = entry.value; break;
+    }
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 // per varied key), each run `runs` times; every run becomes a row of an SQLite
 // database (schema in README.md, "Benchmarks").
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <filesystem>
@@ -18,14 +19,21 @@ namespace reachgrasp {
 
 // A benchmark file: INI-like `key = value` lines, `#` and `;` comments, no sections.
 //   experiment = PATH          repeatable, relative to the benchmark file
-//   runs = R                   runs per cell (>= 1, default 1)
-//   section.key = A B C        alternatives of an experiment key; `1..20` is a range
+//   seeds = A..B               each cell runs once per seed (search.seed), e.g. 1..10
+//   runs = R                   runs per cell and seed (>= 1, default 1): timing repeats of one search
+//   warmup = N                 unrecorded runs of each cell before its recorded ones (default 0)
+//   section.key = A B C        alternatives of an experiment key; `1..20` is an integer
+//                              range, `5.5..6.5:0.25` one with a step
 //   reference = NAME:SECONDS   a reported time for experiment NAME (file stem), repeatable
 struct BenchSpec {
   std::filesystem::path file;
   std::string hash;  // of the file's content (16 hex digits), recorded so that merge can check shards
   std::vector<std::filesystem::path> experiments;
+  std::vector<std::string> seeds;  // empty: each experiment's own search.seed
   std::size_t runs = 1;
+  std::size_t warmup = 0;
+  // The recorded runs of one cell: runs per seed times the seeds (one without the key).
+  std::size_t runs_per_cell() const { return runs * std::max<std::size_t>(seeds.size(), 1); }
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;  // in file order
   std::map<std::string, double> reference_seconds;                     // by experiment stem
 };
@@ -70,7 +78,12 @@ std::size_t run_bench(const BenchSpec& spec, const BenchOptions& options, std::o
 std::vector<std::size_t> merge_bench_databases(const std::filesystem::path& out,
                                                const std::vector<std::filesystem::path>& inputs, bool allow_missing);
 
-// Prints the summary of a database and writes its plots beside it.
+// Prints the summary of a database (writes nothing).
 void summarise_bench_database(const std::filesystem::path& database, std::ostream& summary);
+
+// Writes one HTML page (`report`, default report.html beside the database) with the
+// header, the plot and the tables of the summary; returns its path. Nothing is written
+// when the database cannot be read.
+std::filesystem::path write_bench_report(const std::filesystem::path& database, const std::filesystem::path& report);
 
 }  // namespace reachgrasp

@@ -27,12 +27,15 @@ struct OutputOptions {
   bool view = true;    // a 3-D object: write view.html (viewer.hpp) too, where three.js is installed
 };
 
-// One key of the effective configuration: its value (defaults included) and origin.
+// One key of the effective configuration: its value (defaults included), the type the
+// key declares (result.json and bench.db write numbers and booleans as such), and origin.
 struct ConfigEntry {
+  enum class Type { text, integer, real, boolean };
   std::string section;
   std::string key;
   std::string value;
   std::string origin;  // "FILE:LINE", "--set", or "default"
+  Type type = Type::text;
 };
 
 // A parsed and validated experiment, with its plugins loaded and its object built.

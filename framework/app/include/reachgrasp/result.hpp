@@ -17,8 +17,9 @@ namespace reachgrasp {
 // object.faces (its mesh's triangles, indices into points, counter-clockwise seen from
 // outside), object.tangents (each point's unit tangent t: its cone's edge j is along
 // n + μ (cos θ_j t + sin θ_j (n × t)), θ_j = 2πj/m), contact.cone_edges (m), and no
-// object.thickness (the mesh is the solid).
-inline constexpr int kResultSchemaVersion = 2;
+// object.thickness (the mesh is the solid). 3: config's values are typed (numbers and
+// booleans as JSON numbers and booleans; an infinite number as its text), not all strings.
+inline constexpr int kResultSchemaVersion = 3;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.
