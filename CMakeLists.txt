@@ -29,10 +29,13 @@ include(GNUInstallDirs)
 
 # Every build tree and every install tree has the same shape, so the command finds
 # its plugins relative to its own location: <prefix>/bin/reachgrasp and
-# <prefix>/<libdir>/reachgrasp/plugins/*.so.
+# <prefix>/<libdir>/reachgrasp/plugins/*.so; the Python module, relative to the
+# framework's library in <prefix>/<libdir>.
 set(REACHGRASP_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/reachgrasp/plugins")
 file(RELATIVE_PATH REACHGRASP_PLUGIN_DIR_FROM_BIN
      "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${REACHGRASP_PLUGIN_INSTALL_DIR}")
+file(RELATIVE_PATH REACHGRASP_PLUGIN_DIR_FROM_LIB
+     "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${REACHGRASP_PLUGIN_INSTALL_DIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(REACHGRASP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${REACHGRASP_PLUGIN_INSTALL_DIR}")

@@ -30,7 +30,8 @@ target_compile_definitions(reachgrasp_app
   PRIVATE REACHGRASP_VERSION="${PROJECT_VERSION}"
           REACHGRASP_GIT_COMMIT="${REACHGRASP_GIT_COMMIT}"
           REACHGRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-          REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}")
+          REACHGRASP_PLUGIN_DIR_FROM_BIN="${REACHGRASP_PLUGIN_DIR_FROM_BIN}"
+          REACHGRASP_PLUGIN_DIR_FROM_LIB="${REACHGRASP_PLUGIN_DIR_FROM_LIB}")
 # A 3-D object's problem is reachgrasp_spatial's (qhull, FCL), a mesh file is read by
 # reachgrasp_mesh_io (assimp): both loaded at run time from beside this library when an
 # experiment needs them (linked, they cost milliseconds of every process start).

@@ -29,6 +29,7 @@
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/figure.hpp"
 #include "reachgrasp/output_directory.hpp"
+#include "reachgrasp/plugin_catalog.hpp"
 #include "reachgrasp/result.hpp"
 #include "reachgrasp/viewer.hpp"
 #include "reachgrasp/search.hpp"
@@ -219,9 +220,7 @@ int run(const CommandLine& line) {
 int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
-  const Grasp grasp = parse_contacts(line.contacts, "--contacts " + line.contacts);
-  check_contacts(grasp, experiment.hand->finger_count(), experiment.problem->size(), "--contacts " + line.contacts);
-  std::cout << check_json(experiment, check_grasp(experiment, grasp)) << std::flush;
+  std::cout << check_contacts_json(experiment, line.contacts) << std::flush;
   if (!std::cout) throw InputError("standard output: cannot write the result (" + std::string(std::strerror(errno)) + ")");
   return g_interrupt.load() ? interrupted_exit_code() : 0;
 }
@@ -259,16 +258,13 @@ int plugins(const CommandLine& line) {
   std::cout << "plugin search path:\n";
   for (const fs::path& dir : loader.search_path()) std::cout << "  " << dir.string() << "\n";
   std::vector<std::string> refused;
-  for (const PluginInfo& info : loader.discover(&refused)) {
-    const PluginPtr<Plugin> plugin = loader.load_plugin(info.kind, info.name);
-    po::options_description options("  options");
-    plugin->declare_options(options);
+  for (const PluginDescription& plugin : describe_plugins(loader, &refused)) {
+    const PluginInfo& info = plugin.info;
     std::cout << "\n[" << info.kind << "] plugin = " << info.name << "\n  " << info.summary << "\n  library: "
               << info.file.string() << "\n";
-    if (const std::string capabilities = plugin->capabilities(); !capabilities.empty())
-      std::cout << "  capabilities: " << capabilities << "\n";
-    if (options.options().empty()) std::cout << "  options: none\n";
-    else std::cout << options;
+    if (!plugin.capabilities.empty()) std::cout << "  capabilities: " << plugin.capabilities << "\n";
+    if (plugin.options.empty()) std::cout << "  options: none\n";
+    else std::cout << plugin.options_help;
   }
   for (const std::string& why : refused) std::cerr << "error: " << why << "\n";
   return refused.empty() ? 0 : kExitBadInput;

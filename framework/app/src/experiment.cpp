@@ -19,6 +19,7 @@
 #include "reachgrasp/plugin_call.hpp"
 #include "reachgrasp/spatial_problem.hpp"
 #include "beside.hpp"
+#include "option_text.hpp"
 #include "text.hpp"
 
 namespace po = boost::program_options;
@@ -148,18 +149,6 @@ std::string expected_value(const po::value_semantic* semantic) {
 
 bool is_unsigned(const po::value_semantic* semantic) {
   return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
-}
-
-std::string any_to_string(const boost::any& value) {
-  if (const auto* v = boost::any_cast<double>(&value)) return format_number(*v);
-  if (const auto* v = boost::any_cast<int>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<unsigned long long>(&value)) return std::to_string(*v);
-  if (const auto* v = boost::any_cast<bool>(&value)) return *v ? "true" : "false";
-  if (const auto* v = boost::any_cast<std::string>(&value)) return *v;
-  return "?";
 }
 
 std::string known_keys(const po::options_description& options) {

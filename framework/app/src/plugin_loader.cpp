@@ -124,6 +124,18 @@ bool parse_file_name(const std::string& file_name, std::string& kind, std::strin
   return false;
 }
 
+// `extra`, then REACHGRASP_PLUGIN_PATH's directories, then `installed`.
+std::vector<fs::path> search_path_ending_in(const std::vector<fs::path>& extra, const fs::path& installed) {
+  std::vector<fs::path> path = extra;
+  if (const char* env = std::getenv("REACHGRASP_PLUGIN_PATH")) {
+    std::stringstream dirs(env);
+    for (std::string dir; std::getline(dirs, dir, ':');)
+      if (!dir.empty()) path.emplace_back(dir);
+  }
+  path.push_back(installed.lexically_normal());
+  return path;
+}
+
 }  // namespace
 
 PluginLoader::PluginLoader(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {
@@ -134,14 +146,11 @@ PluginLoader::PluginLoader(std::vector<fs::path> search_path) : search_path_(std
 }
 
 std::vector<fs::path> PluginLoader::default_search_path(const std::vector<fs::path>& extra) {
-  std::vector<fs::path> path = extra;
-  if (const char* env = std::getenv("REACHGRASP_PLUGIN_PATH")) {
-    std::stringstream dirs(env);
-    for (std::string dir; std::getline(dirs, dir, ':');)
-      if (!dir.empty()) path.emplace_back(dir);
-  }
-  path.push_back((boost::dll::program_location().parent_path() / REACHGRASP_PLUGIN_DIR_FROM_BIN).lexically_normal());
-  return path;
+  return search_path_ending_in(extra, boost::dll::program_location().parent_path() / REACHGRASP_PLUGIN_DIR_FROM_BIN);
+}
+
+std::vector<fs::path> PluginLoader::embedded_search_path(const std::vector<fs::path>& extra) {
+  return search_path_ending_in(extra, boost::dll::this_line_location().parent_path() / REACHGRASP_PLUGIN_DIR_FROM_LIB);
 }
 
 fs::path PluginLoader::installation_prefix() {

@@ -265,4 +265,11 @@ std::string check_json(const Experiment& experiment, const GraspCheck& check) {
   return dump_json(doc) + "\n";
 }
 
+std::string check_contacts_json(const Experiment& experiment, const std::string& contacts) {
+  const std::string where = "--contacts " + contacts;
+  const Grasp grasp = parse_contacts(contacts, where);
+  check_contacts(grasp, experiment.hand->finger_count(), experiment.problem->size(), where);
+  return check_json(experiment, check_grasp(experiment, grasp));
+}
+
 }  // namespace reachgrasp

@@ -49,6 +49,13 @@ class PluginLoader {
   // the running program (<bindir>/../<libdir>/reachgrasp/plugins).
   static std::vector<std::filesystem::path> default_search_path(
       const std::vector<std::filesystem::path>& extra = {});
+  // The search path of a program the framework is embedded in rather than installed as
+  // <prefix>/bin (the Python module: the running program is python3): as
+  // default_search_path, with the plugins installed beside the framework's library
+  // (<libdir>/reachgrasp/plugins, the same directory in a build and an install tree) in
+  // place of those next to the running program.
+  static std::vector<std::filesystem::path> embedded_search_path(
+      const std::vector<std::filesystem::path>& extra = {});
   // The directory above the running program's: an install's prefix (<prefix>/bin/reachgrasp),
   // whose share/reachgrasp holds the experiments; the build tree for a built command.
   static std::filesystem::path installation_prefix();

@@ -43,4 +43,9 @@ struct GraspCheck {
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp);
 std::string check_json(const Experiment& experiment, const GraspCheck& check);
 
+// What `reachgrasp check --contacts CONTACTS` prints: CONTACTS ("i,j,...", finger order)
+// parsed and checked against the hand and the object (InputError naming
+// "--contacts CONTACTS"), then the check_json of that grasp.
+std::string check_contacts_json(const Experiment& experiment, const std::string& contacts);
+
 }  // namespace reachgrasp
