@@ -14,6 +14,10 @@ option(REACHGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REACHGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REACHGRASP_SANITIZE "Build with ASan+UBSan" OFF)
 option(REACHGRASP_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+option(REACHGRASP_BUILD_PYTHON "Build the Python module where Python's headers, pybind11 and NumPy are found" ON)
+# Debian's python3 looks in /usr/lib/python3/dist-packages; another prefix's goes on PYTHONPATH.
+set(REACHGRASP_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where the Python package reachgrasp is installed, relative to the prefix (or absolute)")
 if(REACHGRASP_SANITIZE)
   # Every target: framework, plugins, command, tests (scripts/sanitize.sh).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -9,6 +9,7 @@
 #           the bench and its database; what the command links. Its libreachgrasp_sqlite
 #           (the database's connection) is loaded only by the commands that open one.
 #   cli/    the reachgrasp command.
+#   python/ the Python package reachgrasp (pybind11) over the app.
 function(reachgrasp_framework_library target)
   add_library(reachgrasp::${target} ALIAS ${target})
   target_include_directories(${target} PUBLIC
@@ -29,3 +30,6 @@ add_subdirectory(mesh_io)
 add_subdirectory(spatial)
 add_subdirectory(app)
 add_subdirectory(cli)
+if(REACHGRASP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

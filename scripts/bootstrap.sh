@@ -12,11 +12,16 @@ scripts/install-packages.sh g++ cmake make ccache \
   libglpk-dev libceres-dev libnlopt-cxx-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev \
   liburdfdom-dev libassimp-dev libkdl-parser-dev zlib1g-dev \
-  libjs-three chromium
+  libjs-three chromium \
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
 
 echo "== configuring $BUILD_DIR ($BUILD_TYPE)"
 # CMAKE_EXTRA_ARGS: more configure arguments, e.g. "-DREACHGRASP_SANITIZE=ON" (scripts/sanitize.sh).
+# The Python module is built for Debian's python3, the interpreter of the packages above
+# (python3-pandas is optional for the module; it is here so that the tests cover
+# read_bench), not for another python3 earlier on PATH; PYTHON chooses another.
 # shellcheck disable=SC2086
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_EXTRA_ARGS:-} >/dev/null
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DPython3_EXECUTABLE="${PYTHON:-/usr/bin/python3}" \
+  ${CMAKE_EXTRA_ARGS:-} >/dev/null
 echo "== building"
 cmake --build "$BUILD_DIR" -j"${JOBS:-2}"
