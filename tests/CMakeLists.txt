@@ -54,7 +54,29 @@ gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 # An out-of-tree hand plugin builds against the INSTALLED package and runs an experiment.
 add_test(NAME out_of_tree_plugin
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
-set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600)
+# RESOURCE_LOCK: installs of the build tree write its install_manifest.txt.
+set_tests_properties(out_of_tree_plugin PROPERTIES TIMEOUT 600 RESOURCE_LOCK build_tree_install)
+
+# The Python package (framework/python) with pytest (Debian python3-pytest), by the
+# interpreter it is built for: a CTest test per file of tests/python, which compare it
+# with the command of this build.
+if(TARGET reachgrasp_python)
+  get_target_property(python reachgrasp_python REACHGRASP_PYTHON_EXECUTABLE)
+  execute_process(COMMAND "${python}" -c "import pytest" RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(pytest_missing)
+    message(STATUS "tests/python: ${python} cannot import pytest (Debian python3-pytest): not run")
+  else()
+    file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+    foreach(test IN LISTS python_tests)
+      get_filename_component(name "${test}" NAME_WE)
+      # No cache or bytecode written into the source tree.
+      add_test(NAME python_${name} COMMAND "${python}" -m pytest -q -p no:cacheprovider "${test}")
+      set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;REACHGRASP_COMMAND=$<TARGET_FILE:reachgrasp_cli>;REACHGRASP_CMAKE=${CMAKE_COMMAND}")
+    endforeach()
+    set_tests_properties(python_test_install PROPERTIES RESOURCE_LOCK build_tree_install)
+  endif()
+endif()
 
 # Hostile input (issue 11): crashes, hangs, wrong statuses and stray files, judged from
 # outside the real command; prints "misbehaved M of N".
