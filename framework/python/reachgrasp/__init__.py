@@ -46,9 +46,6 @@ class Record(types.SimpleNamespace):
     def __contains__(self, key):
         return key in self.__dict__
 
-    def keys(self):
-        return self.__dict__.keys()
-
 
 def _is_number(value):
     return value is None or (isinstance(value, numbers.Real) and not isinstance(value, bool))
