@@ -14,6 +14,10 @@ option(REACHGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REACHGRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REACHGRASP_SANITIZE "Build with ASan+UBSan" OFF)
 option(REACHGRASP_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+option(REACHGRASP_BUILD_PYTHON "Build the Python module where Python's headers, pybind11 and NumPy are found" ON)
+# Debian's python3 looks in /usr/lib/python3/dist-packages; another prefix's goes on PYTHONPATH.
+set(REACHGRASP_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where the Python package reachgrasp is installed, relative to the prefix (or absolute)")
 if(REACHGRASP_SANITIZE)
   # Every target: framework, plugins, command, tests (scripts/sanitize.sh).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -29,10 +33,13 @@ include(GNUInstallDirs)
 
 # Every build tree and every install tree has the same shape, so the command finds
 # its plugins relative to its own location: <prefix>/bin/reachgrasp and
-# <prefix>/<libdir>/reachgrasp/plugins/*.so.
+# <prefix>/<libdir>/reachgrasp/plugins/*.so; the Python module, relative to the
+# framework's library in <prefix>/<libdir>.
 set(REACHGRASP_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/reachgrasp/plugins")
 file(RELATIVE_PATH REACHGRASP_PLUGIN_DIR_FROM_BIN
      "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${REACHGRASP_PLUGIN_INSTALL_DIR}")
+file(RELATIVE_PATH REACHGRASP_PLUGIN_DIR_FROM_LIB
+     "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${REACHGRASP_PLUGIN_INSTALL_DIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(REACHGRASP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${REACHGRASP_PLUGIN_INSTALL_DIR}")

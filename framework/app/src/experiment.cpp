@@ -19,6 +19,7 @@
 #include "reachgrasp/plugin_call.hpp"
 #include "reachgrasp/spatial_problem.hpp"
 #include "beside.hpp"
+#include "option_text.hpp"
 #include "text.hpp"
 
 namespace po = boost::program_options;
@@ -148,20 +149,6 @@ std::string expected_value(const po::value_semantic* semantic) {
 
 bool is_unsigned(const po::value_semantic* semantic) {
   return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
-}
-
-// A stored value as text, with the type it was declared with.
-std::pair<std::string, ConfigEntry::Type> any_to_text(const boost::any& value) {
-  using Type = ConfigEntry::Type;
-  if (const auto* v = boost::any_cast<double>(&value)) return {format_number(*v), Type::real};
-  if (const auto* v = boost::any_cast<int>(&value)) return {std::to_string(*v), Type::integer};
-  if (const auto* v = boost::any_cast<long>(&value)) return {std::to_string(*v), Type::integer};
-  if (const auto* v = boost::any_cast<unsigned>(&value)) return {std::to_string(*v), Type::integer};
-  if (const auto* v = boost::any_cast<unsigned long>(&value)) return {std::to_string(*v), Type::integer};
-  if (const auto* v = boost::any_cast<unsigned long long>(&value)) return {std::to_string(*v), Type::integer};
-  if (const auto* v = boost::any_cast<bool>(&value)) return {*v ? "true" : "false", Type::boolean};
-  if (const auto* v = boost::any_cast<std::string>(&value)) return {*v, Type::text};
-  return {"?", Type::text};
 }
 
 std::string known_keys(const po::options_description& options) {

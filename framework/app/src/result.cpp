@@ -122,24 +122,25 @@ std::string dump_json(const json& doc, int indent = -1) {
   return doc.dump(indent, ' ', false, json::error_handler_t::replace);
 }
 
+// A configuration value as JSON, by the type its key declares: JSON has no infinity, so
+// an infinite number stays text ("inf").
+json typed_value(const std::string& text, ConfigEntry::Type type) {
+  switch (type) {
+    case ConfigEntry::Type::integer: return text.front() == '-' ? json(std::stoll(text)) : json(std::stoull(text));
+    case ConfigEntry::Type::real: {
+      double number = 0.0;  // format_number's text: read back exactly
+      std::from_chars(text.data(), text.data() + text.size(), number);
+      return std::isfinite(number) ? json(number) : json(text);
+    }
+    case ConfigEntry::Type::boolean: return text == "true";
+    case ConfigEntry::Type::text: break;
+  }
+  return text;
+}
+
 json config_json(const Experiment& experiment) {
   json out = json::object();
-  for (const ConfigEntry& entry : experiment.config) {
-    json& value = out[entry.section][entry.key];
-    switch (entry.type) {
-      case ConfigEntry::Type::integer:
-        value = entry.value.front() == '-' ? json(std::stoll(entry.value)) : json(std::stoull(entry.value));
-        break;
-      case ConfigEntry::Type::real: {
-        double number = 0.0;  // format_number's text: read back exactly
-        std::from_chars(entry.value.data(), entry.value.data() + entry.value.size(), number);
-        value = std::isfinite(number) ? json(number) : json(entry.value);  // JSON has no inf
-        break;
-      }
-      case ConfigEntry::Type::boolean: value = entry.value == "true"; break;
-      case ConfigEntry::Type::text: value = entry.value; break;
-    }
-  }
+  for (const ConfigEntry& entry : experiment.config) out[entry.section][entry.key] = typed_value(entry.value, entry.type);
   return out;
 }
 
@@ -163,6 +164,10 @@ json regions_json(const RegionSet& box) {
 }  // namespace
 
 std::string effective_configuration_json(const Experiment& experiment) { return dump_json(config_json(experiment)); }
+
+std::string config_value_json(const std::string& value, ConfigEntry::Type type) {
+  return dump_json(typed_value(value, type));
+}
 
 std::string result_json(const Experiment& experiment, const SearchResult& result,
                         const std::vector<PhaseTiming>& timing) {
@@ -279,6 +284,13 @@ std::string check_json(const Experiment& experiment, const GraspCheck& check) {
   if (!check.contacts_compatible) doc["contacts_message"] = check.contacts_message;
   doc["hand"] = hand_json(check.hand);
   return dump_json(doc) + "\n";
+}
+
+std::string check_contacts_json(const Experiment& experiment, const std::string& contacts) {
+  const std::string where = "--contacts " + contacts;
+  const Grasp grasp = parse_contacts(contacts, where);
+  check_contacts(grasp, experiment.hand->finger_count(), experiment.problem->size(), where);
+  return check_json(experiment, check_grasp(experiment, grasp));
 }
 
 }  // namespace reachgrasp

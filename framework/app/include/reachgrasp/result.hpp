@@ -29,6 +29,9 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
 // The effective configuration as one-line JSON: {"section": {"key": "value", ...}, ...},
 // every key of every section, defaults included (result.json's "config").
 std::string effective_configuration_json(const Experiment& experiment);
+// One value of the configuration as result.json's config holds it (JSON text): numbers
+// and booleans typed, an infinite number and everything else as a string.
+std::string config_value_json(const std::string& value, ConfigEntry::Type type);
 
 // What `reachgrasp check` reports about one grasp (finger order): a one-line JSON
 // object with force_closure, epsilon, cost and the IK status.
@@ -43,5 +46,10 @@ struct GraspCheck {
 };
 GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp);
 std::string check_json(const Experiment& experiment, const GraspCheck& check);
+
+// What `reachgrasp check --contacts CONTACTS` prints: CONTACTS ("i,j,...", finger order)
+// parsed and checked against the hand and the object (InputError naming
+// "--contacts CONTACTS"), then the check_json of that grasp.
+std::string check_contacts_json(const Experiment& experiment, const std::string& contacts);
 
 }  // namespace reachgrasp
