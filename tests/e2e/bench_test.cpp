@@ -177,7 +177,8 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
   fs::create_directories(dir / "other");  // a second experiment of the same name
   fs::copy_file(paper_experiment("ex1a_rectangle_open6.1"), dir / "other" / "ex1a_rectangle_open6.1.ini");
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
-           {ex1a + "colour = red\n", "bench.ini:2: colour = red: unknown key 'colour'"},
+           {ex1a + "colour = red\n", "bench.ini:2: colour = red: unknown key 'colour' (expected experiment"},
+           {ex1a + "seed = 1..3\n", "bench.ini:2: seed = 1..3: unknown key 'seed' (did you mean 'seeds'?)"},
            {ex1a + "runs = 0\n", "bench.ini:2: runs = 0: expected an integer >= 1"},
            {ex1a + "runs = 2\nruns = 3\n", "bench.ini:3: runs = 3: runs is set twice"},
            {ex1a + "warmup = -1\n", "bench.ini:2: warmup = -1: expected an integer >= 0"},

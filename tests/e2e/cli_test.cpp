@@ -58,12 +58,14 @@ INSTANTIATE_TEST_SUITE_P(
     Cli, RejectsBadInput,
     ::testing::Values(
         BadInput{"unknown_plugin", {"--set", "hand.plugin=nope"}, {"unknown hand plugin 'nope'", "two_finger_opening", "--set"}},
-        BadInput{"unknown_plugin_in_file", {}, {"experiment.ini:2", "unknown fc_test plugin 'hull'", "qhull"},
+        BadInput{"unknown_plugin_in_file", {}, {"experiment.ini:2", "unknown fc_test plugin 'hull' (did you mean 'qhull'?)"},
                  "[fc_test]\nplugin = hull\n[object]\nshape = rectangle\n[hand]\nplugin = two_finger_opening\n"},
-        BadInput{"unknown_key", {"--set", "hand.max_openin=3"}, {"[hand] unknown key 'max_openin'", "max_opening"}},
-        BadInput{"unknown_key_in_file", {}, {"experiment.ini:4", "[object] unknown key 'widht'"},
+        BadInput{"unknown_key", {"--set", "hand.max_openin=3"}, {"[hand] unknown key 'max_openin' (did you mean 'max_opening'?)"}},
+        BadInput{"unknown_key_in_file", {}, {"experiment.ini:4", "[object] unknown key 'widht' (did you mean 'width'?)"},
                  "[object]\nshape = rectangle\n\nwidht = 3\n[hand]\nplugin = two_finger_opening\n"},
-        BadInput{"unknown_section", {}, {"experiment.ini:1", "unknown section [objects]"}, "[objects]\nshape = rectangle\n"},
+        BadInput{"unknown_section", {}, {"experiment.ini:1", "unknown section [objects] (did you mean 'object'?)"}, "[objects]\nshape = rectangle\n"},
+        BadInput{"unknown_section_override", {"--set", "Serach.seed=3"}, {"--set Serach.seed=3: unknown section 'Serach' (did you mean 'search'?)"}},
+        BadInput{"unrelated_key", {"--set", "hand.colour=3"}, {"[hand] unknown key 'colour' (known keys: plugin, max_opening)"}},
         BadInput{"wrong_type", {"--set", "hand.max_opening=wide"}, {"[hand] max_opening = wide", "expected a number"}},
         BadInput{"wrong_type_integer", {"--set", "object.points=2.5"}, {"[object] points = 2.5", "integer"}},
         BadInput{"negative_integer", {"--set", "search.max_iterations=-5"}, {"max_iterations = -5", "non-negative integer"}},
@@ -165,9 +167,12 @@ TEST(Cli, PluginsListsTheFourPluginsEachFromItsOwnLibrary) {
   for (const char* library : {"libreachgrasp_hand_two_finger_opening.so", "libreachgrasp_fc_test_qhull.so",
                               "libreachgrasp_sampler_grid.so", "libreachgrasp_ik_closed_form.so"})
     EXPECT_NE(result.out.find(library), std::string::npos) << library;
-  // Options are listed with their defaults.
-  EXPECT_NE(result.out.find("max_opening"), std::string::npos);
-  EXPECT_NE(result.out.find("samples"), std::string::npos);
+  // Options are listed with their defaults as an experiment file writes them (issue 15:
+  // they read `--max_opening arg (=6.1)`), a key without a default as `key =`.
+  EXPECT_NE(result.out.find("\n    max_opening = 6.1  L, largest distance"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("\n    urdf =   "), std::string::npos) << result.out;
+  EXPECT_EQ(result.out.find("--max_opening"), std::string::npos) << result.out;
+  EXPECT_EQ(result.out.find(" arg"), std::string::npos) << result.out;
 }
 
 TEST(Cli, PluginsRefusesABrokenLibraryInTheSearchPathNamingIt) {

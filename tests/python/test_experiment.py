@@ -111,7 +111,7 @@ def test_plugins_are_those_the_command_lists():
         assert f"  {plugin.description}\n  library: {plugin.library}\n" in command.stdout
         assert not plugin.capabilities or f"  capabilities: {plugin.capabilities}\n" in command.stdout
         for option in plugin.options:
-            assert f"--{option.key} " in command.stdout
+            assert f"\n    {option.key} =" in command.stdout
     assert {"two_finger_opening", "qhull", "facet_enumeration", "grid", "closed_form"} <= {p.name for p in listed}
 
 

@@ -128,8 +128,9 @@ BenchSpec read_bench_file(const fs::path& file) {
       for (std::string word; words >> word;) expand_value(word, at, values);
       spec.axes.emplace_back(key, std::move(values));
     } else {
-      throw InputError(at + ": unknown key '" + key +
-                       "' (expected experiment, seeds, runs, warmup, reference or an experiment key section.key)");
+      throw InputError(at + ": unknown key '" + key + "'" +
+                       text::did_you_mean(key, {"experiment", "seeds", "runs", "warmup", "reference"}) +
+                       " (expected experiment, seeds, runs, warmup, reference or an experiment key section.key)");
     }
   }
   if (spec.experiments.empty()) throw InputError(file.string() + ": no 'experiment = PATH' line");

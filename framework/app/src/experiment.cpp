@@ -37,10 +37,11 @@ bool is_section(const std::string& name) {
   return std::find(kSections.begin(), kSections.end(), name) != kSections.end();
 }
 
-std::string known_sections() {
+// "(did you mean ...) (sections: ...)" for a section that is not one.
+std::string known_sections(const std::string& unknown) {
   std::string list;
   for (const char* s : kSections) list += (list.empty() ? "" : ", ") + std::string(s);
-  return list;
+  return text::did_you_mean(unknown, {std::begin(kSections), std::end(kSections)}) + " (sections: " + list + ")";
 }
 
 // One key of the file or of a --set (origin "FILE:LINE" or "--set ...").
@@ -51,7 +52,7 @@ using RawEntry = text::KeyValue;
 std::vector<RawEntry> read_entries(const fs::path& file) {
   const auto check_section = [](const std::string& section, const std::string& origin) {
     if (!is_section(section))
-      throw InputError(origin + ": unknown section [" + section + "] (sections: " + known_sections() + ")");
+      throw InputError(origin + ": unknown section [" + section + "]" + known_sections(section));
   };
   std::vector<RawEntry> entries;
   for (RawEntry& line :
@@ -76,7 +77,7 @@ void apply_override(const std::string& text, std::vector<RawEntry>& entries) {
   RawEntry entry{trim(text.substr(0, dot)), trim(text.substr(dot + 1, equals - dot - 1)),
                  trim(text.substr(equals + 1)), origin};
   if (!is_section(entry.section))
-    throw InputError(origin + ": unknown section '" + entry.section + "' (sections: " + known_sections() + ")");
+    throw InputError(origin + ": unknown section '" + entry.section + "'" + known_sections(entry.section));
   if (entry.key.empty()) throw InputError(origin + ": missing key");
   for (RawEntry& existing : entries)
     if (existing.section == entry.section && existing.key == entry.key) {
@@ -151,10 +152,15 @@ bool is_unsigned(const po::value_semantic* semantic) {
   return holds<unsigned>(semantic) || holds<unsigned long>(semantic) || holds<unsigned long long>(semantic);
 }
 
-std::string known_keys(const po::options_description& options) {
+// "(did you mean ...) (known keys: ...)" for a key that is not one of `options`.
+std::string known_keys(const std::string& unknown, const po::options_description& options) {
+  std::vector<std::string> keys;
   std::string list;
-  for (const auto& option : options.options()) list += (list.empty() ? "" : ", ") + option->long_name();
-  return list;
+  for (const auto& option : options.options()) {
+    keys.push_back(option->long_name());
+    list += (list.empty() ? "" : ", ") + keys.back();
+  }
+  return text::did_you_mean(unknown, keys) + " (known keys: " + list + ")";
 }
 
 // Why `value` cannot be stored for `key` (an unknown key, a value of the wrong type), or
@@ -167,7 +173,7 @@ std::optional<StoreProblem> store_value(const po::options_description& options, 
                                         const std::string& value, po::variables_map& values) {
   const po::option_description* description = options.find_nothrow(key, false);
   if (description == nullptr)
-    return StoreProblem{true, "unknown key '" + key + "' (known keys: " + known_keys(options) + ")"};
+    return StoreProblem{true, "unknown key '" + key + "'" + known_keys(key, options)};
   const po::value_semantic* semantic = description->semantic().get();
   // lexical_cast reads "-1" as a huge unsigned value; refuse it here.
   if (is_unsigned(semantic) && value.find('-') != std::string::npos)

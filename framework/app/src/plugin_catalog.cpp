@@ -1,5 +1,6 @@
 #include "reachgrasp/plugin_catalog.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <tuple>
 
@@ -10,6 +11,42 @@
 namespace po = boost::program_options;
 
 namespace reachgrasp {
+namespace {
+
+// "    key = default    description", as an experiment file writes the key, the
+// descriptions aligned and wrapped at 100 columns.
+std::string options_in_file_syntax(const std::vector<PluginOption>& options) {
+  std::vector<std::string> left;
+  std::size_t width = 0;
+  for (const PluginOption& option : options) {
+    left.push_back("    " + option.key + " =" + (option.default_value ? " " + *option.default_value : ""));
+    width = std::max(width, left.back().size());
+  }
+  width = std::min<std::size_t>(width + 2, 40);
+  constexpr std::size_t kColumns = 100;
+  std::ostringstream out;
+  if (!options.empty()) out << "  options (defaults as in an experiment file):\n";
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    std::string line = left[i];
+    if (line.size() + 2 > width) {  // a long key and default get a line of their own
+      out << line << "\n";
+      line.clear();
+    }
+    line.resize(width, ' ');
+    std::istringstream words(options[i].description);
+    for (std::string word; words >> word;) {
+      if (line.size() > width && line.size() + 1 + word.size() > kColumns) {
+        out << line << "\n";
+        line.assign(width, ' ');
+      }
+      line += (line.size() > width ? " " : "") + word;
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
 
 std::vector<PluginDescription> describe_plugins(const PluginLoader& loader, std::vector<std::string>* refused) {
   std::vector<PluginDescription> described;
@@ -27,11 +64,7 @@ std::vector<PluginDescription> describe_plugins(const PluginLoader& loader, std:
       entry.description = option->description();
       if (option->semantic()->apply_default(value)) std::tie(entry.default_value, entry.type) = any_to_text(value);
     }
-    if (!options.options().empty()) {
-      std::ostringstream help;
-      help << options;
-      description.options_help = help.str();
-    }
+    description.options_help = options_in_file_syntax(description.options);
   }
   return described;
 }

@@ -18,6 +18,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "beside.hpp"
+#include "text.hpp"
 #include "reachgrasp/error.hpp"
 
 namespace reachgrasp {
@@ -174,12 +175,13 @@ PluginPtr<Plugin> PluginLoader::load_plugin(const std::string& kind, const std::
     set_plugin_descriptor(*plugin, *opened.descriptor);
     return PluginPtr<Plugin>(plugin.release(), PluginDeleter{opened.library});
   }
+  const std::vector<std::string> names = available(kind);
   std::string known;
-  for (const std::string& n : available(kind)) known += (known.empty() ? "" : ", ") + n;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   std::string dirs;
   for (const fs::path& dir : search_path_) dirs += (dirs.empty() ? "" : ", ") + dir.string();
-  throw InputError("unknown " + kind + " plugin '" + name + "' (available: " + (known.empty() ? "none" : known) +
-                   "; searched " + dirs + ")");
+  throw InputError("unknown " + kind + " plugin '" + name + "'" + text::did_you_mean(name, names) +
+                   " (available: " + (known.empty() ? "none" : known) + "; searched " + dirs + ")");
 }
 
 void PluginLoader::refuse_type(const std::string& kind, const std::string& name) const {
