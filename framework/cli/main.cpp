@@ -6,16 +6,19 @@
 #include <charconv>
 #include <cerrno>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <new>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include <malloc.h>
@@ -172,6 +175,46 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
 
+// On a terminal, a search that takes longer than a second shows what it has done so far
+// on one line of stderr, rewritten every half second and cleared when the search ends.
+class ProgressLine {
+ public:
+  explicit ProgressLine(const SearchProgress& progress) : progress_(progress) {
+    if (::isatty(STDERR_FILENO)) thread_ = std::thread([this] { show(); });
+  }
+  ~ProgressLine() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+ private:
+  void show() {
+    using namespace std::chrono_literals;
+    const auto begin = std::chrono::steady_clock::now();
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto finished = [this] { return done_; };
+    if (wake_.wait_for(lock, 1s, finished)) return;
+    do {
+      std::fprintf(stderr, "\rsearching: %.1f s, %zu start(s), %zu ICRS, %zu cost evaluations\033[K",
+                   seconds_since(begin), progress_.starts.load(), progress_.icrs.load(), progress_.evaluations.load());
+      std::fflush(stderr);
+    } while (!wake_.wait_for(lock, 500ms, finished));
+    std::fputs("\r\033[K", stderr);
+  }
+
+  const SearchProgress& progress_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
@@ -181,7 +224,11 @@ int run(const CommandLine& line) {
   const fs::path& out = output.path();
   const double setup_seconds = seconds_since(begin);
 
-  const SearchResult result = run_search(experiment);
+  SearchProgress progress;
+  const SearchResult result = [&] {
+    const ProgressLine shown(progress);
+    return run_search(experiment, &progress);
+  }();
   std::vector<std::pair<std::string, std::string>> files;
   FigureOptions figure;
   figure.friction = experiment.problem->friction().mu;

@@ -1,8 +1,9 @@
 // Bad input, as a user meets it: exit 2, a message naming the problem and where, and
 // no result files. Plus the plugin listing and the command's own options.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
+#include <iterator>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -179,6 +180,30 @@ TEST(Cli, PluginsRefusesABrokenLibraryInTheSearchPathNamingIt) {
   const CommandResult result = run_command({"plugins", "--plugin-path", REACHGRASP_TEST_PLUGIN_DIR});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("libreachgrasp_hand_bad_abi.so"), std::string::npos) << result.err;
+}
+
+// Issue 15: a long run showed nothing until it ended. On a terminal (script(1) gives it
+// one) a search longer than a second shows a progress line, cleared before the summary;
+// elsewhere (a pipe, a log) nothing.
+TEST(Cli, ALongRunShowsItsProgressOnATerminalOnly) {
+  const fs::path dir = scratch_directory("progress");
+  const std::vector<std::string> args = {"run", paper_experiment("ex3_sah_rectangle"), "--set", "search.reach_tolerance=1e-4",
+                                         "--set", "search.finger_tolerance=1e-4", "--set", "search.max_seconds=2",
+                                         "--out", (dir / "out").string()};
+  std::string command = quote(REACHGRASP_COMMAND);
+  for (const std::string& arg : args) command += " " + quote(arg);
+  const fs::path typescript = dir / "typescript";
+  const int status = std::system(("script -qec " + quote(command) + " " + quote(typescript.string()) + " >/dev/null").c_str());
+  ASSERT_EQ(WEXITSTATUS(status), 1) << "not found within the 2 s";
+  std::ifstream file(typescript);
+  const std::string shown((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(shown.find("\rsearching: 1."), std::string::npos) << shown;
+  EXPECT_NE(shown.find(" ICRS, "), std::string::npos) << shown;
+  EXPECT_NE(shown.find("\r\033[Knot found (time_limit)"), std::string::npos) << "the line cleared first:\n" << shown;
+  const CommandResult piped = run_command(args);
+  EXPECT_EQ(piped.exit_code, 1);
+  EXPECT_EQ(piped.err.find("searching:"), std::string::npos) << piped.err;
+  fs::remove_all(dir);
 }
 
 // `run` states its outcome once: found and the grasp, or why not and the cheapest grasp.

@@ -296,9 +296,11 @@ std::string Experiment::where(const std::string& section, const std::string& key
   return location_of(config, file.string(), section, key);
 }
 
-SearchResult run_search(const Experiment& experiment) {
+SearchResult run_search(const Experiment& experiment, SearchProgress* progress) {
+  SearchOptions options = experiment.search;
+  options.progress = progress;
   return search_reachable_grasp(*experiment.problem, *experiment.hand, *experiment.fc_test, *experiment.sampler,
-                                *experiment.ik, experiment.search);
+                                *experiment.ik, options);
 }
 
 Grasp parse_contacts(const std::string& text, const std::string& where) {

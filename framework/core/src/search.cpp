@@ -238,6 +238,7 @@ class Search {
     }
     PhaseTimer timer(cost_seconds_);
     ++result_.evaluations;
+    report_progress();
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
     result_.ik_solves += static_cast<std::size_t>(ik.starts);
     if (ik.merit() < start_best_merit_) start_best_merit_ = ik.merit(), icrs_without_progress_ = 0;
@@ -380,6 +381,7 @@ class Search {
       throw StopSearch{SearchStatus::exhausted};
     }
     result_.starts.push_back(*g0);
+    report_progress();
     start_best_merit_ = std::numeric_limits<double>::infinity();
     icrs_without_progress_ = 0;
 
@@ -435,6 +437,7 @@ class Search {
       const RegionSet box = regions.box;
       const IkResult& node_ik = costs_.at(node.grasp);
       result_.icrs.push_back({std::move(regions), node_ik.cost, node_ik.reach.violation, start, current_assignment_});
+      report_progress();
       const std::size_t box_index = boxes_.size();
       boxes_.add(box);
       // Candidates start from the configuration of the grasp they came from (a reference
@@ -474,6 +477,14 @@ class Search {
   const ForceClosureTest& fc_test_;
   const BoxSampler& sampler_;
   const IkSolver& ik_;
+  void report_progress() const {
+    if (SearchProgress* progress = options_.progress) {
+      progress->starts.store(result_.starts.size(), std::memory_order_relaxed);
+      progress->icrs.store(result_.icrs.size(), std::memory_order_relaxed);
+      progress->evaluations.store(result_.evaluations, std::memory_order_relaxed);
+    }
+  }
+
   const SearchOptions& options_;
   Reachability reachability_;
   RandomEngine random_;

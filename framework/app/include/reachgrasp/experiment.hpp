@@ -76,7 +76,7 @@ std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std:
                                                       const PluginContext& context = {});
 
 // Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
-SearchResult run_search(const Experiment& experiment);
+SearchResult run_search(const Experiment& experiment, SearchProgress* progress = nullptr);
 
 // Parses contact indices "i,j,..." (non-negative integers); InputError naming `where`.
 Grasp parse_contacts(const std::string& text, const std::string& where);

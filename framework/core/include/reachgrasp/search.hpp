@@ -21,6 +21,11 @@ class ForceClosureTest;
 class BoxSampler;
 class GraspProblem;
 
+// What a search has done so far, for a progress display in another thread.
+struct SearchProgress {
+  std::atomic<std::size_t> starts{0}, icrs{0}, evaluations{0};
+};
+
 // The [search] section of an experiment file.
 struct SearchOptions {
   std::uint64_t seed = 1;               // drives all randomness of a run
@@ -40,6 +45,7 @@ struct SearchOptions {
   // with status `interrupted`; the IK calls poll it too. load_experiment takes it from the
   // stop token it is given.
   const std::atomic<bool>* interrupt = nullptr;
+  SearchProgress* progress = nullptr;  // not from the file either: updated as the search goes, if given
 
   // The first field out of range (the criterion's included): its key and what is expected
   // (as Plugin::validate()), never a message to take apart.
