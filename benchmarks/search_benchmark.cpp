@@ -57,6 +57,8 @@ BENCHMARK_CAPTURE(BM_Search, ex5, std::string("paper/ex5_sah_star"))->Unit(bench
 BENCHMARK_CAPTURE(BM_Search, sphere_sah, std::string("3d/sphere_sah"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Search, box_sah, std::string("3d/box_sah"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Search, cylinder_sah, std::string("3d/cylinder_sah"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Search, torus_sah, std::string("3d/torus_sah"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Search, l_block_sah, std::string("3d/l_block_sah"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

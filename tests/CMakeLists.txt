@@ -29,9 +29,9 @@ if(CONFORMANCE_TEST_SOURCES)
   gtest_discover_tests(conformance_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Test-only plugin libraries (never installed): two the loader must refuse, and an IK
-# solver that never converges.
-foreach(test_plugin hand_bad_abi hand_no_factory ik_stalling)
+# Test-only plugin libraries (never installed): two the loader must refuse, a hand whose
+# Jacobian has the wrong size, and an IK solver that never converges.
+foreach(test_plugin hand_bad_abi hand_no_factory hand_wrong_jacobian ik_stalling)
   add_library(reachgrasp_${test_plugin} MODULE plugins/${test_plugin}.cpp)
   target_link_libraries(reachgrasp_${test_plugin} PRIVATE reachgrasp)
   set_target_properties(reachgrasp_${test_plugin} PROPERTIES

@@ -182,6 +182,33 @@ TEST(Cli, PluginsRefusesABrokenLibraryInTheSearchPathNamingIt) {
   EXPECT_NE(result.err.find("libreachgrasp_hand_bad_abi.so"), std::string::npos) << result.err;
 }
 
+// Issue 15: a hand whose Jacobian had the wrong number of rows failed every IK start
+// inside the solver; the walk went on with every cost infinite and ended "exhausted" (in
+// an earlier round, exit 0), never naming the hand. Now the search ends with plugin_error
+// and the hand's broken entry point before any IK, whichever solver would run, and
+// `check` refuses it as bad input.
+TEST(Cli, AHandWithAJacobianOfTheWrongSizeEndsTheSearchNamingIt) {
+  const fs::path dir = scratch_directory("wrong_jacobian");
+  const fs::path experiment = dir / "experiment.ini";
+  std::ofstream(experiment) << "[object]\nshape = rectangle\n[contact]\nfriction = 0.5\n[hand]\nplugin = wrong_jacobian\n";
+  const std::string message = "hand 'wrong_jacobian': forward_kinematics: a Jacobian is not 6 x 6";
+  for (const char* ik : {"lm", "ceres", "nlopt"}) {
+    const fs::path out = dir / ik;
+    const CommandResult r = run_command({"run", experiment.string(), "--plugin-path", REACHGRASP_TEST_PLUGIN_DIR,
+                                         "--set", std::string("ik.plugin=") + ik, "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 1) << ik << ": " << r.err;
+    EXPECT_NE(r.out.find("not found (plugin_error): " + message), std::string::npos) << ik << ": " << r.out;
+    const auto result = nlohmann::json::parse(read_file(out / "result.json"));
+    EXPECT_EQ(result["search"]["termination"], "plugin_error") << ik;
+    EXPECT_EQ(result["search"]["evaluations"], 0) << ik << ": no IK call";
+  }
+  const CommandResult check = run_command({"check", experiment.string(), "--plugin-path", REACHGRASP_TEST_PLUGIN_DIR,
+                                           "--set", "ik.plugin=lm", "--contacts", "10,110"});
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_NE(check.err.find(message), std::string::npos) << check.err;
+  fs::remove_all(dir);
+}
+
 // Issue 15: a long run showed nothing until it ended. On a terminal (script(1) gives it
 // one) a search longer than a second shows a progress line, cleared before the summary;
 // elsewhere (a pipe, a log) nothing.

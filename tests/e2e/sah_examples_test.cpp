@@ -46,8 +46,12 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
   for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
   ref::Solid solid;
   const bool spatial = r["object"]["dimension"] == 3;
-  if (spatial) {  // the primitive of the experiment's own keys
-    EXPECT_TRUE(primitive_of_keys(r, solid)) << r["config"]["object"]["shape"] << " is not a sphere, box or cylinder";
+  if (spatial) {  // the primitive of the experiment's own keys, or the reported mesh
+    if (!primitive_of_keys(r, solid)) {
+      solid.mesh_distance = object_model(r).signed_distance;
+      for (std::size_t k = 0; k < r["object"]["points"].size(); ++k)
+        solid.mesh_vertices.push_back(vector_at(r["object"]["points"], k));
+    }
   } else {
     for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
     solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
@@ -151,7 +155,8 @@ INSTANTIATE_TEST_SUITE_P(Paper, SahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
 
 // The SAH in 3-D (experiments/3d/*_sah.ini): a sphere, a box and a cylinder, with the same
-// checks against the primitive of the experiment's own keys.
+// checks against the primitive of the experiment's own keys, and two meshes that are not
+// convex (a torus, an L-block) against the reported mesh itself.
 class SahSpatialExample : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SahSpatialExample, WalksToAGraspTheRealHandCanExecute) {
@@ -166,7 +171,8 @@ TEST_P(SahSpatialExample, WalksToAGraspTheRealHandCanExecute) {
             << " IK calls, " << r["timing"]["total"].get<double>() << " s" << std::endl;
 }
 
-INSTANTIATE_TEST_SUITE_P(Spatial, SahSpatialExample, ::testing::Values("sphere_sah", "box_sah", "cylinder_sah"));
+INSTANTIATE_TEST_SUITE_P(Spatial, SahSpatialExample,
+                         ::testing::Values("sphere_sah", "box_sah", "cylinder_sah", "torus_sah", "l_block_sah"));
 
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
 // hands/sah walks to: the same status and contacts as hands/sah with the same exact

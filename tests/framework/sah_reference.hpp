@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -117,18 +118,22 @@ inline std::array<Vector3d, 8> palm_corners(const Configuration& c) {
 // The object as a prism: contour (either orientation) × [−h, h]; or a 3-D object about the
 // origin: with a ball_radius the ball of that radius, with a box_half the axis-aligned box
 // of those half extents, with a cylinder_radius the cylinder of that radius and
-// half-length along z.
+// half-length along z; or, with a mesh_distance, any solid of that signed distance whose
+// vertices are mesh_vertices (a mesh, not convex ones included).
 struct Solid {
   std::vector<Vector2d> contour;
   double half_thickness = 10.0;
   double ball_radius = 0.0;
   Vector3d box_half = Vector3d::Zero();
   double cylinder_radius = 0.0, cylinder_half_length = 0.0;
+  std::function<double(const Vector3d&)> mesh_distance;
+  std::vector<Vector3d> mesh_vertices;
 
   // Points of a 3-D object's solid that a box holding none of them, with no face meeting
-  // the solid, cannot meet: the ball's centre, the box's corners, the cylinder's rims.
+  // the solid, cannot meet: the ball's centre, the box's corners, the cylinder's rims, the
+  // mesh's vertices.
   std::vector<Vector3d> corners() const {
-    std::vector<Vector3d> points;
+    std::vector<Vector3d> points = mesh_vertices;
     if (ball_radius > 0.0) points.push_back(Vector3d::Zero());
     if (box_half.minCoeff() > 0.0)
       for (int k = 0; k < 8; ++k) points.push_back(box_half.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
@@ -159,6 +164,7 @@ struct Solid {
   }
   // Signed distance of a point (negative inside).
   double signed_distance(const Vector3d& x) const {
+    if (mesh_distance) return mesh_distance(x);
     if (ball_radius > 0.0) return x.norm() - ball_radius;
     if (box_half.minCoeff() > 0.0) {
       const Vector3d q = x.cwiseAbs() - box_half;

@@ -256,6 +256,7 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   check.fc = problem.evaluate(*experiment.fc_test, grasp);
   check.quality = problem.quality(grasp);
   const Reachability reachability(*experiment.hand, problem.solid(), experiment.search.reach);
+  reachability.check_kinematics();  // a hand of broken kinematics is bad input, not an IK failure
   const ContactTargets targets = contact_targets(problem.surface(), grasp);
   std::string why;
   check.contacts_compatible = reachability.contacts_compatible(targets, &why);

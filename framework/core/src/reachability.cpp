@@ -339,6 +339,15 @@ double Reachability::squared_residual_goal(std::size_t fingers) const {
                   0.25 * criterion_.finger_tolerance * criterion_.finger_tolerance);
 }
 
+void Reachability::check_kinematics() const {
+  Eigen::VectorXd lower, upper;
+  hand_.variable_bounds(lower, upper);
+  const Eigen::VectorXd origin = Eigen::VectorXd::Zero(lower.size()).cwiseMax(lower).cwiseMin(upper);
+  ReachWorkspace workspace;
+  hand_.forward_kinematics(origin, workspace.kinematics, true);
+  if (!bodies_.empty()) hand_.body_poses(origin, workspace.bodies, true);
+}
+
 bool Reachability::residuals_meet_distances(const Eigen::VectorXd& residuals) const {
   double cost = 0.0, largest = 0.0;
   for (Index i = 0; i < static_cast<Index>(hand_.finger_count()); ++i) {

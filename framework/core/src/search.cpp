@@ -172,6 +172,7 @@ class Search {
         stop_(options.interrupt, began_ + std::chrono::duration_cast<Clock::duration>(
                                               std::chrono::duration<double>(std::min(options.max_seconds, 1e9)))),
         boxes_(hand.finger_count(), problem.size()) {
+    reachability_.check_kinematics();  // a hand of broken kinematics: plugin_error, before any IK
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);

@@ -114,6 +114,13 @@ class Reachability {
   // The radius of finger i's fingertip body (0 without bodies).
   double fingertip_radius(std::size_t finger) const;
 
+  // Asks the hand once for its kinematics and, with bodies, its body poses, with their
+  // Jacobians, at the origin held in its bounds. A hand that gives data of the wrong size
+  // breaks its contract at every configuration: this throws the PluginError of its entry
+  // point, where inside a solver it would only fail each start (every cost infinite) and a
+  // walk would go on without naming it. The search and `check` ask before any IK.
+  void check_kinematics() const;
+
   // Every check on configuration q (size variable_count()) for `targets`. Throws
   // std::logic_error when the hand gives data of the wrong size.
   ReachReport evaluate(const ContactTargets& targets, const Eigen::VectorXd& q, ReachWorkspace& workspace) const;
