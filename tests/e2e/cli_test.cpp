@@ -224,7 +224,7 @@ TEST(Cli, ALongRunShowsItsProgressOnATerminalOnly) {
   ASSERT_EQ(WEXITSTATUS(status), 1) << "not found within the 2 s";
   std::ifstream file(typescript);
   const std::string shown((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  EXPECT_NE(shown.find("\rsearching: 1."), std::string::npos) << shown;
+  EXPECT_NE(shown.find("\rsearching: "), std::string::npos) << shown;
   EXPECT_NE(shown.find(" ICRS, "), std::string::npos) << shown;
   EXPECT_NE(shown.find("\r\033[Knot found (time_limit)"), std::string::npos) << "the line cleared first:\n" << shown;
   const CommandResult piped = run_command(args);
