@@ -190,6 +190,7 @@ TEST(Bench, BadBenchmarkFilesAreBadInputAndWriteNothing) {
            {ex1a + "hand.max_opening = 5..6:-1\n", "'5..6:-1': the step must be > 0"},
            {ex1a + "hand.max_opening = 5..x:0.5\n", "'5..x:0.5': not numbers"},
            {ex1a + "hand.max_opening = 0..1:1e-9\n", "more than 100000 values"},
+           {ex1a + "search.seed = -9223372036854775807..9223372036854775807:3\n", "more than 100000 values"},
            {ex1a + "search.seed = 5..2\n", "expected a range FIRST..LAST"},
            {ex1a + "hand.max_openin = 3\n", "unknown key 'max_openin'"},
            {ex1a + "search.seed = 1..100000\nsampler.samples = 1..100\n", "make more than 1000000 cells"},

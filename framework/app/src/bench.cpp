@@ -202,6 +202,7 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
       } catch (const Interrupted&) {
         return;  // not a finished run
       } catch (const std::exception& error) {
+        status = "error";
         row.resize(5);
         row.insert(row.end(), {std::string("{}"), status, std::string(error.what())});
         row.resize(bench::kRunColumns.size(), nullptr);

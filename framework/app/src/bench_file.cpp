@@ -47,9 +47,12 @@ void expand_value(const std::string& word, const std::string& where, std::vector
   if (a && b && s) {
     if (*a > *b) throw refuse("FIRST > LAST");
     if (*s <= 0) throw refuse("the step must be > 0");
-    if (static_cast<unsigned long>(*b - *a) / static_cast<unsigned long>(*s) >= kMaxValues)
-      throw refuse("more than " + std::to_string(kMaxValues) + " values");
-    for (long v = *a; v <= *b; v += *s) out.push_back(std::to_string(v));
+    // In unsigned arithmetic, which cannot overflow: each value a + i s lies in [a, b].
+    const unsigned long from = static_cast<unsigned long>(*a), steps = (static_cast<unsigned long>(*b) - from) /
+                                                                       static_cast<unsigned long>(*s);
+    if (steps >= kMaxValues) throw refuse("more than " + std::to_string(kMaxValues) + " values");
+    for (unsigned long i = 0; i <= steps; ++i)
+      out.push_back(std::to_string(static_cast<long>(from + i * static_cast<unsigned long>(*s))));
     return;
   }
   const auto x = parse_number<double>(first), y = parse_number<double>(last), h = parse_number<double>(step);
