@@ -38,9 +38,9 @@ std::string escape(const std::string& text) {
   return out;
 }
 
-// The spread of one quantity over runs.
+// The spread of one quantity over runs (NaN without any: every run an error).
 struct Spread {
-  double median = 0, q1 = 0, q3 = 0, min = 0, max = 0;
+  double median = std::nan(""), q1 = std::nan(""), q3 = std::nan(""), min = std::nan(""), max = std::nan("");
 };
 
 Spread spread_of(const std::vector<double>& values) {
@@ -149,15 +149,16 @@ std::string render_bench_svg(const Summary& summary) {
       const Spread t = g.time();
       const int middle = y + 9;
       svg << "<text x=\"" << label_width - 6 << "\" y=\"" << y + 12 << "\" text-anchor=\"end\">" << escape(label(g))
-          << "</text>\n"
-          << "<line x1=\"" << x_of(t.min) << "\" x2=\"" << x_of(t.max) << "\" y1=\"" << middle << "\" y2=\"" << middle
-          << "\" stroke=\"black\"/>\n"
-          << "<rect class=\"time\" x=\"" << x_of(t.q1) << "\" y=\"" << y + 3 << "\" width=\""
-          << std::max(1, x_of(t.q3) - x_of(t.q1)) << "\" height=\"12\" fill=\"#9ecae1\" stroke=\"#1f77b4\"/>\n"
-          << "<line class=\"median\" x1=\"" << x_of(t.median) << "\" x2=\"" << x_of(t.median) << "\" y1=\"" << y + 2
-          << "\" y2=\"" << y + 16 << "\" stroke=\"#08306b\" stroke-width=\"2\"/>\n"
-          << "<text x=\"" << x_of(t.max) + 4 << "\" y=\"" << y + 12 << "\">" << three_digits(t.median) << "</text>\n"
-          << "<rect class=\"success\" x=\"" << label_width + bar_width + 40 << "\" y=\"" << y + 3 << "\" width=\""
+          << "</text>\n";
+      if (!std::isnan(t.median))  // no box for a group of errors only
+        svg << "<line x1=\"" << x_of(t.min) << "\" x2=\"" << x_of(t.max) << "\" y1=\"" << middle << "\" y2=\""
+            << middle << "\" stroke=\"black\"/>\n"
+            << "<rect class=\"time\" x=\"" << x_of(t.q1) << "\" y=\"" << y + 3 << "\" width=\""
+            << std::max(1, x_of(t.q3) - x_of(t.q1)) << "\" height=\"12\" fill=\"#9ecae1\" stroke=\"#1f77b4\"/>\n"
+            << "<line class=\"median\" x1=\"" << x_of(t.median) << "\" x2=\"" << x_of(t.median) << "\" y1=\""
+            << y + 2 << "\" y2=\"" << y + 16 << "\" stroke=\"#08306b\" stroke-width=\"2\"/>\n"
+            << "<text x=\"" << x_of(t.max) + 4 << "\" y=\"" << y + 12 << "\">" << three_digits(t.median) << "</text>\n";
+      svg << "<rect class=\"success\" x=\"" << label_width + bar_width + 40 << "\" y=\"" << y + 3 << "\" width=\""
           << static_cast<int>(100 * g.success()) << "\" height=\"12\" fill=\"#2ca02c\"/>\n"
           << "<text x=\"" << label_width + bar_width + 146 << "\" y=\"" << y + 12 << "\">"
           << static_cast<int>(std::lround(100 * g.success())) << "%</text>\n";
