@@ -33,8 +33,8 @@ constexpr double kDegree = M_PI / 180.0;
 
 double config_number(const json& r, const char* key) { return r["config"]["search"][key].get<double>(); }
 
-// The configuration a result reports, and what it does against the object read as a
-// prism of the reported thickness (sah_reference.hpp).
+// The configuration a result reports, and what it does against the test's own solid of
+// the object (solid_of: a prism, a primitive or the reported mesh).
 ref::Measures recompute(const json& r, ref::Configuration& c) {
   const json& hand = r["grasp"]["hand"];
   // The exact thumb frame: the SAH's URDF (hands/sah) or hands/sah with rigid_thumb.
@@ -44,18 +44,7 @@ ref::Measures recompute(const json& r, ref::Configuration& c) {
     for (int j = 0; j < 4; ++j) c.wrist(i, j) = hand["wrist"][i][j];
   for (int j = 0; j < 13; ++j) c.joints[static_cast<std::size_t>(j)] = hand["joints"][j];
   for (int t = 0; t < 8; ++t) c.tips[static_cast<std::size_t>(t)] = hand["tip_angles"][t];
-  ref::Solid solid;
-  const bool spatial = r["object"]["dimension"] == 3;
-  if (spatial) {  // the primitive of the experiment's own keys, or the reported mesh
-    if (!primitive_of_keys(r, solid)) {
-      solid.mesh_distance = object_model(r).signed_distance;
-      for (std::size_t k = 0; k < r["object"]["points"].size(); ++k)
-        solid.mesh_vertices.push_back(vector_at(r["object"]["points"], k));
-    }
-  } else {
-    for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
-    solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
-  }
+  const ref::Solid solid = solid_of(r);
   std::array<Vector3d, 4> points, normals;
   for (std::size_t i = 0; i < 4; ++i) {
     const std::size_t k = r["grasp"]["contacts"][i];

@@ -73,32 +73,19 @@ inline double triangle_distance(const Eigen::Vector3d& x, const std::array<Eigen
   return (x - (t[0] + ab * vb * denominator + ac * vc * denominator)).norm();
 }
 
-// The object for this test: its signed distance (negative inside), and whether a point is
-// inside it, deeper than 1e-6. The reported contour as a prism of the reported thickness;
-// a 3-D sphere, box or cylinder of the experiment's own keys; any other 3-D object the
-// reported mesh: the distance to its nearest triangle, inside by the parity of the
-// crossings of a ray (its triangles bucketed on a grid across the ray, for the hundreds
-// of thousands of link samples).
-constexpr int kCells = 64;  // of the mesh's grid, each way
-
+// An object for a test: its signed distance (negative inside), and whether a point is
+// inside it, deeper than 1e-6.
 struct ObjectModel {
   std::function<double(const Eigen::Vector3d&)> signed_distance;
   std::function<bool(const Eigen::Vector3d&)> inside;
 };
 
-inline ObjectModel object_model(const nlohmann::json& r) {
-  auto solid = std::make_shared<sah::Solid>();
-  const auto of_solid = [solid] {
-    return ObjectModel{[solid](const Eigen::Vector3d& x) { return solid->signed_distance(x); },
-                       [solid](const Eigen::Vector3d& x) { return solid->signed_distance(x) < -1e-6; }};
-  };
-  if (r["object"]["dimension"] != 3) {
-    for (const auto& p : r["object"]["points"]) solid->contour.emplace_back(p[0].get<double>(), p[1].get<double>());
-    solid->half_thickness = 0.5 * r["object"]["thickness"].get<double>();
-    return of_solid();
-  }
-  if (primitive_of_keys(r, *solid)) return of_solid();
+constexpr int kCells = 64;  // of the mesh's grid, each way
 
+// The reported mesh: the distance to its nearest triangle, inside by the parity of the
+// crossings of a ray (its triangles bucketed on a grid across the ray, for the hundreds of
+// thousands of link samples).
+inline ObjectModel mesh_model(const nlohmann::json& r) {
   struct Mesh {
     std::vector<std::array<Eigen::Vector3d, 3>> triangles;
     Eigen::Vector3d direction = Eigen::Vector3d(0.5773, 0.5774, 0.5775).normalized();  // off every axis and diagonal
@@ -143,6 +130,30 @@ inline ObjectModel object_model(const nlohmann::json& r) {
                        return inside(x) ? -nearest : nearest;
                      },
                      inside};
+}
+
+// The test's solid for a result (sah_reference.hpp): the reported contour as a prism of the
+// reported thickness; a 3-D sphere, box or cylinder of the experiment's own keys; any
+// other 3-D object the reported mesh (its vertices the solid's corners).
+inline sah::Solid solid_of(const nlohmann::json& r) {
+  sah::Solid solid;
+  if (r["object"]["dimension"] != 3) {
+    for (const auto& p : r["object"]["points"]) solid.contour.emplace_back(p[0].get<double>(), p[1].get<double>());
+    solid.half_thickness = 0.5 * r["object"]["thickness"].get<double>();
+  } else if (!primitive_of_keys(r, solid)) {
+    solid.mesh_distance = mesh_model(r).signed_distance;
+    for (std::size_t k = 0; k < r["object"]["points"].size(); ++k) solid.mesh_vertices.push_back(vector_at(r["object"]["points"], k));
+  }
+  return solid;
+}
+
+// The object for a test: solid_of's, with a mesh's own (fast) inside test.
+inline ObjectModel object_model(const nlohmann::json& r) {
+  sah::Solid primitive;
+  if (r["object"]["dimension"] == 3 && !primitive_of_keys(r, primitive)) return mesh_model(r);
+  auto solid = std::make_shared<const sah::Solid>(solid_of(r));
+  return ObjectModel{[solid](const Eigen::Vector3d& x) { return solid->signed_distance(x); },
+                     [solid](const Eigen::Vector3d& x) { return solid->signed_distance(x) < -1e-6; }};
 }
 
 

@@ -52,7 +52,7 @@ std::vector<PluginDescription> describe_plugins(const PluginLoader& loader, std:
   std::vector<PluginDescription> described;
   for (PluginInfo& info : loader.discover(refused)) {
     const PluginPtr<Plugin> plugin = loader.load_plugin(info.kind, info.name);
-    po::options_description options("  options");
+    po::options_description options;
     plugin->declare_options(options);
     PluginDescription& description = described.emplace_back();
     description.info = std::move(info);

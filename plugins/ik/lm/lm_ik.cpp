@@ -84,6 +84,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     const auto n = static_cast<Index>(hand.variable_count());
     const Index m = reach.residual_count(), objective = reach.objective_count();
     const double goal = reach.squared_residual_goal(hand.finger_count());
+    // The rows an iteration reads: the objective's, and the hinges that are active (a hinge
+    // that holds has a zero residual and a zero Jacobian row).
+    const auto is_live = [objective](const VectorXd& r, Index row) { return row < objective || r[row] != 0.0; };
     reachgrasp::ReachWorkspace workspace;
     const auto evaluate = [&](Point& point) {
       try {
@@ -95,7 +98,7 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       // Reachability checks the residuals; of the Jacobian only the live rows are read.
       if (!point.jacobian.topRows(objective).allFinite()) return false;
       for (Index row = objective; row < m; ++row)
-        if (point.r[row] != 0.0 && !point.jacobian.row(row).allFinite()) return false;
+        if (is_live(point.r, row) && !point.jacobian.row(row).allFinite()) return false;
       return true;
     };
 
@@ -132,7 +135,7 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
           return finish("reachable");
         live.clear();
         for (Index row = 0; row < m; ++row)
-          if (row < objective || current.r[row] != 0.0) live.push_back(row);
+          if (is_live(current.r, row)) live.push_back(row);
         const auto k = static_cast<Index>(live.size());
         for (Index i = 0; i < k; ++i) {
           rows.row(i) = current.jacobian.row(live[static_cast<std::size_t>(i)]);
