@@ -88,7 +88,8 @@ IkResult MultiStartIkSolver::do_solve(const Hand& hand, const IkRequest& request
       ++tried;
       LocalResult local = solve_from(hand, request, starts[s], bounds);
       result.iterations += local.iterations;
-      const ReachReport grade = request.reachability->evaluate(request.targets, local.variables, workspace);
+      const ReachReport grade =
+          local.grade ? *local.grade : request.reachability->evaluate(request.targets, local.variables, workspace);
       const double merit = grade.cost + grade.violation;
       if (grade.reachable() || merit < best || result.variables.size() == 0) {
         best = merit;

@@ -98,6 +98,30 @@ BoundingSphere bounding_sphere(const CollisionBody& body, const BodyPose& pose) 
   return {pose.a, std::numeric_limits<double>::infinity()};
 }
 
+// Each body's bounding sphere (centre, radius) into `spheres`: the pruning of residuals
+// and evaluate, which ask for every body many times.
+void bounding_spheres(const std::vector<CollisionBody>& bodies, const std::vector<BodyPose>& poses,
+                      std::vector<Eigen::Vector4d>& spheres) {
+  spheres.resize(bodies.size());
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const BoundingSphere sphere = bounding_sphere(bodies[k], poses[k]);
+    spheres[k] << sphere.centre, sphere.radius;
+  }
+}
+
+// Lower bounds of a clearance from bounding spheres. Two bodies: the gap of their spheres.
+double sphere_gap(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return (a.head<3>() - b.head<3>()).norm() - a[3] - b[3];
+}
+// A body and the solid: whether its sphere is farther than `distance` from the solid's
+// bounding box or else from the solid itself (sd of the centre: a point query is a
+// fraction of a segment's or a box's).
+bool sphere_clear_of(const Solid& solid, const Eigen::Vector4d& sphere, double distance) {
+  const Vector3d centre = sphere.head<3>();
+  const Vector3d outside = (centre - solid.upper()).cwiseMax(solid.lower() - centre).cwiseMax(0.0);
+  return outside.norm() - sphere[3] > distance || solid.point(centre).distance - sphere[3] > distance;
+}
+
 // d/dq of dir · x for a point x of body k moving rigidly with it (one row).
 void add_point_gradient(const BodyPoses& poses, std::size_t body, const Vector3d& point, const Vector3d& direction,
                         double scale, JacobianRow row) {
@@ -229,8 +253,17 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
     hand_.body_poses(q, workspace.bodies, false);
     if (workspace.bodies.poses.size() != bodies_.size())
       throw std::logic_error("the hand gave the wrong number of body poses");
+    bounding_spheres(bodies_, workspace.bodies.poses, workspace.bounding_spheres);
   }
   const std::vector<BodyPose>& poses = workspace.bodies.poses;
+  const std::vector<Eigen::Vector4d>& spheres = workspace.bounding_spheres;
+  // The clearances below are exact minima: a body or a pair is measured unless a lower
+  // bound of its clearance from the bounding spheres is positive (it fails nothing and
+  // adds no violation) and no smaller than every minimum it could lower (NaN, none yet:
+  // measured).
+  const auto changes_nothing = [](double bound, double minimum, double other_minimum) {
+    return bound > 0.0 && bound >= minimum && bound >= other_minimum;
+  };
 
   // 2. Normals: the angle, and a sphere tip's centre against the authors' second target
   // p − r n.
@@ -262,6 +295,11 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   if (has_bodies && solid_) {
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       const CollisionBody& body = bodies_[k];
+      if (!body.fingertip) {
+        const double minimum =
+            body.finger < 0 ? report.palm_clearance : report.fingers[static_cast<std::size_t>(body.finger)].object_clearance;
+        if (minimum > 0.0 && sphere_clear_of(*solid_, spheres[k], minimum)) continue;
+      }
       const double core = solid_distance(*solid_, body, poses[k]).distance;
       if (body.fingertip) {
         FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
@@ -296,6 +334,10 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
     bool ok = true;
     for (const BodyPair& pair : pairs) {
       const CollisionBody &a = bodies_[pair.first], &b = bodies_[pair.second];
+      if (changes_nothing(sphere_gap(spheres[pair.first], spheres[pair.second]),
+                          report.fingers[static_cast<std::size_t>(a.finger)].finger_clearance,
+                          report.fingers[static_cast<std::size_t>(b.finger)].finger_clearance))
+        continue;
       const double clearance =
           core_distance(a, poses[pair.first], b, poses[pair.second]).distance - a.radius - b.radius;
       for (const CollisionBody* body : {&a, &b}) {
@@ -438,27 +480,14 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });
     }
-  // A body or a pair whose bounding spheres are farther apart than the margin has a zero
-  // hinge: no exact distance is needed. Against the solid: the sphere against its
-  // bounding box, then against the solid itself (sd of the centre, a point query, is a
-  // fraction of a segment's or a box's).
-  // Each body's bounding sphere once: the pairs ask for every body many times.
+  // A body or a pair whose bounding spheres are farther than the margin from the solid or
+  // apart has a zero hinge: no exact distance is needed.
   std::vector<Eigen::Vector4d>& spheres = workspace.bounding_spheres;
-  spheres.resize(bodies_.size());
-  for (std::size_t k = 0; k < bodies_.size(); ++k) {
-    const BoundingSphere sphere = bounding_sphere(bodies_[k], bodies.poses[k]);
-    spheres[k] << sphere.centre, sphere.radius;
-  }
-  const auto clear_of_solid = [&](std::size_t k) {
-    const Vector3d centre = spheres[k].head<3>();
-    const double radius = spheres[k][3];
-    const Vector3d outside = (centre - solid_->upper()).cwiseMax(solid_->lower() - centre).cwiseMax(0.0);
-    return outside.norm() - radius > margin || solid_->point(centre).distance - radius > margin;
-  };
+  bounding_spheres(bodies_, bodies.poses, spheres);
   if (solid_ && c.check_hand_object)
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       if (bodies_[k].fingertip) continue;
-      if (clear_of_solid(k)) {
+      if (sphere_clear_of(*solid_, spheres[k], margin)) {
         residuals[row++] = 0.0;
         continue;
       }
@@ -470,9 +499,7 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
     }
   const auto pair_hinges = [&](const std::vector<BodyPair>& pairs) {
     for (const BodyPair& pair : pairs) {
-      const Eigen::Vector4d& a = spheres[pair.first];
-      const Eigen::Vector4d& b = spheres[pair.second];
-      if ((a.head<3>() - b.head<3>()).norm() - a[3] - b[3] > margin) {
+      if (sphere_gap(spheres[pair.first], spheres[pair.second]) > margin) {
         residuals[row++] = 0.0;
         continue;
       }

@@ -130,9 +130,11 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       if (rebuild) {  // the current point is new: is it already a solution? Then its normal equations.
         // The distance check from the residuals first: only then is the whole criterion
         // worth evaluating.
-        if (reach.residuals_meet_distances(current.r) &&
-            reach.evaluate(request.targets, current.x, workspace).reachable())
-          return finish("reachable");
+        if (reach.residuals_meet_distances(current.r)) {
+          local.grade = reach.evaluate(request.targets, current.x, workspace);
+          if (local.grade->reachable()) return finish("reachable");
+          local.grade.reset();
+        }
         live.clear();
         for (Index row = 0; row < m; ++row)
           if (is_live(current.r, row)) live.push_back(row);

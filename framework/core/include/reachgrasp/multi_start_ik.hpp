@@ -30,6 +30,9 @@ class MultiStartIkSolver : public IkSolver {
     Eigen::VectorXd variables;  // the configuration to grade (within the bounds)
     int iterations = 0;
     std::string termination;    // shown in the message of the result
+    // Reachability::evaluate of `variables` when the local solve has already asked for it
+    // (then not asked again).
+    std::optional<ReachReport> grade;
   };
 
   std::string capabilities() const override;

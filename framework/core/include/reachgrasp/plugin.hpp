@@ -24,7 +24,8 @@ namespace reachgrasp {
 // 6: Plugin::configure, a plugin's own files read once its options are valid (PluginContext).
 // 7: ContactRegion records along which of two directions its representatives lie.
 // 8: ReachWorkspace holds the bodies' bounding spheres.
-inline constexpr std::uint32_t kPluginAbiVersion = 8;
+// 9: MultiStartIkSolver::LocalResult carries the grade of a local solve that has one.
+inline constexpr std::uint32_t kPluginAbiVersion = 9;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {
