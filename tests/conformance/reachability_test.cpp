@@ -5,7 +5,10 @@
 // rejected with that check, and only that one, named.
 // Whether a configuration violates a check is decided here with the independent model
 // of tests/framework/sah_reference.hpp, never by asking the plugin or the framework.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -20,6 +23,7 @@
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/reachability.hpp"
 #include "reachgrasp/search.hpp"
+#include "reachgrasp/shape_distance.hpp"
 #include "conformance.hpp"
 #include "sah_reference.hpp"
 #include "urdf_hands.hpp"
@@ -138,6 +142,63 @@ TEST_F(SahReachability, TheIkSolutionPassesEveryCheckOfTheIndependentModel) {
                             report.hand_object, report.hand_self})
     EXPECT_EQ(check, CheckStatus::pass);
   EXPECT_EQ(report.violation, 0.0);
+}
+
+// evaluate measures a pair of bodies only where their bounding spheres could lower a
+// reported minimum: its clearances must be the minima over every body and every pair,
+// measured here one by one, at configurations around the grasp where links, fingertips
+// and the object come close, touch and meet.
+TEST_F(SahReachability, ReportedClearancesAreTheMinimaOverEveryBodyAndPair) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> joint(-0.35, 0.35), shift(-8.0, 8.0);
+  const std::vector<CollisionBody> bodies = hand_->collision_bodies();
+  const double inf = std::numeric_limits<double>::infinity();
+  int meeting = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::VectorXd q = q_;
+    for (Eigen::Index k = 0; k < 3; ++k) q[k] += shift(random);
+    for (Eigen::Index k = 6; k < q.size(); ++k) q[k] += joint(random);
+    Eigen::VectorXd lower, upper;
+    hand_->variable_bounds(lower, upper);
+    q = q.cwiseMax(lower).cwiseMin(upper);
+    const ReachReport report = evaluate(q, targets_, &*solid_);
+    BodyPoses poses;
+    hand_->body_poses(q, poses, false);
+    std::array<double, 4> object{inf, inf, inf, inf}, fingers{inf, inf, inf, inf}, depth{};
+    double palm = inf, self = inf;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const BodyPose& p = poses.poses[k];
+      const CollisionBody& body = bodies[k];
+      if (body.fingertip) {
+        depth[static_cast<std::size_t>(body.finger)] = body.radius - solid_->point(p.a).distance;
+      } else if (body.finger < 0) {
+        palm = std::min(palm, solid_->box(p.a, p.rotation, body.half_extents).distance);
+      } else {
+        double& m = object[static_cast<std::size_t>(body.finger)];
+        m = std::min(m, solid_->segment(p.a, p.b).distance - body.radius);
+      }
+      for (std::size_t l = k + 1; l < bodies.size(); ++l) {
+        const CollisionBody& other = bodies[l];
+        if (body.finger < 0 || other.finger < 0 || body.finger == other.finger) continue;
+        const BodyPose& o = poses.poses[l];
+        const double clearance = segment_segment(p.a, p.b, o.a, o.b).distance - body.radius - other.radius;
+        for (const int finger : {body.finger, other.finger})
+          fingers[static_cast<std::size_t>(finger)] = std::min(fingers[static_cast<std::size_t>(finger)], clearance);
+        self = std::min(self, clearance);
+      }
+    }
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(report.fingers[i].object_clearance, object[i]) << "trial " << trial << ", finger " << i;
+      EXPECT_EQ(report.fingers[i].finger_clearance, fingers[i]) << "trial " << trial << ", finger " << i;
+      EXPECT_EQ(report.fingers[i].penetration, depth[i]) << "trial " << trial << ", finger " << i;
+    }
+    EXPECT_EQ(report.palm_clearance, palm) << "trial " << trial;
+    EXPECT_EQ(report.hand_object_clearance, std::min({palm, object[0], object[1], object[2], object[3]}))
+        << "trial " << trial;
+    EXPECT_EQ(report.hand_self_clearance, self) << "trial " << trial;
+    if (std::min({self, object[0], object[1], object[2], object[3]}) < 0.0) ++meeting;
+  }
+  EXPECT_GT(meeting, 30) << "too few configurations where bodies meet to test the minima there";
 }
 
 TEST_F(SahReachability, ANormal30DegreesOffIsRejectedAsNormal) {

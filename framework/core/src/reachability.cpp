@@ -257,13 +257,6 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   }
   const std::vector<BodyPose>& poses = workspace.bodies.poses;
   const std::vector<Eigen::Vector4d>& spheres = workspace.bounding_spheres;
-  // The clearances below are exact minima: a body or a pair is measured unless a lower
-  // bound of its clearance from the bounding spheres is positive (it fails nothing and
-  // adds no violation) and no smaller than every minimum it could lower (NaN, none yet:
-  // measured).
-  const auto changes_nothing = [](double bound, double minimum, double other_minimum) {
-    return bound > 0.0 && bound >= minimum && bound >= other_minimum;
-  };
 
   // 2. Normals: the angle, and a sphere tip's centre against the authors' second target
   // p − r n.
@@ -295,11 +288,6 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   if (has_bodies && solid_) {
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       const CollisionBody& body = bodies_[k];
-      if (!body.fingertip) {
-        const double minimum =
-            body.finger < 0 ? report.palm_clearance : report.fingers[static_cast<std::size_t>(body.finger)].object_clearance;
-        if (minimum > 0.0 && sphere_clear_of(*solid_, spheres[k], minimum)) continue;
-      }
       const double core = solid_distance(*solid_, body, poses[k]).distance;
       if (body.fingertip) {
         FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
@@ -329,14 +317,17 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   report.hand_object =
       status_of(c.check_hand_object, solid_ && std::isfinite(report.hand_object_clearance), object_ok);
 
-  // 4, 6. Between fingers.
+  // 4, 6. Between fingers. The clearances are exact minima, but a pair is measured only
+  // if the gap of its bounding spheres, a lower bound of its clearance, is not positive
+  // (the pair may fail a check or add to the violation) or is below a minimum it could
+  // lower (NaN, none yet: measured).
   const auto pair_clearances = [&](const std::vector<BodyPair>& pairs, bool on) {
     bool ok = true;
     for (const BodyPair& pair : pairs) {
       const CollisionBody &a = bodies_[pair.first], &b = bodies_[pair.second];
-      if (changes_nothing(sphere_gap(spheres[pair.first], spheres[pair.second]),
-                          report.fingers[static_cast<std::size_t>(a.finger)].finger_clearance,
-                          report.fingers[static_cast<std::size_t>(b.finger)].finger_clearance))
+      const double bound = sphere_gap(spheres[pair.first], spheres[pair.second]);
+      if (bound > 0.0 && bound >= report.fingers[static_cast<std::size_t>(a.finger)].finger_clearance &&
+          bound >= report.fingers[static_cast<std::size_t>(b.finger)].finger_clearance)
         continue;
       const double clearance =
           core_distance(a, poses[pair.first], b, poses[pair.second]).distance - a.radius - b.radius;
