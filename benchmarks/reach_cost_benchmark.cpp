@@ -9,7 +9,8 @@
 // it reaches, and far ones (shifts of 40 to 120 points) that it does not. Each benchmark
 // iteration solves one target, in turn; `median_us` is the median over the targets of
 // their own time, `solves` the local solves and `iterations` the
-// solver's iterations per call.
+// solver's iterations per call. The `_watch_hinges` cases solve the same targets with the
+// lm option watch_hinges on.
 // Run: build/bin/reach_cost_benchmark --benchmark_repetitions=5
 #include <algorithm>
 #include <chrono>
@@ -33,6 +34,9 @@ struct Setup {
   reachgrasp::Experiment experiment = reachgrasp::load_experiment(
       std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {}, loader);
   reachgrasp::Reachability reachability{*experiment.hand, experiment.problem->solid(), experiment.search.reach};
+  reachgrasp::Experiment watching = reachgrasp::load_experiment(
+      std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {"ik.watch_hinges=true"},
+      loader);
   Eigen::VectorXd found;
   std::vector<reachgrasp::IkRequest> reachable, unreachable;
 
@@ -66,8 +70,9 @@ const Setup& setup() {
   return instance;
 }
 
-void BM_ReachCost(benchmark::State& state, bool reachable) {
+void BM_ReachCost(benchmark::State& state, bool reachable, bool watch_hinges) {
   const Setup& s = setup();
+  const reachgrasp::IkSolver& ik = *(watch_hinges ? s.watching : s.experiment).ik;
   const std::vector<reachgrasp::IkRequest>& targets = reachable ? s.reachable : s.unreachable;
   if (targets.empty()) {
     state.SkipWithError("no targets of this kind");
@@ -79,7 +84,7 @@ void BM_ReachCost(benchmark::State& state, bool reachable) {
   for (auto _ : state) {
     const reachgrasp::IkRequest& target = targets[next++ % targets.size()];
     const auto begin = std::chrono::steady_clock::now();
-    const reachgrasp::IkResult result = s.experiment.ik->solve(*s.experiment.hand, target);
+    const reachgrasp::IkResult result = ik.solve(*s.experiment.hand, target);
     microseconds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
     solves += result.starts;
     iterations += result.iterations;
@@ -93,8 +98,10 @@ void BM_ReachCost(benchmark::State& state, bool reachable) {
   state.counters["targets"] = static_cast<double>(targets.size());
 }
 
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable, false, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm, true, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable_watch_hinges, false, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm_watch_hinges, true, true)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,6 +1,6 @@
 // Conformance of the generic IK solver plugins: one suite, parameterised over
-// (solver, hand). A new solver joins by adding its name to kSolvers, a new hand by adding
-// a row to kHands (the ranges its unbounded variables are drawn from, the tolerance).
+// (solver, hand). A new solver joins by adding its name to kSolvers and kSolverCases, a
+// new hand by adding a row to kHands (the ranges its unbounded variables are drawn from, the tolerance).
 //
 // Every solve goes through IkSolver::solve, so the cost and the status are the
 // framework's own grading (Reachability::evaluate). The round trips' targets are a
@@ -24,6 +24,7 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -40,6 +41,13 @@ namespace reachgrasp {
 namespace {
 
 const std::string kSolvers[] = {"ceres", "nlopt", "lm"};
+// The solvers the suite checks: the plugins, and lm once more with its option
+// watch_hinges. A case's plugin and options:
+const std::string kSolverCases[] = {"ceres", "nlopt", "lm", "lm_watch"};
+std::pair<std::string, std::map<std::string, std::string>> solver_setup(const std::string& solver_case) {
+  if (solver_case == "lm_watch") return {"lm", {{"watch_hinges", "true"}}};
+  return {solver_case, {}};
+}
 
 struct HandCase {
   std::string name;
@@ -124,8 +132,10 @@ class IkConformance : public ::testing::TestWithParam<Param> {
   const HandCase& hand_case() const { return std::get<1>(GetParam()); }
 
   PluginPtr<IkSolver> make_solver(const std::map<std::string, std::string>& values) const {
-    PluginPtr<IkSolver> solver = loader_.load<IkSolver>(solver_name());
-    const auto problem = configure_plugin_options(*solver, values);
+    auto [plugin, options] = solver_setup(solver_name());
+    PluginPtr<IkSolver> solver = loader_.load<IkSolver>(plugin);
+    for (const auto& [key, value] : values) options[key] = value;
+    const auto problem = configure_plugin_options(*solver, options);
     EXPECT_FALSE(problem) << problem->key << ": " << problem->message;
     return solver;
   }
@@ -460,7 +470,7 @@ TEST_P(IkConformance, HandFaultsBecomeStatuses) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Ik, IkConformance, ::testing::Combine(::testing::ValuesIn(kSolvers), ::testing::ValuesIn(kHands)),
+INSTANTIATE_TEST_SUITE_P(Ik, IkConformance, ::testing::Combine(::testing::ValuesIn(kSolverCases), ::testing::ValuesIn(kHands)),
                          param_name);
 
 // --- Solver options ---------------------------------------------------------------
@@ -489,6 +499,39 @@ TEST_P(IkOptions, LoadsUnderItsNameAndSaysWhatItHandles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Ik, IkOptions, ::testing::ValuesIn(kSolvers));
+
+// lm's watch_hinges: on targets the SAH cannot reach (the contacts of Example 3's start,
+// each moved 20 to 60 mm along the rectangle; the few either reaches are left out), the
+// hinges a rejected step made active join the model instead of a larger damping: fewer
+// trial steps than without.
+TEST(IkLm, WatchedHingesTakeFewerStepsOnTargetsTheHandCannotReach) {
+  const PluginLoader loader({REACHGRASP_PLUGIN_DIR});
+  const std::string file = std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini";
+  const Experiment plain = load_experiment(file, {"ik.watch_hinges=false"}, loader);
+  const Experiment watching = load_experiment(file, {"ik.watch_hinges=true"}, loader);
+  const Reachability reach(*plain.hand, plain.problem->solid(), plain.search.reach);
+  const Grasp start{133, 510, 600, 700};
+  const auto ring = static_cast<long>(plain.problem->size());
+  std::mt19937_64 random(5);
+  std::uniform_int_distribution<long> far(40, 120), sign(0, 1);
+  long plain_steps = 0, watched_steps = 0;
+  int targets = 0;
+  while (targets < 20) {
+    Grasp grasp;
+    for (std::size_t i = 0; i < start.size(); ++i)
+      grasp.push_back(static_cast<std::size_t>((static_cast<long>(start[i]) + (sign(random) ? 1 : -1) * far(random) + ring) % ring));
+    const IkRequest request{contact_targets(plain.problem->surface(), grasp), nullptr, &reach};
+    if (!reach.contacts_compatible(request.targets)) continue;
+    const IkResult a = plain.ik->solve(*plain.hand, request), b = watching.ik->solve(*plain.hand, request);
+    if (a.status == IkStatus::solved || b.status == IkStatus::solved) continue;
+    plain_steps += a.iterations;
+    watched_steps += b.iterations;
+    ++targets;
+  }
+  std::cout << "[ lm ] trial steps on 20 unreachable targets: " << plain_steps << ", watching hinges " << watched_steps
+            << std::endl;
+  EXPECT_LT(watched_steps, 0.8 * plain_steps);
+}
 
 // nlopt: the algorithm is named; a bad name is refused with the valid names listed, and
 // every offered algorithm solves easy two-finger round trips (R <= 1e-3; the derivative-

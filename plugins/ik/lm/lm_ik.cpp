@@ -13,6 +13,15 @@
 //   x + δ is projected into the box;
 // - the step is accepted when the cost ½‖r‖² falls by a positive fraction of what the
 //   linear model predicts for the projected step; λ follows Nielsen's update.
+// With the option watch_hinges, a trial step that is rejected and has made hinges active
+// that were not (a link driven into the object or into another finger, which the model of
+// the active rows could not see) is not followed by a larger λ: those hinges join the model,
+// each linearised at the trial point (its residual and Jacobian row there, continued back
+// to the current point), and the step is recomputed at the same λ; λ grows only after a
+// rejected step that made no new hinge active. The watched hinges are dropped at the next
+// accepted step. On targets the SAH cannot reach (ex3) this takes 66 trial steps instead of
+// 152, to local minima whose cost is about 16 % higher; off by default (it changes walks).
+//
 // A start ends at the cost goal (Reachability::squared_residual_goal: R <=
 // reach_tolerance / 2 and each finger distance <= finger_tolerance / 2), at a point that
 // meets the whole criterion (Reachability::evaluate, asked after each accepted step whose
@@ -37,6 +46,7 @@
 
 #include "reachgrasp/ik_solver.hpp"
 #include "reachgrasp/multi_start_ik.hpp"
+#include "reachgrasp/options.hpp"
 #include "reachgrasp/plugin_export.hpp"
 
 namespace {
@@ -75,7 +85,12 @@ struct Point {
 
 class LmIk final : public reachgrasp::MultiStartIkSolver {
  public:
-  LmIk() : MultiStartIkSolver(300, "Levenberg-Marquardt trial steps per start, at most (>= 1)") {}
+  LmIk() : MultiStartIkSolver(300, "Levenberg-Marquardt trial steps per start, at most (>= 1)") {
+    options_.add("watch_hinges", &watch_hinges_,
+                 "after a rejected step that made hinges active, recompute it at the same damping with those "
+                 "hinges in the model (linearised at the trial point) instead of raising the damping: fewer steps "
+                 "on targets the hand cannot reach, to costlier local minima");
+  }
 
  protected:
   LocalResult solve_from(const Hand& hand, const reachgrasp::IkRequest& request, const VectorXd& start,
@@ -117,6 +132,35 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     free.reserve(static_cast<std::size_t>(n));
     Eigen::LLT<MatrixXd> factor;
     double damping = 1e-3, growth = 2.0;
+    // The model's normal equations and gradient with the watched hinges (those a rejected
+    // step made active) added to the live rows'.
+    MatrixXd watched_normal(n, n);
+    VectorXd watched_gradient(n);
+    std::vector<Index> watched;
+    MatrixXd watched_rows(m, n);  // row w: the Jacobian row of hinge watched[w] at its trial point
+    VectorXd watched_offsets(m);  // its residual there, continued back to the current point
+    // A watched hinge's linear model at `delta` from the current point.
+    const auto watched_value = [&](std::size_t w, const VectorXd& delta) {
+      const auto i = static_cast<Index>(w);
+      return watched_offsets[i] + watched_rows.row(i).dot(delta);
+    };
+    // After a rejected trial step (`direction` from current to trial): the hinges it made
+    // active join the model. Whether there were any.
+    const auto watch_new_hinges = [&] {
+      bool added = false;
+      for (Index row = objective; row < m; ++row) {
+        if (current.r[row] != 0.0 || trial.r[row] == 0.0) continue;
+        if (std::find(watched.begin(), watched.end(), row) != watched.end()) continue;
+        const auto w = static_cast<Index>(watched.size());
+        watched.push_back(row);
+        watched_rows.row(w) = trial.jacobian.row(row);
+        watched_offsets[w] = trial.r[row] - watched_rows.row(w).dot(direction);
+        watched_normal.noalias() += watched_rows.row(w).transpose() * watched_rows.row(w);
+        watched_gradient.noalias() += watched_offsets[w] * watched_rows.row(w).transpose();
+        added = true;
+      }
+      return added;
+    };
     // The cost at the last kWindow iterations: the rate the start is making progress at.
     std::array<double, kWindow> history{};
     bool rebuild = true;
@@ -157,6 +201,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         }
         if (free.empty() || projected <= kGradientTolerance) return finish("CONVERGENCE");
         rebuild = false;
+        watched.clear();
+        watched_normal = normal;
+        watched_gradient = gradient;
       }
       if (local.iterations >= max_iterations()) return finish("NO_CONVERGENCE");
       if (request.stop_requested()) return finish("stopped");
@@ -174,11 +221,11 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         system.resize(f, f);
         step.resize(f);
         double largest = 0.0;
-        for (Index a = 0; a < f; ++a) largest = std::max(largest, normal(free[a], free[a]));
+        for (Index a = 0; a < f; ++a) largest = std::max(largest, watched_normal(free[a], free[a]));
         for (Index a = 0; a < f; ++a) {
-          for (Index b = 0; b < f; ++b) system(a, b) = normal(free[a], free[b]);
-          system(a, a) += damping * std::max(normal(free[a], free[a]), 1e-12 * largest + 1e-300);
-          step[a] = -gradient[free[a]];
+          for (Index b = 0; b < f; ++b) system(a, b) = watched_normal(free[a], free[b]);
+          system(a, a) += damping * std::max(watched_normal(free[a], free[a]), 1e-12 * largest + 1e-300);
+          step[a] = -watched_gradient[free[a]];
         }
         factor.compute(system);
         if (factor.info() != Eigen::Success) break;
@@ -206,8 +253,11 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         if (direction.norm() <= kParameterTolerance * (current.x.norm() + kParameterTolerance))
           return finish("CONVERGENCE");
         const auto k = static_cast<Index>(live.size());
-        const double predicted =
-            -gradient.dot(direction) - 0.5 * (rows.topRows(k) * direction).squaredNorm();
+        double predicted = -gradient.dot(direction) - 0.5 * (rows.topRows(k) * direction).squaredNorm();
+        for (std::size_t w = 0; w < watched.size(); ++w) {  // hinges: only their positive part
+          const double value = std::max(0.0, watched_value(w, direction));
+          predicted -= 0.5 * value * value;
+        }
         if (predicted > 0.0 && evaluate(trial)) {
           const double ratio = (current.cost - trial.cost) / predicted;
           if (ratio > 1e-4) {
@@ -218,6 +268,8 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
             growth = 2.0;
             if (decrease <= kFunctionTolerance * (current.cost + decrease) && 2.0 * current.cost > goal)
               return finish("CONVERGENCE");
+          } else if (watch_hinges_ && watch_new_hinges()) {
+            continue;  // the same damping, the model now with the hinges this step met
           }
         }
       }
@@ -228,6 +280,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       }
     }
   }
+
+ private:
+  bool watch_hinges_ = false;
 };
 
 }  // namespace
