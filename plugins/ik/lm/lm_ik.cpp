@@ -17,7 +17,8 @@
 // that were not (a link driven into the object or into another finger, which the model of
 // the active rows could not see) is not followed by a larger λ: those hinges join the model,
 // each linearised at the trial point (its residual and Jacobian row there, continued back
-// to the current point), and the step is recomputed at the same λ; λ grows only after a
+// to the current point; a row of the normal equations in the step, a hinge in the predicted
+// decrease), and the step is recomputed at the same λ; λ grows only after a
 // rejected step that made no new hinge active. The watched hinges are dropped at the next
 // accepted step. On targets the SAH cannot reach (ex3) this takes 66 trial steps instead of
 // 152, to local minima whose cost is about 16 % higher; off by default (it changes walks).
@@ -137,8 +138,10 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     MatrixXd watched_normal(n, n);
     VectorXd watched_gradient(n);
     std::vector<Index> watched;
-    MatrixXd watched_rows(m, n);  // row w: the Jacobian row of hinge watched[w] at its trial point
-    VectorXd watched_offsets(m);  // its residual there, continued back to the current point
+    // Row w: the Jacobian row of hinge watched[w] at its trial point; its residual there,
+    // continued back to the current point.
+    MatrixXd watched_rows(watch_hinges_ ? m : 0, n);
+    VectorXd watched_offsets(watch_hinges_ ? m : 0);
     // A watched hinge's linear model at `delta` from the current point.
     const auto watched_value = [&](std::size_t w, const VectorXd& delta) {
       const auto i = static_cast<Index>(w);
