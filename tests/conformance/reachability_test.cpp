@@ -153,13 +153,13 @@ TEST_F(SahReachability, ReportedClearancesAreTheMinimaOverEveryBodyAndPair) {
   std::uniform_real_distribution<double> joint(-0.35, 0.35), shift(-8.0, 8.0);
   const std::vector<CollisionBody> bodies = hand_->collision_bodies();
   const double inf = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd lower, upper;
+  hand_->variable_bounds(lower, upper);
   int meeting = 0;
   for (int trial = 0; trial < 300; ++trial) {
     Eigen::VectorXd q = q_;
     for (Eigen::Index k = 0; k < 3; ++k) q[k] += shift(random);
     for (Eigen::Index k = 6; k < q.size(); ++k) q[k] += joint(random);
-    Eigen::VectorXd lower, upper;
-    hand_->variable_bounds(lower, upper);
     q = q.cwiseMax(lower).cwiseMin(upper);
     const ReachReport report = evaluate(q, targets_, &*solid_);
     BodyPoses poses;

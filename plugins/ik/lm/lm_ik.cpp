@@ -133,9 +133,9 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
     free.reserve(static_cast<std::size_t>(n));
     Eigen::LLT<MatrixXd> factor;
     double damping = 1e-3, growth = 2.0;
-    // The model's normal equations and gradient with the watched hinges (those a rejected
-    // step made active) added to the live rows'.
-    MatrixXd watched_normal(n, n);
+    // The watched hinges (those a rejected step made active): their rows are added to
+    // `normal`, which only the step reads; the step's gradient with them is kept apart
+    // from `gradient`, as the predicted decrease reads the live rows' alone.
     VectorXd watched_gradient(n);
     std::vector<Index> watched;
     // Row w: the Jacobian row of hinge watched[w] at its trial point; its residual there,
@@ -154,11 +154,12 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
       for (Index row = objective; row < m; ++row) {
         if (current.r[row] != 0.0 || trial.r[row] == 0.0) continue;
         if (std::find(watched.begin(), watched.end(), row) != watched.end()) continue;
+        if (watched.empty()) watched_gradient = gradient;
         const auto w = static_cast<Index>(watched.size());
         watched.push_back(row);
         watched_rows.row(w) = trial.jacobian.row(row);
         watched_offsets[w] = trial.r[row] - watched_rows.row(w).dot(direction);
-        watched_normal.noalias() += watched_rows.row(w).transpose() * watched_rows.row(w);
+        normal.noalias() += watched_rows.row(w).transpose() * watched_rows.row(w);
         watched_gradient.noalias() += watched_offsets[w] * watched_rows.row(w).transpose();
         added = true;
       }
@@ -205,8 +206,6 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         if (free.empty() || projected <= kGradientTolerance) return finish("CONVERGENCE");
         rebuild = false;
         watched.clear();
-        watched_normal = normal;
-        watched_gradient = gradient;
       }
       if (local.iterations >= max_iterations()) return finish("NO_CONVERGENCE");
       if (request.stop_requested()) return finish("stopped");
@@ -224,11 +223,11 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
         system.resize(f, f);
         step.resize(f);
         double largest = 0.0;
-        for (Index a = 0; a < f; ++a) largest = std::max(largest, watched_normal(free[a], free[a]));
+        for (Index a = 0; a < f; ++a) largest = std::max(largest, normal(free[a], free[a]));
         for (Index a = 0; a < f; ++a) {
-          for (Index b = 0; b < f; ++b) system(a, b) = watched_normal(free[a], free[b]);
-          system(a, a) += damping * std::max(watched_normal(free[a], free[a]), 1e-12 * largest + 1e-300);
-          step[a] = -watched_gradient[free[a]];
+          for (Index b = 0; b < f; ++b) system(a, b) = normal(free[a], free[b]);
+          system(a, a) += damping * std::max(normal(free[a], free[a]), 1e-12 * largest + 1e-300);
+          step[a] = -(watched.empty() ? gradient : watched_gradient)[free[a]];
         }
         factor.compute(system);
         if (factor.info() != Eigen::Success) break;
