@@ -9,8 +9,8 @@
 // it reaches, and far ones (shifts of 40 to 120 points) that it does not. Each benchmark
 // iteration solves one target, in turn; `median_us` is the median over the targets of
 // their own time, `solves` the local solves and `iterations` the
-// solver's iterations per call. The `_watch_hinges` cases solve the same targets with the
-// lm option watch_hinges on.
+// solver's iterations per call. The `_unwatched` cases solve the same targets with the
+// lm option watch_hinges off (its default is on).
 // Run: build/bin/reach_cost_benchmark --benchmark_repetitions=5
 #include <algorithm>
 #include <chrono>
@@ -34,8 +34,8 @@ struct Setup {
   reachgrasp::Experiment experiment = reachgrasp::load_experiment(
       std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {}, loader);
   reachgrasp::Reachability reachability{*experiment.hand, experiment.problem->solid(), experiment.search.reach};
-  reachgrasp::Experiment watching = reachgrasp::load_experiment(
-      std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {"ik.watch_hinges=true"},
+  reachgrasp::Experiment unwatched = reachgrasp::load_experiment(
+      std::string(REACHGRASP_SOURCE_DIR) + "/experiments/paper/ex3_sah_rectangle.ini", {"ik.watch_hinges=false"},
       loader);
   Eigen::VectorXd found;
   std::vector<reachgrasp::IkRequest> reachable, unreachable;
@@ -72,7 +72,7 @@ const Setup& setup() {
 
 void BM_ReachCost(benchmark::State& state, bool reachable, bool watch_hinges) {
   const Setup& s = setup();
-  const reachgrasp::IkSolver& ik = *(watch_hinges ? s.watching : s.experiment).ik;
+  const reachgrasp::IkSolver& ik = *(watch_hinges ? s.experiment : s.unwatched).ik;
   const std::vector<reachgrasp::IkRequest>& targets = reachable ? s.reachable : s.unreachable;
   if (targets.empty()) {
     state.SkipWithError("no targets of this kind");
@@ -98,10 +98,10 @@ void BM_ReachCost(benchmark::State& state, bool reachable, bool watch_hinges) {
   state.counters["targets"] = static_cast<double>(targets.size());
 }
 
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable, false, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm, true, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable_watch_hinges, false, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm_watch_hinges, true, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable, false, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm, true, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_unreachable_unwatched, false, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReachCost, sah_ex3_reachable_warm_unwatched, true, false)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

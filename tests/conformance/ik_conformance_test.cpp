@@ -42,10 +42,10 @@ namespace {
 
 const std::string kSolvers[] = {"ceres", "nlopt", "lm"};
 // The solvers the suite checks: the plugins, and lm once more with its option
-// watch_hinges. A case's plugin and options:
-const std::string kSolverCases[] = {"ceres", "nlopt", "lm", "lm_watch"};
+// watch_hinges off (its default is on). A case's plugin and options:
+const std::string kSolverCases[] = {"ceres", "nlopt", "lm", "lm_unwatched"};
 std::pair<std::string, std::map<std::string, std::string>> solver_setup(const std::string& solver_case) {
-  if (solver_case == "lm_watch") return {"lm", {{"watch_hinges", "true"}}};
+  if (solver_case == "lm_unwatched") return {"lm", {{"watch_hinges", "false"}}};
   return {solver_case, {}};
 }
 

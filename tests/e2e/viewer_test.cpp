@@ -90,8 +90,9 @@ std::vector<std::vector<unsigned char>> png_pixels(const std::string& png, int& 
 }
 
 // A run whose page is drawn: free fingertips (regions, no bodies); the SAH (capsules,
-// spheres and its palm box) and the Barrett (convex links), each given as its start a
-// grasp it reaches, so that the page, not the walk, is what the case costs.
+// spheres and its palm box), given as its start a grasp it reaches, so that the page, not
+// the walk, is what the case costs; the Barrett (convex links) from its file's own start
+// (a walk of 5 ICRS, 0.3 s, whose last regions face the camera).
 struct ViewCase {
   std::string experiment;
   std::vector<std::string> overrides;
@@ -155,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
     Spatial, Viewer,
     ::testing::Values(ViewCase{"sphere_free_fingertips", {}},
                       ViewCase{"sphere_sah", {"--set", "search.start=189,489,812,867"}},
-                      ViewCase{"sphere_barrett", {"--set", "search.start=475,770,127"}}));
+                      ViewCase{"sphere_barrett", {}}));
 
 }  // namespace
 }  // namespace reachgrasp::testing

@@ -20,8 +20,8 @@
 // to the current point; a row of the normal equations in the step, a hinge in the predicted
 // decrease), and the step is recomputed at the same λ; λ grows only after a
 // rejected step that made no new hinge active. The watched hinges are dropped at the next
-// accepted step. On targets the SAH cannot reach (ex3) this takes 66 trial steps instead of
-// 152, to local minima whose cost is about 16 % higher; off by default (it changes walks).
+// accepted step. On targets the SAH cannot reach (ex3) this takes less than half the trial
+// steps, to local minima whose cost is about 16 % higher; on by default.
 //
 // A start ends at the cost goal (Reachability::squared_residual_goal: R <=
 // reach_tolerance / 2 and each finger distance <= finger_tolerance / 2), at a point that
@@ -284,7 +284,7 @@ class LmIk final : public reachgrasp::MultiStartIkSolver {
   }
 
  private:
-  bool watch_hinges_ = false;
+  bool watch_hinges_ = true;
 };
 
 }  // namespace
