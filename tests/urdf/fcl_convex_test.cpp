@@ -1,7 +1,10 @@
-// reachgrasp_spatial's convex mesh bodies (fcl_convex.hpp: qhull hull, FCL distances) against the
-// project's exact box geometry, which shares no code with them: a box given as the hull of
-// its 8 corners must have segment_box's, box_box's and Prism::box's distances when apart,
-// meet what they meet, and its distances must change along the reported direction.
+// reachgrasp_spatial's convex mesh bodies (fcl_convex.hpp: qhull hull, FCL distances, depths
+// by separating axes) against the project's exact box geometry, which shares no code with
+// them: a box given as the hull of its 8 corners must have segment_box's, box_box's and
+// Prism::box's distances when apart, meet what they meet, and its distances must change
+// along the reported direction; meeting, no sampled direction may separate two shapes by
+// less than the depth reported.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -31,6 +34,44 @@ Prism star_prism() {
     star.emplace_back(r * std::cos(phi), r * std::sin(phi));
   }
   return Prism(star, 3.0);
+}
+
+// How far the points `second` must move along the unit u to clear the convex hull of
+// `first` along u: max first · u − min second · u.
+double overlap(const std::vector<Vector3d>& first, const std::vector<Vector3d>& second, const Vector3d& u) {
+  double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
+  for (const Vector3d& v : first) top = std::max(top, v.dot(u));
+  for (const Vector3d& v : second) bottom = std::min(bottom, v.dot(u));
+  return top - bottom;
+}
+
+// The penetration depth of two convex hulls that meet (the shortest translation of the
+// second that separates them), from above: the smallest overlap over 4000 directions
+// spread over the sphere, each of the 40 best then refined by random steps of shrinking
+// size. Every direction overlaps at least the depth, so this is never below it.
+double sampled_depth(const std::vector<Vector3d>& first, const std::vector<Vector3d>& second) {
+  std::vector<std::pair<double, Vector3d>> sampled;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {  // a Fibonacci sphere
+    const double z = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = k * M_PI * (3.0 - std::sqrt(5.0));
+    const Vector3d u(r * std::cos(phi), r * std::sin(phi), z);
+    sampled.emplace_back(overlap(first, second, u), u);
+  }
+  std::partial_sort(sampled.begin(), sampled.begin() + 40, sampled.end(),
+                    [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> normal;
+  double best = std::numeric_limits<double>::infinity();
+  for (int start = 0; start < 40; ++start) {
+    auto [o, at] = sampled[static_cast<std::size_t>(start)];
+    for (double size = 0.05; size > 1e-9; size *= 0.9)
+      for (int k = 0; k < 10; ++k) {
+        const Vector3d u = (at + size * Vector3d(normal(random), normal(random), normal(random))).normalized();
+        if (const double moved = overlap(first, second, u); moved < o) o = moved, at = u;
+      }
+    best = std::min(best, o);
+  }
+  return best;
 }
 
 struct Box {
@@ -63,6 +104,12 @@ class BoxHulls : public ::testing::Test {
     pose.a = box.centre;
     pose.rotation = box.rotation;
     return FclConvexBody::hull_of(points);
+  }
+  static std::vector<Vector3d> corners(const Box& box) {
+    std::vector<Vector3d> out;
+    for (int k = 0; k < 8; ++k)
+      out.push_back(box.centre + box.rotation * box.half_extents.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
+    return out;
   }
 };
 
@@ -210,6 +257,64 @@ TEST_F(BoxHulls, TetrahedraGetTheDistanceOfTheirSurfaceSample) {
   EXPECT_GT(apart, 30);
   EXPECT_GT(meeting, 20);
   EXPECT_LE(kinks, meeting / 20) << "of " << meeting;
+}
+
+// Meeting shapes: minus the shortest translation that separates them (segment against hull,
+// hull against box, hull against hull), against the sampled depth, which bounds it from
+// above to within its sampling; and translating the first shape by the depth along the
+// reported direction leaves them just touching.
+TEST_F(BoxHulls, MeetingShapesGetTheShortestSeparatingTranslation) {
+  int meeting[3] = {0, 0, 0};
+  for (int trial = 0; trial < 600; ++trial) {
+    const Box first = random_box(1.0), second = random_box(1.0);
+    BodyPose first_pose, second_pose;
+    const auto first_body = hull(first, first_pose), second_body = hull(second, second_pose);
+    const Vector3d a = uniform(-2, 2), b = uniform(-2, 2);
+    const int kind = trial % 3;
+    double distance = 0.0;
+    Vector3d direction;
+    std::vector<Vector3d> moving, fixed = corners(first);
+    if (kind == 0) {  // the segment moves out of the hull
+      const SegmentBox r = first_body->segment(first_pose, a, b);
+      distance = r.distance, direction = r.direction, moving = {a, b};
+    } else {  // the first hull moves out of the box or the second hull
+      const BoxPair r = kind == 1 ? first_body->box(first_pose, second.centre, second.rotation, second.half_extents)
+                                  : first_body->convex(first_pose, *second_body, second_pose);
+      distance = r.distance, direction = r.direction, moving = corners(first), fixed = corners(second);
+    }
+    if (distance >= -1e-3) continue;
+    ++meeting[kind];
+    const double depth = sampled_depth(fixed, moving);
+    ASSERT_LE(-distance, depth + 1e-9) << "trial " << trial << ": deeper than a sampled direction shows";
+    ASSERT_NEAR(-distance, depth, 1e-4) << "trial " << trial << ": the sampling did not come near";
+    EXPECT_NEAR(overlap(fixed, moving, direction), -distance, 1e-9) << "trial " << trial;
+  }
+  for (const int count : meeting) EXPECT_GT(count, 40);
+}
+
+// The pair that made FCL's signed distance abort the process (its EPA asserts
+// isOutsidePolytopeFace; Debian's libfcl keeps its asserts): the L-block's hull (as
+// experiments/3d/l_block_barrett.ini scales it) against the Barrett's palm box, in the walk
+// of that file's seed 4.
+TEST_F(BoxHulls, MeetTheirDepthWhereFclsEpaAborted) {
+  Eigen::Matrix3Xd block(3, 10);
+  const double x0 = -23.333333333333332, x1 = 36.666666666666671, x2 = -3.3333333333333321, y0 = -18.333333333333332,
+               y1 = 1.6666666666666679, y2 = 31.666666666666668;
+  block << x0, x1, x1, x2, x0, x0, x1, x1, x2, x0,  //
+      y0, y1, y0, y2, y2, y0, y0, y1, y2, y2,       //
+      -15, -15, -15, -15, -15, 15, 15, 15, 15, 15;
+  const FclSolid solid(block);
+  Eigen::Matrix3d rotation;
+  rotation << 0.95954382392550253, 0.2454145329876638, 0.13801216238024624,  //
+      -0.11083185655529527, -0.12137479431298406, 0.98639974598434865,      //
+      0.25882803082149158, -0.9617899283647795, -0.089264685946578506;
+  const Vector3d centre(-31.345404008506819, 24.256788148523221, -1.851933342432428), half(6, 6, 10);
+  const Solid::Distance d = solid.box(centre, rotation, half);
+  std::vector<Vector3d> vertices;
+  for (Eigen::Index k = 0; k < block.cols(); ++k) vertices.push_back(block.col(k));
+  const double depth = sampled_depth(vertices, corners({centre, half, rotation}));
+  ASSERT_LT(d.distance, 0.0);
+  EXPECT_NEAR(-d.distance, depth, 1e-6 * (1.0 + depth));
 }
 
 // A box as the object's solid (FclSolid, the hull of its corners): the answers of the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -18,9 +19,64 @@
 #include "reachgrasp/hand.hpp"
 
 namespace reachgrasp {
-namespace {
 
 using Eigen::Vector3d;
+
+// A convex polytope in the object frame, for the depth of two that meet: its vertices, its
+// facets (outward unit normal, and the largest value of normal · x over the polytope), its
+// edges (from `from` to from + direction, and the normals of its two facets; a segment's
+// one edge has none: every direction orthogonal to it is a normal there) and a ball that
+// holds it.
+struct FclPolytope {
+  struct Facet {
+    Vector3d normal;
+    double support;
+  };
+  struct Edge {
+    Vector3d from, direction, normal, other_normal;
+  };
+  std::vector<Vector3d> vertices;
+  std::vector<Facet> facets;
+  std::vector<Edge> edges;
+  bool segment = false;
+  Vector3d centre = Vector3d::Zero();
+  double radius = 0.0;
+
+  // Sets the ball from the vertices.
+  FclPolytope& bound() {
+    centre.setZero();
+    for (const Vector3d& v : vertices) centre += v;
+    centre /= static_cast<double>(vertices.size());
+    radius = 0.0;
+    for (const Vector3d& v : vertices) radius = std::max(radius, (v - centre).norm());
+    return *this;
+  }
+  double support(const Vector3d& u) const {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Vector3d& v : vertices) top = std::max(top, v.dot(u));
+    return top;
+  }
+  // The same polytope moved to `pose` (its frame's origin at pose.a, turned by pose.rotation).
+  FclPolytope placed(const BodyPose& pose) const {
+    FclPolytope out{{}, {}, {}, segment, pose.a + pose.rotation * centre, radius};
+    out.vertices.reserve(vertices.size());
+    for (const Vector3d& v : vertices) out.vertices.push_back(pose.a + pose.rotation * v);
+    out.facets.reserve(facets.size());
+    for (const Facet& f : facets) {
+      const Vector3d n = pose.rotation * f.normal;
+      out.facets.push_back({n, f.support + n.dot(pose.a)});
+    }
+    out.edges.reserve(edges.size());
+    for (const Edge& e : edges)
+      out.edges.push_back({pose.a + pose.rotation * e.from, pose.rotation * e.direction, pose.rotation * e.normal,
+                           pose.rotation * e.other_normal});
+    return out;
+  }
+};
+
+namespace {
+
+using Polytope = FclPolytope;
 
 fcl::Transform3d transform(const Eigen::Matrix3d& rotation, const Vector3d& translation) {
   fcl::Transform3d t = fcl::Transform3d::Identity();
@@ -29,26 +85,134 @@ fcl::Transform3d transform(const Eigen::Matrix3d& rotation, const Vector3d& tran
   return t;
 }
 
-// FCL's signed distance and nearest points (object frame) of two shapes.
+Polytope segment_polytope(const Vector3d& a, const Vector3d& b) {
+  Polytope segment{{a, b}, {}, {{a, b - a, Vector3d::Zero(), Vector3d::Zero()}}, true};
+  return segment.bound();
+}
+
+Polytope box_polytope(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) {
+  Polytope box;
+  for (int k = 0; k < 8; ++k)
+    box.vertices.push_back(centre + rotation * half_extents.cwiseProduct(Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vector3d r = rotation.col(axis);
+    for (const double sign : {1.0, -1.0}) box.facets.push_back({sign * r, sign * r.dot(centre) + half_extents[axis]});
+    // The 4 edges along this axis, between the facets of the other two.
+    const int next = (axis + 1) % 3, last = (axis + 2) % 3;
+    const Vector3d p = rotation.col(next), q = rotation.col(last);
+    for (const double i : {1.0, -1.0})
+      for (const double j : {1.0, -1.0})
+        box.edges.push_back({centre + i * half_extents[next] * p + j * half_extents[last] * q - half_extents[axis] * r,
+                             2.0 * half_extents[axis] * r, i * p, j * q});
+  }
+  return box.bound();
+}
+
+// Whether an edge of A and an edge of B make a facet of A ⊕ (−B): the arcs of their
+// facets' normals on the unit sphere (B's negated) cross (Gregorius' test); a segment's
+// edge is the whole great circle orthogonal to it (at most one of them a segment's).
+bool minkowski_face(const Polytope::Edge& a, bool a_segment, const Polytope::Edge& b, bool b_segment) {
+  if (a_segment) return b.normal.dot(a.direction) * b.other_normal.dot(a.direction) < 0.0;
+  if (b_segment) return a.normal.dot(b.direction) * a.other_normal.dot(b.direction) < 0.0;
+  const Vector3d c = -b.normal, d = -b.other_normal;
+  const Vector3d bxa = a.other_normal.cross(a.normal), dxc = d.cross(c);
+  const double cba = c.dot(bxa), dba = d.dot(bxa), adc = a.normal.dot(dxc), bdc = a.other_normal.dot(dxc);
+  return cba * dba < 0.0 && adc * bdc < 0.0 && cba * bdc > 0.0;
+}
+
+// The penetration depth of two convex polytopes that meet (the shortest translation of the
+// second that separates them) by separating axes: the smallest overlap h_A(u) + h_B(−u)
+// over the facet normals u of A ⊕ (−B), which are those of A, those of B negated and the
+// cross products of the edge pairs that make a facet of it; no direction overlaps less than
+// the nearest facet. Exact, with no iteration to fail; the candidates that cannot attain
+// the smallest overlap are skipped (below). `along`: the translation's direction;
+// `deepest`: B's vertex deepest in A along it.
+struct Depth {
+  double depth;
+  Vector3d along, deepest;
+};
+Depth penetration(const Polytope& a, const Polytope& b) {
+  double depth = std::numeric_limits<double>::infinity();
+  Vector3d along = Vector3d::UnitZ();
+  const auto consider = [&](const Vector3d& u, double a_support, double b_support) {  // h_A(u), h_B(−u)
+    if (const double overlap = a_support + b_support; overlap < depth) depth = overlap, along = u;
+  };
+  // The facets of one against the other's vertices, the cheaper first; then the other's,
+  // each only if the first's ball comes within the best overlap yet of its plane (at the
+  // shortest translation that plane touches the translated polytope).
+  const auto a_facets = [&](bool prune) {
+    for (const Polytope::Facet& f : a.facets)
+      if (!prune || std::abs(f.normal.dot(b.centre) - f.support) <= b.radius + depth)
+        consider(f.normal, f.support, b.support(-f.normal));
+  };
+  const auto b_facets = [&](bool prune) {
+    for (const Polytope::Facet& f : b.facets)
+      if (!prune || std::abs(f.normal.dot(a.centre) - f.support) <= a.radius + depth)
+        consider(-f.normal, a.support(-f.normal), f.support);
+  };
+  if (a.facets.size() * b.vertices.size() <= b.facets.size() * a.vertices.size()) {
+    a_facets(false);
+    b_facets(true);
+  } else {
+    b_facets(false);
+    a_facets(true);
+  }
+  // The edge pairs, each edge only if it comes within the best overlap yet of the other's
+  // ball (at the shortest translation the two edges touch).
+  const auto near = [&](const Polytope& polytope, const Polytope& other) {
+    std::vector<const Polytope::Edge*> out;
+    for (const Polytope::Edge& e : polytope.edges)
+      if (point_segment(other.centre, e.from, e.from + e.direction).distance <= other.radius + depth) out.push_back(&e);
+    return out;
+  };
+  const std::vector<const Polytope::Edge*> a_edges = near(a, b), b_edges = near(b, a);
+  for (const Polytope::Edge* e : a_edges)
+    for (const Polytope::Edge* g : b_edges) {
+      const Vector3d cross = e->direction.cross(g->direction);
+      if (!minkowski_face(*e, a.segment, *g, b.segment) ||
+          !(cross.squaredNorm() > 1e-24 * e->direction.squaredNorm() * g->direction.squaredNorm()))
+        continue;
+      const Vector3d u = cross.normalized();
+      consider(u, a.support(u), b.support(-u));
+      consider(-u, a.support(-u), b.support(u));
+    }
+  const Vector3d* deepest = &b.vertices.front();
+  for (const Vector3d& v : b.vertices)
+    if (v.dot(along) < deepest->dot(along)) deepest = &v;
+  return {depth, along, *deepest};
+}
+
+// The signed distance and nearest points (object frame) of two convex shapes: FCL's shapes
+// for their distance apart, and `depth()`, their penetration as polytopes, asked only when
+// they meet.
+//
+// Apart, FCL's distance (libccd's GJK). Meeting, not FCL's signed distance: its EPA
+// (libccd_extension) asserts on degenerate polytopes and Debian's libfcl keeps its asserts,
+// so a pair such as the L-block's hull against the Barrett's palm box aborted the process
+// (`BoxHulls.MeetTheirDepthWhereFclsEpaAborted`). Nor fcl::collide's depth (libccd's MPR:
+// not the smallest, so its slope along its direction is not 1), libccd's own EPA (depths too
+// small) or FCL's GST_INDEP (wrong depths for its Convex shapes): the depth is
+// `penetration`'s.
 struct Nearest {
   double distance;
   Vector3d on_first, on_second;
   // Unit: translating the first shape along it increases the distance. Separated, the
-  // nearest points are apart along it; meeting (EPA), they are the points of each that
-  // lie deepest in the other, apart along minus it.
+  // nearest points are apart along it; meeting, on_second is the second's vertex deepest in
+  // the first and on_first that vertex moved out of it, apart along minus it.
   Vector3d direction;
 };
+template <class DepthOf>
 Nearest nearest(const fcl::CollisionGeometryd& first, const fcl::Transform3d& first_pose,
-                const fcl::CollisionGeometryd& second, const fcl::Transform3d& second_pose) {
-  fcl::DistanceRequestd request(true, true);  // nearest points, signed distance
+                const fcl::CollisionGeometryd& second, const fcl::Transform3d& second_pose, const DepthOf& depth) {
+  fcl::DistanceRequestd request(true);  // nearest points; a negative distance: they meet
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
   fcl::distance(&first, first_pose, &second, second_pose, request, result);
-  Nearest out{result.min_distance, result.nearest_points[0], result.nearest_points[1], Vector3d::UnitZ()};
-  const Vector3d apart = out.on_first - out.on_second;
-  if (const double length = apart.norm(); length > 0.0)
-    out.direction = (out.distance < 0.0 ? -apart : apart) / length;
-  return out;
+  if (const Vector3d apart = result.nearest_points[0] - result.nearest_points[1];
+      result.min_distance > 0.0 && apart.norm() > 0.0)
+    return {result.min_distance, result.nearest_points[0], result.nearest_points[1], apart.normalized()};
+  const Depth d = depth();
+  return {-d.depth, d.deepest + d.depth * d.along, d.deepest, -d.along};
 }
 
 // A segment as FCL's capsule of radius 0 (its axis z), or a sphere of radius 0 if a == b.
@@ -63,17 +227,44 @@ auto with_segment(const Vector3d& a, const Vector3d& b, const Visit& visit) {
 
 BoxPair pair_of(const Nearest& n) { return {n.distance, n.on_first, n.on_second, n.on_first, n.direction, 1.0}; }
 
-const fcl::Convex<double>& fcl_shape_of(const ConvexBody& body) {
+const FclConvexBody& fcl_body_of(const ConvexBody& body) {
   const auto* fcl_body = dynamic_cast<const FclConvexBody*>(&body);
   if (fcl_body == nullptr) throw std::logic_error("FCL's distances need a convex body of FCL's (FclConvexBody)");
-  return fcl_body->shape();
+  return *fcl_body;
+}
+
+// f(the hull at `pose` as a Polytope): its own, at the identity pose (an object's solid).
+template <class F>
+auto with_polytope(const FclConvexBody& body, const BodyPose& pose, const F& f) {
+  if (pose.a.isZero() && pose.rotation.isIdentity(0.0)) return f(body.polytope());
+  return f(body.polytope().placed(pose));
 }
 
 }  // namespace
 
 FclConvexBody::FclConvexBody(std::vector<Vector3d> vertices, std::vector<EdgeIndices> edges,
-                             std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes)
-    : ConvexBody(std::move(vertices), std::move(edges)), shape_(std::move(shape)), planes_(std::move(planes)) {}
+                             std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes,
+                             std::vector<std::array<int, 2>> edge_facets)
+    : ConvexBody(std::move(vertices), std::move(edges)),
+      shape_(std::move(shape)),
+      planes_(std::move(planes)),
+      edge_facets_(std::move(edge_facets)) {
+  if (edge_facets_.size() != this->edges().size()) throw std::invalid_argument("one pair of facets per edge");
+  for (const auto& pair : edge_facets_)
+    for (const int f : pair)
+      if (f < 0 || f >= planes_.cols()) throw std::invalid_argument("an edge's facet is not a facet");
+  auto polytope = std::make_shared<FclPolytope>();
+  polytope->vertices = this->vertices();
+  for (Eigen::Index f = 0; f < planes_.cols(); ++f) polytope->facets.push_back({planes_.col(f).head<3>(), -planes_(3, f)});
+  for (std::size_t e = 0; e < edge_facets_.size(); ++e) {
+    const Vector3d& from = polytope->vertices[this->edges()[e][0]];
+    polytope->edges.push_back({from, polytope->vertices[this->edges()[e][1]] - from,
+                               polytope->facets[static_cast<std::size_t>(edge_facets_[e][0])].normal,
+                               polytope->facets[static_cast<std::size_t>(edge_facets_[e][1])].normal});
+  }
+  polytope->bound();
+  polytope_ = std::move(polytope);
+}
 
 std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3Xd& points) {
   if (points.cols() < 4) throw std::invalid_argument("fewer than 4 points span no solid");
@@ -88,7 +279,7 @@ std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3
     vertices->push_back(points.col(static_cast<Eigen::Index>(v)));
   }
   auto faces = std::make_shared<std::vector<int>>();
-  std::vector<EdgeIndices> edges;
+  std::vector<std::pair<EdgeIndices, int>> edge_of_facet;  // each edge once for each of its two facets
   Eigen::Matrix4Xd planes(4, static_cast<Eigen::Index>(hull.facets().size()));
   for (const HullFacet& facet : hull.facets()) {
     planes.col(static_cast<Eigen::Index>(&facet - hull.facets().data())) << facet.normal.head<3>(), facet.offset;
@@ -108,14 +299,25 @@ std::shared_ptr<const FclConvexBody> FclConvexBody::hull_of(const Eigen::Matrix3
     for (std::size_t k = 0; k < around.size(); ++k) {
       faces->push_back(around[k].second);
       const int next = around[(k + 1) % around.size()].second;
-      edges.push_back({static_cast<std::uint32_t>(std::min(around[k].second, next)),
-                       static_cast<std::uint32_t>(std::max(around[k].second, next))});
+      edge_of_facet.push_back({{static_cast<std::uint32_t>(std::min(around[k].second, next)),
+                                static_cast<std::uint32_t>(std::max(around[k].second, next))},
+                               static_cast<int>(&facet - hull.facets().data())});
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::sort(edge_of_facet.begin(), edge_of_facet.end());
+  std::vector<EdgeIndices> edges;
+  std::vector<std::array<int, 2>> edge_facets;
+  for (std::size_t k = 0; k < edge_of_facet.size(); ++k) {
+    if (k > 0 && edge_of_facet[k].first == edge_of_facet[k - 1].first) {
+      edge_facets.back()[1] = edge_of_facet[k].second;
+      continue;
+    }
+    edges.push_back(edge_of_facet[k].first);
+    edge_facets.push_back({edge_of_facet[k].second, edge_of_facet[k].second});
+  }
   auto shape = std::make_shared<const fcl::Convex<double>>(vertices, static_cast<int>(hull.facets().size()), faces);
-  return std::make_shared<const FclConvexBody>(*vertices, std::move(edges), std::move(shape), std::move(planes));
+  return std::make_shared<const FclConvexBody>(*vertices, std::move(edges), std::move(shape), std::move(planes),
+                                               std::move(edge_facets));
 }
 
 SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const Vector3d& b) const {
@@ -129,7 +331,8 @@ SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const
     }
   }
   const Nearest n = with_segment(a, b, [&](const auto& segment, const fcl::Transform3d& at) {
-    return nearest(segment, at, *shape_, transform(pose.rotation, pose.a));
+    return nearest(segment, at, *shape_, transform(pose.rotation, pose.a),
+                   [&] { return with_polytope(*this, pose, [&](const Polytope& hull) { return penetration(segment_polytope(a, b), hull); }); });
   });
   const Vector3d axis = b - a;
   const double squared = axis.squaredNorm();
@@ -140,12 +343,23 @@ SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const
 BoxPair FclConvexBody::box(const BodyPose& pose, const Vector3d& centre, const Eigen::Matrix3d& rotation,
                            const Vector3d& half_extents) const {
   return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl::Boxd(2.0 * half_extents),
-                         transform(rotation, centre)));
+                         transform(rotation, centre),
+                         [&] {
+                           return with_polytope(*this, pose, [&](const Polytope& hull) {
+                             return penetration(hull, box_polytope(centre, rotation, half_extents));
+                           });
+                         }));
 }
 
 BoxPair FclConvexBody::convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const {
-  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl_shape_of(other),
-                         transform(other_pose.rotation, other_pose.a)));
+  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl_body_of(other).shape(),
+                         transform(other_pose.rotation, other_pose.a),
+                         [&] {
+                           return with_polytope(*this, pose, [&](const Polytope& hull) {
+                             return with_polytope(fcl_body_of(other), other_pose,
+                                                  [&](const Polytope& other_hull) { return penetration(hull, other_hull); });
+                           });
+                         }));
 }
 
 FclSolid::FclSolid(const Eigen::Matrix3Xd& points) : hull_(FclConvexBody::hull_of(points)) {

@@ -25,7 +25,8 @@ namespace reachgrasp {
 // 7: ContactRegion records along which of two directions its representatives lie.
 // 8: ReachWorkspace holds the bodies' bounding spheres.
 // 9: MultiStartIkSolver::LocalResult carries the grade of a local solve that has one.
-inline constexpr std::uint32_t kPluginAbiVersion = 9;
+// 10: FclConvexBody (reachgrasp_spatial) holds the two facets of each edge.
+inline constexpr std::uint32_t kPluginAbiVersion = 10;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {

@@ -1,9 +1,12 @@
 #pragma once
-// Convex shapes with FCL's signed distances (GJK and EPA, libccd), in reachgrasp_spatial: a
-// mesh as a convex body, the convex hull of its vertices (qhull), for a URDF hand's mesh
-// links; and a 3-D object's solid (spatial_problem.hpp), an FCL primitive or a hull.
+// Convex shapes with FCL's distances (libccd's GJK) and, where they meet, exact penetration
+// depths by separating axes, in reachgrasp_spatial: a mesh as a convex body, the convex hull
+// of its vertices (qhull), for a URDF hand's mesh links; and a 3-D object's solid
+// (spatial_problem.hpp), an FCL primitive or a hull.
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -16,6 +19,8 @@ class Convex;
 }
 
 namespace reachgrasp {
+
+struct FclPolytope;  // fcl_convex.cpp: the body as its depths read it
 
 class FclConvexBody final : public ConvexBody {
  public:
@@ -32,19 +37,26 @@ class FclConvexBody final : public ConvexBody {
   SegmentBox segment(const BodyPose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
 
   // planes: the facets' outward unit normals (rows 0-2) and offsets (row 3), n · x + b <= 0
-  // inside, body frame.
+  // inside, body frame; edge_facets: for each edge, the columns of its two facets. Throws
+  // std::invalid_argument when edge_facets does not name two facets for each edge.
   FclConvexBody(std::vector<Eigen::Vector3d> vertices, std::vector<EdgeIndices> edges,
-                std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes);
+                std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes,
+                std::vector<std::array<int, 2>> edge_facets);
   const fcl::Convex<double>& shape() const { return *shape_; }
+  const Eigen::Matrix4Xd& planes() const { return planes_; }
+  const std::vector<std::array<int, 2>>& edge_facets() const { return edge_facets_; }
+  const FclPolytope& polytope() const { return *polytope_; }
 
  private:
   std::shared_ptr<const fcl::Convex<double>> shape_;
   Eigen::Matrix4Xd planes_;
+  std::vector<std::array<int, 2>> edge_facets_;
+  std::shared_ptr<const FclPolytope> polytope_;
 };
 
-// A convex hull in the object frame as the object's solid: its queries are FCL's signed
-// distances to the query's shape (a segment as a capsule of radius 0), meeting: minus the
-// penetration depth (EPA); a point's as FclConvexBody::segment answers it. A convex body
+// A convex hull in the object frame as the object's solid: its queries are FCL's distances
+// to the query's shape (a segment as a capsule of radius 0), meeting: minus the penetration
+// depth; a point's as FclConvexBody::segment answers it. A convex body
 // of a query must be an FclConvexBody.
 class FclSolid final : public Solid {
  public:
