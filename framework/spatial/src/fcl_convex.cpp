@@ -247,20 +247,19 @@ FclConvexBody::FclConvexBody(std::vector<Vector3d> vertices, std::vector<EdgeInd
                              std::vector<std::array<int, 2>> edge_facets)
     : ConvexBody(std::move(vertices), std::move(edges)),
       shape_(std::move(shape)),
-      planes_(std::move(planes)),
-      edge_facets_(std::move(edge_facets)) {
-  if (edge_facets_.size() != this->edges().size()) throw std::invalid_argument("one pair of facets per edge");
-  for (const auto& pair : edge_facets_)
+      planes_(std::move(planes)) {
+  if (edge_facets.size() != this->edges().size()) throw std::invalid_argument("one pair of facets per edge");
+  for (const auto& pair : edge_facets)
     for (const int f : pair)
       if (f < 0 || f >= planes_.cols()) throw std::invalid_argument("an edge's facet is not a facet");
   auto polytope = std::make_shared<FclPolytope>();
   polytope->vertices = this->vertices();
   for (Eigen::Index f = 0; f < planes_.cols(); ++f) polytope->facets.push_back({planes_.col(f).head<3>(), -planes_(3, f)});
-  for (std::size_t e = 0; e < edge_facets_.size(); ++e) {
+  for (std::size_t e = 0; e < edge_facets.size(); ++e) {
     const Vector3d& from = polytope->vertices[this->edges()[e][0]];
     polytope->edges.push_back({from, polytope->vertices[this->edges()[e][1]] - from,
-                               polytope->facets[static_cast<std::size_t>(edge_facets_[e][0])].normal,
-                               polytope->facets[static_cast<std::size_t>(edge_facets_[e][1])].normal});
+                               polytope->facets[static_cast<std::size_t>(edge_facets[e][0])].normal,
+                               polytope->facets[static_cast<std::size_t>(edge_facets[e][1])].normal});
   }
   polytope->bound();
   polytope_ = std::move(polytope);

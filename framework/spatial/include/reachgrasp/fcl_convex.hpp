@@ -32,8 +32,8 @@ class FclConvexBody final : public ConvexBody {
               const Eigen::Vector3d& half_extents) const override;
   BoxPair convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const override;
 
-  // A point (a == b) inside the body is answered by its facet planes (minus the distance
-  // to the nearest), never by EPA, which a shape of no volume can make fail.
+  // A point (a == b) inside the body is answered by its facet planes alone (minus the
+  // distance to the nearest).
   SegmentBox segment(const BodyPose& pose, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
 
   // planes: the facets' outward unit normals (rows 0-2) and offsets (row 3), n · x + b <= 0
@@ -43,14 +43,11 @@ class FclConvexBody final : public ConvexBody {
                 std::shared_ptr<const fcl::Convex<double>> shape, Eigen::Matrix4Xd planes,
                 std::vector<std::array<int, 2>> edge_facets);
   const fcl::Convex<double>& shape() const { return *shape_; }
-  const Eigen::Matrix4Xd& planes() const { return planes_; }
-  const std::vector<std::array<int, 2>>& edge_facets() const { return edge_facets_; }
   const FclPolytope& polytope() const { return *polytope_; }
 
  private:
   std::shared_ptr<const fcl::Convex<double>> shape_;
   Eigen::Matrix4Xd planes_;
-  std::vector<std::array<int, 2>> edge_facets_;
   std::shared_ptr<const FclPolytope> polytope_;
 };
 
