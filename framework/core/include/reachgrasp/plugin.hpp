@@ -25,7 +25,7 @@ namespace reachgrasp {
 // 7: ContactRegion records along which of two directions its representatives lie.
 // 8: ReachWorkspace holds the bodies' bounding spheres.
 // 9: MultiStartIkSolver::LocalResult carries the grade of a local solve that has one.
-// 10: FclConvexBody (reachgrasp_spatial) holds the two facets of each edge.
+// 10: FclConvexBody (reachgrasp_spatial) holds its polytope for the depths of meeting shapes.
 inline constexpr std::uint32_t kPluginAbiVersion = 10;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
