@@ -150,5 +150,115 @@ TEST(MeshPrimitives, RefuseSizesAndCountsOutOfRange) {
   EXPECT_THROW(box_mesh(Vector3d(1, 0, 1), 2), std::invalid_argument);
 }
 
+// Scans as published (repair_mesh): a consistently inward mesh, faces wound against their
+// neighbours and small holes are made into the closed outward solid they mean, every
+// vertex keeping its number; a hole longer than max_hole, or nothing wrong, is left alone.
+class MeshRepairs : public ::testing::Test {
+ protected:
+  const TriangleMesh box = box_mesh(Vector3d(4, 3, 2), 3);  // 9 squares a face, 108 faces
+  const double volume = 24.0;
+  static void reverse(std::array<std::uint32_t, 3>& face) { std::swap(face[1], face[2]); }
+  // The vertices repair_mesh kept must be the ones it was given, in order.
+  void expect_numbers_kept(const TriangleMesh& repaired) const {
+    ASSERT_GE(repaired.vertices.cols(), box.vertices.cols());
+    EXPECT_EQ(repaired.vertices.leftCols(box.vertices.cols()), box.vertices);
+  }
+};
+
+TEST_F(MeshRepairs, ASoundMeshIsLeftAsItIs) {
+  TriangleMesh mesh = box;
+  EXPECT_TRUE(repair_mesh(mesh).empty());
+  EXPECT_EQ(mesh.faces, box.faces);
+}
+
+TEST_F(MeshRepairs, AMeshWoundInwardIsReversed) {
+  TriangleMesh mesh = box;
+  for (auto& face : mesh.faces) reverse(face);
+  ASSERT_NE(mesh_problem(mesh), std::nullopt);
+  const std::vector<std::string> notes = repair_mesh(mesh);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("wound inward"), std::string::npos) << notes[0];
+  EXPECT_EQ(mesh_problem(mesh), std::nullopt);
+  EXPECT_NEAR(enclosed_volume(mesh), volume, 1e-12);
+  expect_numbers_kept(mesh);
+}
+
+TEST_F(MeshRepairs, FacesWoundAgainstTheirNeighboursAreReWound) {
+  TriangleMesh mesh = box;
+  for (std::size_t f = 0; f < mesh.faces.size(); f += 7) reverse(mesh.faces[f]);  // 16 of 108, scattered
+  ASSERT_NE(mesh_problem(mesh), std::nullopt);
+  const std::vector<std::string> notes = repair_mesh(mesh);
+  EXPECT_EQ(mesh_problem(mesh), std::nullopt);
+  EXPECT_NEAR(enclosed_volume(mesh), volume, 1e-12);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("re-wound"), std::string::npos) << notes[0];
+  // Face 0 was among the reversed, so the breadth-first pass re-winds the other 92 to agree
+  // with it, and the whole is then reversed: the outcome is the box's own winding.
+  EXPECT_EQ(mesh.faces, box.faces);
+}
+
+TEST_F(MeshRepairs, ASmallHoleIsClosedByAFanRoundANewVertex) {
+  // Two triangles of one square of a face of a finer box: a hole of 4 edges in a plane,
+  // 2 (0.25 + 0.1875) = 0.875 round, 0.16 of the diagonal sqrt(29).
+  const TriangleMesh fine = box_mesh(Vector3d(4, 3, 2), 16);
+  TriangleMesh mesh = fine;
+  mesh.faces.erase(mesh.faces.begin() + 4, mesh.faces.begin() + 6);
+  ASSERT_NE(mesh_problem(mesh).value_or("").find("open"), std::string::npos);
+  const std::vector<std::string> notes = repair_mesh(mesh);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("closed 1 hole (4 edges)"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("new vertices " + std::to_string(fine.vertices.cols())), std::string::npos) << notes[0];
+  EXPECT_EQ(mesh_problem(mesh), std::nullopt);
+  ASSERT_EQ(mesh.vertices.cols(), fine.vertices.cols() + 1);
+  EXPECT_EQ(mesh.vertices.leftCols(fine.vertices.cols()), fine.vertices) << "every vertex keeps its number";
+  EXPECT_NEAR(enclosed_volume(mesh), volume, 1e-12) << "a planar hole's fan restores the volume";
+  EXPECT_EQ(mesh.faces.size(), fine.faces.size() + 2);
+}
+
+TEST_F(MeshRepairs, AHoleLongerThanMaxHoleStaysOpenAndTheWindingOfAnOpenMeshIsLeft) {
+  // One square of a face (its two triangles share their longest edge); the rest wound
+  // inward.
+  TriangleMesh mesh = box;
+  double round = 0.0, diagonal = 0.0;
+  for (const std::size_t f : {4, 5})
+    for (int e = 0; e < 3; ++e) {
+      const double length = (mesh.vertices.col(mesh.faces[f][e]) - mesh.vertices.col(mesh.faces[f][(e + 1) % 3])).norm();
+      round += length;
+      diagonal = std::max(diagonal, length);
+    }
+  const double fraction = (round - 2.0 * diagonal) / std::sqrt(29.0);  // of the box's diagonal
+  mesh.faces.erase(mesh.faces.begin() + 4, mesh.faces.begin() + 6);
+  for (auto& face : mesh.faces) reverse(face);
+  TriangleMesh kept = mesh;
+  EXPECT_TRUE(repair_mesh(kept, MeshRepair{0.99 * fraction}).empty());
+  EXPECT_NE(mesh_problem(kept).value_or("").find("open"), std::string::npos);
+  EXPECT_EQ(kept.faces, mesh.faces) << "an open part's volume says nothing of its winding";
+  const std::vector<std::string> notes = repair_mesh(mesh, MeshRepair{1.01 * fraction});
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("closed 1 hole (4 edges)"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[1].find("wound inward"), std::string::npos) << notes[1];
+  EXPECT_EQ(mesh_problem(mesh), std::nullopt);
+  EXPECT_NEAR(enclosed_volume(mesh), volume, 1e-12);
+  expect_numbers_kept(mesh);
+}
+
+TEST_F(MeshRepairs, EachPartIsWoundOutwardOnItsOwn) {
+  TriangleMesh mesh = box;
+  const TriangleMesh far = tetrahedron();
+  const auto offset = static_cast<std::uint32_t>(mesh.vertices.cols());
+  mesh.vertices.conservativeResize(3, offset + 4);
+  mesh.vertices.rightCols(4) = far.vertices.colwise() + Vector3d(10, 0, 0);
+  for (auto face : far.faces) {
+    for (auto& k : face) k += offset;
+    reverse(face);
+    mesh.faces.push_back(face);
+  }
+  const std::vector<std::string> notes = repair_mesh(mesh);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("reversed 1 of its 2 parts"), std::string::npos) << notes[0];
+  EXPECT_EQ(mesh_problem(mesh), std::nullopt);
+  EXPECT_NEAR(enclosed_volume(mesh), volume + 1.0 / 6.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace reachgrasp

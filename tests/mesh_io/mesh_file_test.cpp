@@ -59,6 +59,15 @@ class MeshFiles : public ::testing::Test {
     for (const auto& f : mesh.faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
     return dir / "box.ply";
   }
+  void expect_refusal(const fs::path& file, const std::string& words) {
+    std::string message;
+    try {
+      read_mesh_file(file);
+    } catch (const std::runtime_error& error) {
+      message = error.what();
+    }
+    EXPECT_NE(message.find(file.string() + words), std::string::npos) << "'" << words << "' in: " << message;
+  }
   static std::string refusal(const fs::path& file, double scale = 1.0) {
     try {
       read_closed_mesh_file(file, scale);
@@ -71,7 +80,7 @@ class MeshFiles : public ::testing::Test {
 
 TEST_F(MeshFiles, ObjStlAndPlyReadBackAsTheSameClosedSolid) {
   for (const fs::path& file : {obj(box, "box.obj"), stl(box), ply(box)}) {
-    const TriangleMesh read = read_closed_mesh_file(file, 10.0);
+    const TriangleMesh read = read_closed_mesh_file(file, 10.0).mesh;
     EXPECT_EQ(read.vertices.cols(), box.vertices.cols()) << file << ": the STL's corners joined";
     EXPECT_EQ(read.faces.size(), box.faces.size()) << file;
     EXPECT_NEAR(enclosed_volume(read), 1000.0 * 3.0, 1e-3) << file << " (2 x 1.5 x 1, scaled by 10)";
@@ -100,6 +109,68 @@ TEST_F(MeshFiles, BadFilesAreRefusedNamingThemAndWhatIsWrong) {
   expect(obj(inward, "inward.obj"), "inward");
   EXPECT_THROW(read_mesh_file(obj(box, "box.obj"), 0.0), std::invalid_argument);
   EXPECT_THROW(read_mesh_file(obj(box, "box.obj"), std::nan("")), std::invalid_argument);
+}
+
+// An OBJ keeps the file's numbers: vertex k is its k-th `v` line, whatever the order the
+// faces use them in, with texture and normal indices on the corners, polygons, negative
+// corners, and statements this reader ignores (a material library that does not exist
+// among them: it is never opened).
+TEST_F(MeshFiles, AnObjKeepsTheFilesVertexNumbers) {
+  // The box's vertices in reverse order, so that numbering by first use would differ.
+  const auto n = static_cast<std::uint32_t>(box.vertices.cols());
+  std::ofstream out(dir / "numbered.obj");
+  out << "# scanned\nmtllib missing.mtl\no part\n";
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d p = box.vertices.col(n - 1 - k);
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << " 0.5 0.5 0.5\nvt 0 0\nvn 0 0 1\n";
+  }
+  out << "usemtl skin\ns off\n";
+  for (std::size_t f = 0; f < box.faces.size(); ++f) {
+    const auto& face = box.faces[f];
+    const auto number = [&](std::uint32_t k) { return std::to_string(n - k); };  // 1-based, reversed
+    if (f % 3 == 0)
+      out << "f " << number(face[0]) << "/1/1 " << number(face[1]) << "//2 " << number(face[2]) << "/3\n";
+    else if (f % 3 == 1)  // counted back from the last v line (-1)
+      out << "f " << -static_cast<int>(face[0]) - 1 << " " << -static_cast<int>(face[1]) - 1 << " "
+          << -static_cast<int>(face[2]) - 1 << "\n";
+    else
+      out << "f " << number(face[0]) << " " << number(face[1]) << " " << number(face[2]) << "\n";
+  }
+  out.close();
+  const TriangleMesh read = read_closed_mesh_file(dir / "numbered.obj").mesh;
+  ASSERT_EQ(read.vertices.cols(), box.vertices.cols());
+  for (std::uint32_t k = 0; k < n; ++k) EXPECT_EQ(read.vertices.col(k), box.vertices.col(n - 1 - k)) << k;
+  ASSERT_EQ(read.faces.size(), box.faces.size());
+  for (std::size_t f = 0; f < box.faces.size(); ++f)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(read.faces[f][c], n - 1 - box.faces[f][c]) << f;
+
+  // A quad is split into a fan; bad corners name the line.
+  std::ofstream(dir / "quad.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  EXPECT_EQ(read_mesh_file(dir / "quad.obj").faces.size(), 2u);
+  std::ofstream(dir / "range.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\n\nf 1 2 4\n";
+  expect_refusal(dir / "range.obj", ":5: face corner '4': vertex out of range (3 vertices so far)");
+  std::ofstream(dir / "short.obj") << "v 0 0 0\nv 1 0 0\nf 1 2\n";
+  expect_refusal(dir / "short.obj", ":3: a face needs at least 3 corners, got 2");
+  std::ofstream(dir / "word.obj") << "v 0 zero 0\n";
+  expect_refusal(dir / "word.obj", ":1: vertex 1: expected three coordinates, got 'zero'");
+}
+
+// Repairs on the way in: with a MeshRepair, an inward-wound OBJ and one with a hole read as
+// closed solids whose first vertices are the file's; without one, both are refused.
+TEST_F(MeshFiles, RepairsMakeAScanAsPublishedClosed) {
+  TriangleMesh inward = box;
+  for (auto& f : inward.faces) std::swap(f[1], f[2]);
+  // One triangle of a finer box: a hole of 3 edges, 0.14 of the diagonal round.
+  const TriangleMesh fine = box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 16);
+  TriangleMesh holed = fine;
+  holed.faces.erase(holed.faces.begin());
+  for (const auto& [file, mesh] : {std::pair{obj(inward, "inward.obj"), box}, {obj(holed, "holed.obj"), fine}}) {
+    EXPECT_FALSE(refusal(file).empty()) << file;
+    const ClosedMeshFile read = read_closed_mesh_file(file, 1.0, MeshRepair{});
+    EXPECT_EQ(read.repairs.size(), 1u) << file;
+    EXPECT_EQ(read.mesh.vertices.leftCols(mesh.vertices.cols()), mesh.vertices) << file;
+    EXPECT_NEAR(enclosed_volume(read.mesh), 3.0, 1e-9) << file;
+  }
 }
 
 }  // namespace

@@ -365,6 +365,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("e1", option(&spec.e1), "superquadric: exponent along z, in (0, 2]")
         ("e2", option(&spec.e2), "superquadric: exponent round z, in (0, 2]")
         ("unit", option(&spec.unit), "mesh: the file's length unit, m | cm | mm | in (objects are in mm)")
+        ("repair", option(&spec.repair), "mesh: re-wind faces wound inward or inconsistently and close small holes (false: refuse such a mesh)")
+        ("max_hole", option(&spec.max_hole), "mesh: longest hole closed, its length round as a fraction of the bounding-box diagonal (>= 0)")
         ("bottom", option(&spec.bottom), "trapezium: bottom edge length")
         ("top", option(&spec.top), "trapezium: top edge length")
         ("a", option(&spec.a), "ellipse, superquadric: semi-axis along x")
@@ -445,6 +447,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // The object, then what depends on it and on the plugins together.
   if (spatial) {
     SpatialObject object = make_spatial_object(spec);
+    experiment.object_repairs = object.repairs;
     const auto make = variable_beside<SpatialProblemFactory>(REACHGRASP_SPATIAL_FILE, "reachgrasp_make_spatial_problem");
     try {
       experiment.problem = make(std::move(object.mesh), friction, std::move(object.description), std::move(object.solid));

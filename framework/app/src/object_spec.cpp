@@ -57,7 +57,7 @@ const std::vector<Shape>& shapes() {
       {"box", {"shape", "points", "width", "height", "depth"}},
       {"cylinder", {"shape", "points", "radius", "length"}},
       {"superquadric", {"shape", "points", "a", "b", "c", "e1", "e2"}},
-      {"mesh", {"shape", "points", "file", "unit", "scale"}},
+      {"mesh", {"shape", "points", "file", "unit", "scale", "repair", "max_hole"}},
   };
   return all;
 }
@@ -135,6 +135,9 @@ void validate(const ObjectSpec& spec) {
     require_length(spec, "scale", spec.scale);
     if (!millimetres_per(spec.unit))
       throw InputError(section(spec) + "unit = " + spec.unit + ": expected one of m, cm, mm, in");
+    if (!(std::isfinite(spec.max_hole) && spec.max_hole >= 0.0))
+      throw InputError(section(spec) + "max_hole = " + format_number(spec.max_hole) +
+                       ": expected a finite fraction >= 0 of the mesh's size");
   }
   if (is_spatial_shape(spec.shape) && spec.points > kMaxSpatialPoints)
     throw InputError(section(spec) + "points = " + std::to_string(spec.points) +
@@ -264,10 +267,20 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
     object.solid = std::make_shared<const Prism>(std::move(rim), spec.length);
     description = "cylinder radius " + format_number(spec.radius) + ", length " + format_number(spec.length);
   } else {
+    const std::optional<MeshRepair> repair =
+        spec.repair ? std::optional<MeshRepair>(MeshRepair{spec.max_hole}) : std::nullopt;
     try {
-      object.mesh = mesh_reader()(spec.file, *millimetres_per(spec.unit) * spec.scale);
+      ClosedMeshFile read = mesh_reader()(spec.file, *millimetres_per(spec.unit) * spec.scale, repair);
+      object.mesh = std::move(read.mesh);
+      object.repairs = std::move(read.repairs);
     } catch (const std::runtime_error& error) {
-      throw InputError(section(spec) + "file: " + error.what());
+      const std::string what = error.what();
+      std::string hint;
+      if (!spec.repair) hint = " ([object] repair = true re-winds faces and closes small holes)";
+      else if (what.find(": open: ") != std::string::npos)
+        hint = " (a hole longer round than [object] max_hole = " + format_number(spec.max_hole) +
+               " of the mesh's bounding-box diagonal is not closed)";
+      throw InputError(section(spec) + "file: " + what + hint);
     }
     if (spec.given_keys.count("points")) object.mesh = subdivide_mesh(std::move(object.mesh), spec.points);
     if (static_cast<std::size_t>(object.mesh.vertices.cols()) > kMaxSpatialPoints)
@@ -279,6 +292,7 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
   }
   object.mesh.vertices.colwise() -= centre_of_mass(object.mesh);
   description += ", " + std::to_string(object.mesh.vertices.cols()) + " points";
+  for (const std::string& note : object.repairs) description += "; " + note;
   return object;
 }
 

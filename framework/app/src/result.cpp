@@ -183,6 +183,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   json& obj = doc["object"];
   obj["description"] = problem.description();
   obj["torque_scale"] = problem.torque_scale();
+  if (!experiment.object_repairs.empty()) obj["repairs"] = experiment.object_repairs;
   if (const PlanarProblem* planar = problem.planar()) obj["thickness"] = planar->solid()->thickness();
   // A contour's points and normals as [x, y]; any other surface's as [x, y, z].
   const ContactSurface& surface = problem.surface();

@@ -93,6 +93,170 @@ std::optional<std::string> mesh_problem(const TriangleMesh& mesh) {
   return std::nullopt;
 }
 
+namespace {
+
+using Edge = std::pair<std::uint32_t, std::uint32_t>;  // lower index first
+
+// Each undirected edge's faces, with whether the face runs it from the lower index up.
+std::map<Edge, std::vector<std::pair<std::size_t, bool>>> edge_faces(const TriangleMesh& mesh) {
+  std::map<Edge, std::vector<std::pair<std::size_t, bool>>> edges;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = mesh.faces[f][e], b = mesh.faces[f][(e + 1) % 3];
+      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  return edges;
+}
+
+// Step 1 of repair_mesh: each face's part, faces re-wound to agree breadth-first.
+// Returns the number of faces re-wound; `part` gets each face's part.
+std::size_t orient_parts(TriangleMesh& mesh, std::vector<std::size_t>& part) {
+  const auto edges = edge_faces(mesh);
+  const std::size_t count = mesh.faces.size();
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  part.assign(count, kNone);
+  std::vector<char> flip(count, 0);
+  std::size_t flipped = 0, parts = 0;
+  for (std::size_t first = 0; first < count; ++first) {
+    if (part[first] != kNone) continue;
+    std::vector<std::size_t> members{first};
+    part[first] = parts;
+    bool orientable = true;
+    for (std::size_t next = 0; next < members.size(); ++next) {
+      const std::size_t f = members[next];
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = mesh.faces[f][e], b = mesh.faces[f][(e + 1) % 3];
+        const auto& users = edges.at({std::min(a, b), std::max(a, b)});
+        if (users.size() != 2) continue;
+        const bool up = (a < b) != static_cast<bool>(flip[f]);  // as f runs it once re-wound
+        const auto [g, g_up] = users[0].first == f ? users[1] : users[0];
+        const bool g_flip = g_up == up;  // the neighbour must run it the other way
+        if (part[g] == kNone) {
+          part[g] = parts;
+          flip[g] = g_flip;
+          members.push_back(g);
+        } else if (static_cast<bool>(flip[g]) != g_flip) {
+          orientable = false;
+        }
+      }
+    }
+    for (const std::size_t f : members) {
+      if (!orientable) flip[f] = 0;
+      if (!flip[f]) continue;
+      std::swap(mesh.faces[f][1], mesh.faces[f][2]);
+      ++flipped;
+    }
+    ++parts;
+  }
+  return flipped;
+}
+
+// Step 2: closes the boundary loops no longer than `longest`, each by a fan round a new
+// vertex at its centroid, whose faces join the part of the loop's first face. Returns the
+// closed loops' edge counts.
+std::vector<std::size_t> close_holes(TriangleMesh& mesh, std::vector<std::size_t>& part, double longest) {
+  std::map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::size_t>>> boundary;  // u -> (v, face) of u -> v
+  for (const auto& [edge, users] : edge_faces(mesh)) {
+    if (users.size() != 1) continue;
+    const auto [f, up] = users[0];
+    boundary[up ? edge.first : edge.second].push_back({up ? edge.second : edge.first, f});
+  }
+  std::vector<std::size_t> closed;
+  std::vector<Vector3d> added;
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  std::vector<std::size_t> parts;
+  for (auto& [start, outgoing] : boundary) {
+    while (!outgoing.empty()) {
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> loop;  // its edges u -> v
+      std::uint32_t u = start;
+      const std::size_t owner = part[outgoing.back().second];
+      bool traced = true;
+      do {
+        auto& out = boundary[u];
+        if (out.size() != 1 && u != start) traced = false;  // a vertex two holes share: ambiguous
+        if (out.empty() || !traced) break;
+        const std::uint32_t v = out.back().first;
+        out.pop_back();
+        loop.push_back({u, v});
+        u = v;
+      } while (u != start);
+      if (!traced || u != start) continue;
+      double perimeter = 0.0;
+      Vector3d centroid = Vector3d::Zero();
+      for (const auto& [a, b] : loop) {
+        perimeter += (vertex(mesh, b) - vertex(mesh, a)).norm();
+        centroid += vertex(mesh, a);
+      }
+      if (perimeter > longest) continue;
+      const auto centre = static_cast<std::uint32_t>(mesh.vertices.cols() + static_cast<Index>(added.size()));
+      added.push_back(centroid / static_cast<double>(loop.size()));
+      for (const auto& [a, b] : loop) {
+        faces.push_back({b, a, centre});
+        parts.push_back(owner);
+      }
+      closed.push_back(loop.size());
+    }
+  }
+  const Index old = mesh.vertices.cols();
+  mesh.vertices.conservativeResize(3, old + static_cast<Index>(added.size()));
+  for (std::size_t k = 0; k < added.size(); ++k) mesh.vertices.col(old + static_cast<Index>(k)) = added[k];
+  mesh.faces.insert(mesh.faces.end(), faces.begin(), faces.end());
+  part.insert(part.end(), parts.begin(), parts.end());
+  return closed;
+}
+
+}  // namespace
+
+std::vector<std::string> repair_mesh(TriangleMesh& mesh, const MeshRepair& options) {
+  std::vector<std::string> notes;
+  if (mesh.faces.empty() || mesh.vertices.cols() == 0 || !mesh.vertices.allFinite()) return notes;
+  for (const auto& face : mesh.faces)
+    for (const std::uint32_t k : face)
+      if (k >= static_cast<std::size_t>(mesh.vertices.cols())) return notes;  // mesh_problem names it
+  std::vector<std::size_t> part;
+  if (const std::size_t flipped = orient_parts(mesh, part))
+    notes.push_back("re-wound " + std::to_string(flipped) + " of " + std::to_string(mesh.faces.size()) +
+                    " faces to agree with their neighbours");
+  const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();
+  const Index before = mesh.vertices.cols();
+  if (options.max_hole > 0.0) {
+    const std::vector<std::size_t> closed = close_holes(mesh, part, options.max_hole * size);
+    if (!closed.empty()) {
+      std::string sizes;
+      for (const std::size_t edges : closed) sizes += (sizes.empty() ? "" : ", ") + std::to_string(edges);
+      notes.push_back("closed " + std::to_string(closed.size()) + (closed.size() == 1 ? " hole" : " holes") + " (" +
+                      sizes + " edges) by fans round new vertices " + std::to_string(before) +
+                      (closed.size() > 1 ? ".." + std::to_string(mesh.vertices.cols() - 1) : ""));
+    }
+  }
+  // 3. Each closed part wound outward: its volume, from one of its vertices (closed: the
+  // same from any point). A part still open is left for mesh_problem.
+  const std::size_t parts = part.empty() ? 0 : *std::max_element(part.begin(), part.end()) + 1;
+  std::vector<char> open(parts, 0);
+  for (const auto& [edge, users] : edge_faces(mesh))
+    if (users.size() == 1) open[part[users[0].first]] = 1;
+  std::vector<double> volume(parts, 0.0);
+  std::vector<std::uint32_t> origin(parts, 0);
+  std::vector<char> seen(parts, 0);
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    const auto& face = mesh.faces[f];
+    if (!seen[part[f]]) origin[part[f]] = face[0], seen[part[f]] = 1;
+    const Vector3d o = vertex(mesh, origin[part[f]]);
+    volume[part[f]] += (vertex(mesh, face[0]) - o).dot((vertex(mesh, face[1]) - o).cross(vertex(mesh, face[2]) - o));
+  }
+  std::size_t reversed = 0;
+  for (std::size_t p = 0; p < parts; ++p)
+    if (open[p]) volume[p] = 0.0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    if (volume[part[f]] < 0.0) std::swap(mesh.faces[f][1], mesh.faces[f][2]);
+  for (const double v : volume) reversed += v < 0.0;
+  if (reversed > 0)
+    notes.push_back(parts == 1 ? std::string("reversed every face: they were wound inward")
+                               : "reversed " + std::to_string(reversed) + " of its " + std::to_string(parts) +
+                                     " parts: they were wound inward");
+  return notes;
+}
+
 ContactSurface mesh_surface(const TriangleMesh& mesh) {
   if (const auto problem = mesh_problem(mesh)) throw std::invalid_argument("mesh: " + *problem);
   const Index n = mesh.vertices.cols();

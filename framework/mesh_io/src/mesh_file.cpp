@@ -1,5 +1,8 @@
 #include "reachgrasp/mesh_file.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,6 +13,8 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include "obj_file.hpp"
 
 namespace reachgrasp {
 
@@ -23,6 +28,9 @@ TriangleMesh read_mesh_file(const fs::path& file, double scale) {
   if (!fs::is_regular_file(file, error)) throw std::runtime_error(name + ": no such file, or not a regular file");
   if (const std::uintmax_t size = fs::file_size(file, error); error || size > kMaxMeshFileBytes)
     throw std::runtime_error(name + ": more than the " + std::to_string(kMaxMeshFileBytes) + " bytes allowed");
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".obj") return detail::read_obj_file(file, scale);
   Assimp::Importer importer;
   // Positions alone: without its other components (an STL's face normals, say) a corner
   // shared by several faces is one vertex once joined.
@@ -58,11 +66,12 @@ TriangleMesh read_mesh_file(const fs::path& file, double scale) {
   return mesh;
 }
 
-TriangleMesh read_closed_mesh_file(const fs::path& file, double scale) {
-  TriangleMesh mesh = read_mesh_file(file, scale);
-  if (const std::optional<std::string> problem = mesh_problem(mesh))
+ClosedMeshFile read_closed_mesh_file(const fs::path& file, double scale, const std::optional<MeshRepair>& repair) {
+  ClosedMeshFile read{read_mesh_file(file, scale), {}};
+  if (repair) read.repairs = repair_mesh(read.mesh, *repair);
+  if (const std::optional<std::string> problem = mesh_problem(read.mesh))
     throw std::runtime_error(file.string() + ": the mesh bounds no solid: " + *problem);
-  return mesh;
+  return read;
 }
 
 }  // namespace reachgrasp

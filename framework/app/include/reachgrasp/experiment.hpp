@@ -46,6 +46,9 @@ struct Experiment {
   // >= 0; in 3-D, cones of `edges` edges): a planar one (PlanarProblem, its solid the prism
   // of [object] thickness) or a 3-D mesh (SpatialProblem). Built once, shared read-only.
   std::shared_ptr<const GraspProblem> problem;
+  // What was repaired in a mesh file to make it bound a solid (repair_mesh), one sentence
+  // each: result.json's object.repairs, and a warning of the command.
+  std::vector<std::string> object_repairs;
   SearchOptions search;
   OutputOptions output;
   PluginPtr<Hand> hand;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/solid.hpp"
@@ -42,6 +43,8 @@ struct ObjectSpec {
   double b = 3.0;             // ellipse, superquadric: semi-axis along y, > 0
   double scale = 1.0;         // star: multiplies r(φ); mesh: object units per file unit (after `unit`); > 0
   std::string unit = "mm";    // mesh: the file's length unit, m | cm | mm | in, converted to mm
+  bool repair = true;         // mesh: re-wind and close small holes (mesh.hpp's repair_mesh), or refuse
+  double max_hole = MeshRepair{}.max_hole;  // mesh: longest hole closed, a fraction of the box diagonal, >= 0
   double p = 3.0;             // star: r(φ) = p / (1 + eps cos(m φ)), p > 0
   double eps = 0.5;           // star: 0 <= eps < 1
   int m = 3;                  // star: number of lobes, >= 1
@@ -92,11 +95,12 @@ bool is_spatial_shape(const std::string& shape);
 // mesh.hpp (a box's faces as grids; a sphere, a superquadric and a cylinder's side with
 // twice as many segments round z as along it, as near square as their sizes allow); a mesh
 // file read by reachgrasp_mesh_io (loaded for it alone), its coordinates times the unit's
-// millimetres and `scale`. InputError as make_object, a mesh file's naming the file and
+// millimetres and `scale`, repaired (`repair`, `max_hole`) or refused. InputError as make_object, a mesh file's naming the file and
 // what keeps its mesh from bounding a solid.
 struct SpatialObject {
   TriangleMesh mesh;
   std::string description;
+  std::vector<std::string> repairs;  // a mesh file's: what repair_mesh did, one sentence each
   // A sphere's and a box's exact solid (BallSolid, BoxSolid); null for the others, whose
   // solid is their mesh's convex hull (SpatialProblem).
   std::shared_ptr<const Solid> solid;

@@ -19,7 +19,8 @@ namespace reachgrasp {
 // n + μ (cos θ_j t + sin θ_j (n × t)), θ_j = 2πj/m), contact.cone_edges (m), and no
 // object.thickness (the mesh is the solid). 3: config's values are typed (numbers and
 // booleans as JSON numbers and booleans; an infinite number as its text), not all strings.
-inline constexpr int kResultSchemaVersion = 3;
+// 4: object.repairs (a mesh file's repairs, one sentence each), where it was repaired.
+inline constexpr int kResultSchemaVersion = 4;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.

@@ -31,6 +31,27 @@ struct TriangleMesh {
 // orientation); a vertex that no face uses; faces wound inward (negative enclosed volume).
 std::optional<std::string> mesh_problem(const TriangleMesh& mesh);
 
+// What repair_mesh may change in a scanned mesh as published.
+struct MeshRepair {
+  // Close boundary loops (holes) at most this long, as a fraction of the diagonal of the
+  // mesh's bounding box (0: none; a hole a fifth of the diagonal round is ~6 % of it across).
+  double max_hole = 0.2;
+};
+
+// Makes a mesh as published bound the solid it means, where that is unambiguous, and says
+// what it did, one sentence each (none: the mesh is unchanged):
+// 1. Orientation: within each connected part (faces joined by edges of two faces), faces
+//    are re-wound to agree with the part's first face, breadth-first; a part that cannot be
+//    (a Möbius band) is left as it is.
+// 2. Holes: every boundary loop (edges of one face, traced round) no longer than
+//    max_hole is closed by a fan of faces round a new vertex at its centroid. New vertices
+//    are numbered after the others, so every vertex keeps its number.
+// 3. Winding: each part whose enclosed volume (once closed) is negative is reversed; a
+//    part is taken as solid, never as a cavity of another.
+// Anything else (an edge of three faces, a hole too large, degenerate faces) is left for
+// mesh_problem to name.
+std::vector<std::string> repair_mesh(TriangleMesh& mesh, const MeshRepair& options = {});
+
 // The contact surface of a mesh that mesh_problem accepts (std::invalid_argument
 // otherwise, with its words): the vertices as points, each with the unit inward normal
 // (the negated sum of its faces' area-weighted outward normals), its neighbours the
