@@ -366,6 +366,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("e2", option(&spec.e2), "superquadric: exponent round z, in (0, 2]")
         ("unit", option(&spec.unit), "mesh: the file's length unit, m | cm | mm | in (objects are in mm)")
         ("repair", option(&spec.repair), "mesh: re-wind faces wound inward or inconsistently and close small holes (false: refuse such a mesh)")
+        ("solid", option(&spec.solid), "mesh: what the hand must not enter, mesh (the mesh itself, concavities free) | hull (its convex hull)")
         ("max_hole", option(&spec.max_hole), "mesh: longest hole closed, its length round as a fraction of the bounding-box diagonal (>= 0)")
         ("bottom", option(&spec.bottom), "trapezium: bottom edge length")
         ("top", option(&spec.top), "trapezium: top edge length")
@@ -450,7 +451,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     experiment.object_repairs = object.repairs;
     const auto make = variable_beside<SpatialProblemFactory>(REACHGRASP_SPATIAL_FILE, "reachgrasp_make_spatial_problem");
     try {
-      experiment.problem = make(std::move(object.mesh), friction, std::move(object.description), std::move(object.solid));
+      experiment.problem = make(std::move(object.mesh), friction, std::move(object.description), std::move(object.solid),
+                                object.solid_is_hull ? SpatialProblem::SolidKind::hull : SpatialProblem::SolidKind::mesh);
     } catch (const std::invalid_argument& error) {
       throw InputError(name + ": [object]: " + error.what());
     }

@@ -57,7 +57,7 @@ const std::vector<Shape>& shapes() {
       {"box", {"shape", "points", "width", "height", "depth"}},
       {"cylinder", {"shape", "points", "radius", "length"}},
       {"superquadric", {"shape", "points", "a", "b", "c", "e1", "e2"}},
-      {"mesh", {"shape", "points", "file", "unit", "scale", "repair", "max_hole"}},
+      {"mesh", {"shape", "points", "file", "unit", "scale", "repair", "max_hole", "solid"}},
   };
   return all;
 }
@@ -135,6 +135,8 @@ void validate(const ObjectSpec& spec) {
     require_length(spec, "scale", spec.scale);
     if (!millimetres_per(spec.unit))
       throw InputError(section(spec) + "unit = " + spec.unit + ": expected one of m, cm, mm, in");
+    if (spec.solid != "mesh" && spec.solid != "hull")
+      throw InputError(section(spec) + "solid = " + spec.solid + ": expected mesh (the mesh itself) or hull (its convex hull)");
     if (!(std::isfinite(spec.max_hole) && spec.max_hole >= 0.0))
       throw InputError(section(spec) + "max_hole = " + format_number(spec.max_hole) +
                        ": expected a finite fraction >= 0 of the mesh's size");
@@ -289,6 +291,7 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
                        (spec.given_keys.count("points") ? " once subdivided" : "") + ": expected at most " +
                        std::to_string(kMaxSpatialPoints));
     description = "mesh " + spec.file.string();
+    object.solid_is_hull = spec.solid == "hull";
   }
   object.mesh.vertices.colwise() -= centre_of_mass(object.mesh);
   description += ", " + std::to_string(object.mesh.vertices.cols()) + " points";

@@ -531,7 +531,7 @@ Prism::Distance Prism::polytope(BoxSearch& s, const Segments& segments, const Ve
 }
 
 Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-                           const Eigen::Vector3d& half_extents) const {
+                           const Eigen::Vector3d& half_extents, double) const {
   BoxSearch s{centre, half_extents, rotation};
   std::array<Eigen::Vector3d, 8> corners;
   for (int k = 0; k < 8; ++k)
@@ -556,7 +556,7 @@ Prism::Distance Prism::box(const Eigen::Vector3d& centre, const Eigen::Matrix3d&
       });
 }
 
-Prism::Distance Prism::convex(const ConvexBody& body, const BodyPose& pose) const {
+Prism::Distance Prism::convex(const ConvexBody& body, const BodyPose& pose, double) const {
   BoxSearch s{pose.a + pose.rotation * body.box_centre(), body.box_half_extents(), pose.rotation, &body, &pose};
   const auto place = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d { return pose.a + pose.rotation * v; };
   const std::vector<Eigen::Vector3d>& vertices = body.vertices();

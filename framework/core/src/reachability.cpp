@@ -30,15 +30,15 @@ CheckStatus status_of(bool on, bool applies, bool passed) {
   return passed ? CheckStatus::pass : CheckStatus::fail;
 }
 
-// The closest point of a body's core (its centre, axis or box) to the solid. A capsule's
-// axis is searched only nearer than `cutoff` (farther: distance +inf).
+// The closest point of a body's core (its centre, axis or box) to the solid, searched only
+// nearer than `cutoff` (farther: the solid may answer +inf).
 Solid::Distance solid_distance(const Solid& solid, const CollisionBody& body, const BodyPose& pose,
                                double cutoff = std::numeric_limits<double>::infinity()) {
   switch (body.shape) {
     case BodyShape::sphere: return solid.point(pose.a);
     case BodyShape::capsule: return solid.segment(pose.a, pose.b, cutoff);
-    case BodyShape::box: return solid.box(pose.a, pose.rotation, body.half_extents);
-    case BodyShape::convex: return solid.convex(*body.convex, pose);
+    case BodyShape::box: return solid.box(pose.a, pose.rotation, body.half_extents, cutoff);
+    case BodyShape::convex: return solid.convex(*body.convex, pose, cutoff);
   }
   throw std::logic_error("unknown body shape");
 }
@@ -114,12 +114,12 @@ double sphere_gap(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return (a.head<3>() - b.head<3>()).norm() - a[3] - b[3];
 }
 // A body and the solid: whether its sphere is farther than `distance` from the solid's
-// bounding box or else from the solid itself (sd of the centre: a point query is a
-// fraction of a segment's or a box's).
+// bounding box or else from the solid itself (a lower bound of the centre's sd: a point
+// query is a fraction of a segment's or a box's).
 bool sphere_clear_of(const Solid& solid, const Eigen::Vector4d& sphere, double distance) {
   const Vector3d centre = sphere.head<3>();
   const Vector3d outside = (centre - solid.upper()).cwiseMax(solid.lower() - centre).cwiseMax(0.0);
-  return outside.norm() - sphere[3] > distance || solid.point(centre).distance - sphere[3] > distance;
+  return outside.norm() - sphere[3] > distance || solid.point_bound(centre) - sphere[3] > distance;
 }
 
 // d/dq of dir · x for a point x of body k moving rigidly with it (one row).
@@ -283,39 +283,15 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   }
   report.normal = status_of(c.check_normal, normals_, normal_ok);
 
-  // 3, 5. The solid: fingertip depths, clearances of the other bodies.
-  bool depth_ok = true, object_ok = true;
-  if (has_bodies && solid_) {
-    for (std::size_t k = 0; k < bodies_.size(); ++k) {
-      const CollisionBody& body = bodies_[k];
-      const double core = solid_distance(*solid_, body, poses[k]).distance;
-      if (body.fingertip) {
-        FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
-        finger.penetration = body.radius - core;
-        const double excess = std::max(0.0, finger.penetration - c.penetration_tolerance);
-        depth_ok = depth_ok && excess == 0.0;
-        if (c.check_penetration) {
-          report.violation += excess;
-          finger.failed = finger.failed || excess > 0.0;
-        }
-        continue;
-      }
-      const double clearance = core - body.radius;
-      report.hand_object_clearance = fmin_nan(report.hand_object_clearance, clearance);
-      if (body.finger < 0) {
-        report.palm_clearance = fmin_nan(report.palm_clearance, clearance);
-      } else {
-        FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
-        finger.object_clearance = fmin_nan(finger.object_clearance, clearance);
-        if (c.check_hand_object) finger.failed = finger.failed || clearance < 0.0;
-      }
-      object_ok = object_ok && clearance >= 0.0;
-      if (c.check_hand_object) report.violation += std::max(0.0, -clearance);
-    }
-  }
-  report.penetration = status_of(c.check_penetration, has_bodies && solid_, depth_ok);
-  report.hand_object =
-      status_of(c.check_hand_object, solid_ && std::isfinite(report.hand_object_clearance), object_ok);
+  // 3, 5. The solid: fingertip depths, clearances of the other bodies, by the solid's
+  // guide; a configuration that passes every check is confirmed by the solid itself.
+  ObjectChecks object;
+  if (has_bodies && solid_) object = measure_object(solid_->guide(), poses, spheres, report);
+  const auto object_statuses = [&] {
+    report.penetration = status_of(c.check_penetration, has_bodies && solid_, object.depth_ok);
+    report.hand_object = status_of(c.check_hand_object, solid_ && std::isfinite(report.hand_object_clearance), object.clear);
+  };
+  object_statuses();
 
   // 4, 6. Between fingers. The clearances are exact minima, but a pair is measured only
   // if the gap of its bounding spheres, a lower bound of its clearance, is not positive
@@ -346,7 +322,54 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   const bool fingers_ok = pair_clearances(finger_pairs_, c.check_hand_self);
   report.fingertip_collision = status_of(c.check_fingertip_collision, has_bodies, tips_ok);
   report.hand_self = status_of(c.check_hand_self, !finger_pairs_.empty(), fingers_ok);
+  if (report.reachable() && has_bodies && solid_ && &solid_->guide() != solid_) {
+    report.violation -= object.violation;
+    object = measure_object(*solid_, poses, spheres, report);
+    report.violation += object.violation;
+    object_statuses();
+  }
   return report;
+}
+
+Reachability::ObjectChecks Reachability::measure_object(const Solid& solid, const std::vector<BodyPose>& poses,
+                                                        const std::vector<Eigen::Vector4d>& spheres,
+                                                        ReachReport& report) const {
+  const ReachCriterion& c = criterion_;
+  const Solid& guide = solid.guide();
+  ObjectChecks checks;
+  report.palm_clearance = report.hand_object_clearance = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < report.finger_count; ++i)
+    report.fingers[i].object_clearance = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const CollisionBody& body = bodies_[k];
+    // Confirming a guide's verdict, a body whose sphere is clear of the solid (a sound
+    // bound) keeps the guide's measure: only those that might meet it are asked again.
+    const bool clear = &guide != &solid && !body.fingertip && sphere_clear_of(guide, spheres[k], 0.0);
+    const double core = solid_distance(clear ? guide : solid, body, poses[k]).distance;
+    if (body.fingertip) {
+      FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
+      finger.penetration = body.radius - core;
+      const double excess = std::max(0.0, finger.penetration - c.penetration_tolerance);
+      checks.depth_ok = checks.depth_ok && excess == 0.0;
+      if (c.check_penetration) {
+        checks.violation += excess;
+        finger.failed = finger.failed || excess > 0.0;
+      }
+      continue;
+    }
+    const double clearance = core - body.radius;
+    report.hand_object_clearance = fmin_nan(report.hand_object_clearance, clearance);
+    if (body.finger < 0) {
+      report.palm_clearance = fmin_nan(report.palm_clearance, clearance);
+    } else {
+      FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];
+      finger.object_clearance = fmin_nan(finger.object_clearance, clearance);
+      if (c.check_hand_object) finger.failed = finger.failed || clearance < 0.0;
+    }
+    checks.clear = checks.clear && clearance >= 0.0;
+    if (c.check_hand_object) checks.violation += std::max(0.0, -clearance);
+  }
+  return checks;
 }
 
 bool Reachability::contacts_compatible(const ContactTargets& targets, std::string* why) const {
@@ -462,11 +485,12 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   if (with_jacobian && (bodies.jacobian.rows() != 6 * static_cast<Index>(bodies_.size()) || bodies.jacobian.cols() != variables))
     throw std::logic_error("the hand's body Jacobian has the wrong size");
   const double margin = 0.5 * c.penetration_tolerance;
+  const Solid* solid = solid_ ? &solid_->guide() : nullptr;  // the IK's stand-in (solid.hpp)
 
-  if (solid_ && c.check_penetration)
+  if (solid && c.check_penetration)
     for (Index i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(fingertip_body_[static_cast<std::size_t>(i)]);
-      const Solid::Distance core = solid_->point(bodies.poses[k].a);
+      const Solid::Distance core = solid->point(bodies.poses[k].a);
       hinge(bodies_[k].radius - core.distance - margin, [&](JacobianRow out) {
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });
@@ -475,15 +499,15 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   // apart has a zero hinge: no exact distance is needed.
   std::vector<Eigen::Vector4d>& spheres = workspace.bounding_spheres;
   bounding_spheres(bodies_, bodies.poses, spheres);
-  if (solid_ && c.check_hand_object)
+  if (solid && c.check_hand_object)
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       if (bodies_[k].fingertip) continue;
-      if (sphere_clear_of(*solid_, spheres[k], margin)) {
+      if (sphere_clear_of(*solid, spheres[k], margin)) {
         residuals[row++] = 0.0;
         continue;
       }
       // The hinge is zero once the core is margin + radius away.
-      const Solid::Distance core = solid_distance(*solid_, bodies_[k], bodies.poses[k], margin + bodies_[k].radius);
+      const Solid::Distance core = solid_distance(*solid, bodies_[k], bodies.poses[k], margin + bodies_[k].radius);
       hinge(margin - (core.distance - bodies_[k].radius), [&](JacobianRow out) {
         add_point_gradient(bodies, k, core.witness, core.slope * core.direction, -weight, out);
       });

@@ -39,12 +39,13 @@ Solid::Distance BallSolid::segment(const Vector3d& a, const Vector3d& b, double)
 
 // The centre's signed distance to the query (segment_box's, of a zero-length segment at the
 // centre), less the radius; translating the query moves the centre the other way.
-Solid::Distance BallSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) const {
+Solid::Distance BallSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents,
+                                double) const {
   const SegmentBox r = segment_box(Vector3d::Zero(), Vector3d::Zero(), centre, rotation, half_extents);
   return {r.distance - radius_, r.on_box, -r.direction, r.slope};
 }
 
-Solid::Distance BallSolid::convex(const ConvexBody& body, const BodyPose& pose) const {
+Solid::Distance BallSolid::convex(const ConvexBody& body, const BodyPose& pose, double) const {
   const SegmentBox r = body.segment(pose, Vector3d::Zero(), Vector3d::Zero());
   return {r.distance - radius_, r.on_box, -r.direction, r.slope};
 }
@@ -61,11 +62,12 @@ Solid::Distance BoxSolid::segment(const Vector3d& a, const Vector3d& b, double) 
   return from_segment(segment_box(a, b, Vector3d::Zero(), Eigen::Matrix3d::Identity(), half_));
 }
 
-Solid::Distance BoxSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) const {
+Solid::Distance BoxSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents,
+                               double) const {
   return from_pair(box_box(centre, rotation, half_extents, Vector3d::Zero(), Eigen::Matrix3d::Identity(), half_));
 }
 
-Solid::Distance BoxSolid::convex(const ConvexBody& body, const BodyPose& pose) const {
+Solid::Distance BoxSolid::convex(const ConvexBody& body, const BodyPose& pose, double) const {
   return from_pair(body.box(pose, Vector3d::Zero(), Eigen::Matrix3d::Identity(), half_));
 }
 

@@ -17,6 +17,7 @@
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/hand.hpp"
+#include "fcl_shapes.hpp"
 
 namespace reachgrasp {
 
@@ -78,12 +79,8 @@ namespace {
 
 using Polytope = FclPolytope;
 
-fcl::Transform3d transform(const Eigen::Matrix3d& rotation, const Vector3d& translation) {
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = rotation;
-  t.translation() = translation;
-  return t;
-}
+using detail::with_segment;
+using detail::fcl_transform;
 
 Polytope segment_polytope(const Vector3d& a, const Vector3d& b) {
   Polytope segment{{a, b}, {}, {{a, b - a, Vector3d::Zero(), Vector3d::Zero()}}, true};
@@ -215,16 +212,6 @@ Nearest nearest(const fcl::CollisionGeometryd& first, const fcl::Transform3d& fi
   return {-d.depth, d.deepest + d.depth * d.along, d.deepest, -d.along};
 }
 
-// A segment as FCL's capsule of radius 0 (its axis z), or a sphere of radius 0 if a == b.
-template <class Visit>
-auto with_segment(const Vector3d& a, const Vector3d& b, const Visit& visit) {
-  const Vector3d axis = b - a;
-  const double length = axis.norm();
-  if (!(length > 0.0)) return visit(fcl::Sphered(0.0), transform(Eigen::Matrix3d::Identity(), a));
-  const Eigen::Matrix3d rotation = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis / length).toRotationMatrix();
-  return visit(fcl::Capsuled(0.0, length), transform(rotation, 0.5 * (a + b)));
-}
-
 BoxPair pair_of(const Nearest& n) { return {n.distance, n.on_first, n.on_second, n.on_first, n.direction, 1.0}; }
 
 const FclConvexBody& fcl_body_of(const ConvexBody& body) {
@@ -330,7 +317,7 @@ SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const
     }
   }
   const Nearest n = with_segment(a, b, [&](const auto& segment, const fcl::Transform3d& at) {
-    return nearest(segment, at, *shape_, transform(pose.rotation, pose.a),
+    return nearest(segment, at, *shape_, fcl_transform(pose.rotation, pose.a),
                    [&] { return with_polytope(*this, pose, [&](const Polytope& hull) { return penetration(segment_polytope(a, b), hull); }); });
   });
   const Vector3d axis = b - a;
@@ -341,8 +328,8 @@ SegmentBox FclConvexBody::segment(const BodyPose& pose, const Vector3d& a, const
 
 BoxPair FclConvexBody::box(const BodyPose& pose, const Vector3d& centre, const Eigen::Matrix3d& rotation,
                            const Vector3d& half_extents) const {
-  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl::Boxd(2.0 * half_extents),
-                         transform(rotation, centre),
+  return pair_of(nearest(*shape_, fcl_transform(pose.rotation, pose.a), fcl::Boxd(2.0 * half_extents),
+                         fcl_transform(rotation, centre),
                          [&] {
                            return with_polytope(*this, pose, [&](const Polytope& hull) {
                              return penetration(hull, box_polytope(centre, rotation, half_extents));
@@ -351,8 +338,8 @@ BoxPair FclConvexBody::box(const BodyPose& pose, const Vector3d& centre, const E
 }
 
 BoxPair FclConvexBody::convex(const BodyPose& pose, const ConvexBody& other, const BodyPose& other_pose) const {
-  return pair_of(nearest(*shape_, transform(pose.rotation, pose.a), fcl_body_of(other).shape(),
-                         transform(other_pose.rotation, other_pose.a),
+  return pair_of(nearest(*shape_, fcl_transform(pose.rotation, pose.a), fcl_body_of(other).shape(),
+                         fcl_transform(other_pose.rotation, other_pose.a),
                          [&] {
                            return with_polytope(*this, pose, [&](const Polytope& hull) {
                              return with_polytope(fcl_body_of(other), other_pose,
@@ -375,12 +362,13 @@ Solid::Distance FclSolid::segment(const Vector3d& a, const Vector3d& b, double) 
   return {r.distance, r.on_segment, r.direction, r.slope};
 }
 
-Solid::Distance FclSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents) const {
+Solid::Distance FclSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents,
+                              double) const {
   const BoxPair r = hull_->box(BodyPose{}, centre, rotation, half_extents);
   return {r.distance, r.on_second, -r.direction, r.slope};
 }
 
-Solid::Distance FclSolid::convex(const ConvexBody& body, const BodyPose& pose) const {
+Solid::Distance FclSolid::convex(const ConvexBody& body, const BodyPose& pose, double) const {
   const BoxPair r = hull_->convex(BodyPose{}, body, pose);
   return {r.distance, r.on_second, -r.direction, r.slope};
 }

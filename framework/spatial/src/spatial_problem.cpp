@@ -12,6 +12,8 @@
 
 #include "reachgrasp/convex_hull.hpp"
 #include "reachgrasp/fcl_convex.hpp"
+#include "reachgrasp/format.hpp"
+#include "reachgrasp/mesh_solid.hpp"
 #include "reachgrasp/spatial_icr.hpp"
 
 namespace reachgrasp {
@@ -44,10 +46,15 @@ bool convex_mesh(const TriangleMesh& mesh) {
 }  // namespace
 
 SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::string description,
-                               std::shared_ptr<const Solid> solid)
+                               std::shared_ptr<const Solid> solid, SolidKind kind)
     : mesh_(std::move(mesh)), surface_(mesh_surface(mesh_)), friction_(friction), description_(std::move(description)),
       solid_(std::move(solid)) {
-  if (!solid_) {
+  if (!solid_ && kind == SolidKind::mesh) {
+    const auto itself = std::make_shared<const MeshSolid>(mesh_, MeshSolid::Options{});
+    description_ += "; its solid is the mesh itself (IK guided by a distance grid of spacing " +
+                    format_number(itself->spacing()) + " within " + format_number(itself->band()) + " of it)";
+    solid_ = itself;
+  } else if (!solid_) {
     solid_ = std::make_shared<const FclSolid>(mesh_.vertices);
     if (!convex_mesh(mesh_))
       description_ += "; not convex: its solid is its convex hull, and contacts in its hollows are out of reach";
@@ -86,7 +93,8 @@ IndependentContactRegions SpatialProblem::regions(const Grasp& seed, double qual
 
 extern "C" __attribute__((visibility("default"))) const reachgrasp::SpatialProblemFactory reachgrasp_make_spatial_problem =
     [](reachgrasp::TriangleMesh mesh, reachgrasp::FrictionModel friction, std::string description,
-       std::shared_ptr<const reachgrasp::Solid> solid) -> std::shared_ptr<const reachgrasp::GraspProblem> {
+       std::shared_ptr<const reachgrasp::Solid> solid,
+       reachgrasp::SpatialProblem::SolidKind kind) -> std::shared_ptr<const reachgrasp::GraspProblem> {
   return std::make_shared<const reachgrasp::SpatialProblem>(std::move(mesh), friction, std::move(description),
-                                                            std::move(solid));
+                                                            std::move(solid), kind);
 };

@@ -44,6 +44,7 @@ struct ObjectSpec {
   double scale = 1.0;         // star: multiplies r(φ); mesh: object units per file unit (after `unit`); > 0
   std::string unit = "mm";    // mesh: the file's length unit, m | cm | mm | in, converted to mm
   bool repair = true;         // mesh: re-wind and close small holes (mesh.hpp's repair_mesh), or refuse
+  std::string solid = "mesh";  // mesh: what the hand must not enter, mesh (the mesh itself) | hull (its convex hull)
   double max_hole = MeshRepair{}.max_hole;  // mesh: longest hole closed, a fraction of the box diagonal, >= 0
   double p = 3.0;             // star: r(φ) = p / (1 + eps cos(m φ)), p > 0
   double eps = 0.5;           // star: 0 <= eps < 1
@@ -101,9 +102,11 @@ struct SpatialObject {
   TriangleMesh mesh;
   std::string description;
   std::vector<std::string> repairs;  // a mesh file's: what repair_mesh did, one sentence each
-  // A sphere's and a box's exact solid (BallSolid, BoxSolid); null for the others, whose
-  // solid is their mesh's convex hull (SpatialProblem).
+  // A sphere's and a box's exact solid (BallSolid, BoxSolid), a cylinder's (its Prism);
+  // null for the others, whose solid SpatialProblem makes: a mesh file's as `solid` says,
+  // a superquadric's its mesh's convex hull (the mesh itself: it is convex).
   std::shared_ptr<const Solid> solid;
+  bool solid_is_hull = true;  // when solid is null: its hull (else the mesh itself)
 };
 SpatialObject make_spatial_object(const ObjectSpec& spec);
 

@@ -75,13 +75,15 @@ class Prism final : public Solid {
   // inside the box); direction and slope are the derivative of `distance` in the
   // translation of the box.
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-               const Eigen::Vector3d& half_extents) const override;
+               const Eigen::Vector3d& half_extents,
+               double cutoff = std::numeric_limits<double>::infinity()) const override;
 
   // A convex body at `pose` (convex_body.hpp), as box(): its edges for the box's (it has
   // no axes), its vertices for the corners and its own segment query for the prism's
   // edges, whose magnitude meeting is a penetration depth. Separated: the exact distance,
   // to the body's tolerance.
-  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
+  Distance convex(const ConvexBody& body, const BodyPose& pose,
+                  double cutoff = std::numeric_limits<double>::infinity()) const override;
 
  private:
   struct Edge {

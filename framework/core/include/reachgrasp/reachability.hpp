@@ -100,7 +100,11 @@ struct ReachWorkspace {
 
 // The criterion applied to one hand on one object. Immutable after construction and
 // thread-safe; hand and solid must outlive it. `solid` may be null (no object solid:
-// checks 3 and 5 do not apply).
+// checks 3 and 5 do not apply). Where the solid has a guide (Solid::guide: MeshSolid's
+// distance grid), the residuals and the checks of a configuration use it, and a
+// configuration that passes every check is judged again by the solid itself: what is
+// reported reachable is the solid's verdict, the measures of one that is not are the
+// guide's.
 class Reachability {
  public:
   // Throws std::logic_error if the hand's bodies are malformed (a finger with no or two
@@ -166,6 +170,15 @@ class Reachability {
     std::size_t first, second;
   };
   void validate_bodies();
+  // Checks 3 and 5 by `solid` (the solid or its guide) into the report's fingers and
+  // clearances: whether every fingertip is within its depth tolerance, whether every other
+  // body is clear, and their violation.
+  struct ObjectChecks {
+    bool depth_ok = true, clear = true;
+    double violation = 0.0;
+  };
+  ObjectChecks measure_object(const Solid& solid, const std::vector<BodyPose>& poses,
+                              const std::vector<Eigen::Vector4d>& spheres, ReachReport& report) const;
   // Finger i's tip radius, or 1 object unit for a tip without a body: the length that
   // turns a normal error into a distance.
   double tip_lever(std::size_t finger) const;

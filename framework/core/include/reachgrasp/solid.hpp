@@ -2,8 +2,8 @@
 // The object as a solid for the hand's collision checks (DESIGN §1.5, checks 3 and 5):
 // signed distances from it to points, segments, boxes and convex bodies. A planar object's
 // solid is its Prism (prism.hpp); a 3-D object's a BallSolid or a BoxSolid (below, exact
-// and closed form) or an FclSolid (reachgrasp_spatial's fcl_convex.hpp: a mesh's convex
-// hull, with FCL's distances).
+// and closed form), an FclSolid (reachgrasp_spatial's fcl_convex.hpp: a mesh's convex
+// hull, with FCL's distances) or a MeshSolid (mesh_solid.hpp: the mesh itself).
 
 #include <limits>
 
@@ -49,10 +49,22 @@ class Solid {
   virtual Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                            double cutoff = std::numeric_limits<double>::infinity()) const = 0;
   // The solid box centre + rotation·y, |y_k| <= half_extents(k) (rotation orthonormal).
+  // The cutoff of box and convex as segment's.
   virtual Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-                       const Eigen::Vector3d& half_extents) const = 0;
+                       const Eigen::Vector3d& half_extents,
+               double cutoff = std::numeric_limits<double>::infinity()) const = 0;
   // A convex body at `pose`.
-  virtual Distance convex(const ConvexBody& body, const BodyPose& pose) const = 0;
+  virtual Distance convex(const ConvexBody& body, const BodyPose& pose,
+                  double cutoff = std::numeric_limits<double>::infinity()) const = 0;
+
+  // A lower bound of sd(x), cheaper than point(x) where the solid has one: what pruning
+  // needs. The exact value by default.
+  virtual double point_bound(const Eigen::Vector3d& x) const { return point(x).distance; }
+  // The solid a local solver should query: this one, or a faster stand-in whose distances
+  // are close to this one's near its surface and continuous in the query (MeshSolid: its
+  // distance grid). Its verdicts are only a guide: a configuration it finds clear is
+  // confirmed with this solid's own queries (Reachability).
+  virtual const Solid& guide() const { return *this; }
 
   // An axis-aligned box that holds the solid.
   const Eigen::Vector3d& lower() const { return lower_; }
@@ -73,8 +85,10 @@ class BallSolid final : public Solid {
   Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double cutoff = std::numeric_limits<double>::infinity()) const override;
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-               const Eigen::Vector3d& half_extents) const override;
-  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
+               const Eigen::Vector3d& half_extents,
+               double cutoff = std::numeric_limits<double>::infinity()) const override;
+  Distance convex(const ConvexBody& body, const BodyPose& pose,
+                  double cutoff = std::numeric_limits<double>::infinity()) const override;
 
  private:
   double radius_;
@@ -89,8 +103,10 @@ class BoxSolid final : public Solid {
   Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double cutoff = std::numeric_limits<double>::infinity()) const override;
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-               const Eigen::Vector3d& half_extents) const override;
-  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
+               const Eigen::Vector3d& half_extents,
+               double cutoff = std::numeric_limits<double>::infinity()) const override;
+  Distance convex(const ConvexBody& body, const BodyPose& pose,
+                  double cutoff = std::numeric_limits<double>::infinity()) const override;
 
  private:
   Eigen::Vector3d half_;

@@ -64,8 +64,10 @@ class FclSolid final : public Solid {
   Distance segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    double cutoff = std::numeric_limits<double>::infinity()) const override;
   Distance box(const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
-               const Eigen::Vector3d& half_extents) const override;
-  Distance convex(const ConvexBody& body, const BodyPose& pose) const override;
+               const Eigen::Vector3d& half_extents,
+               double cutoff = std::numeric_limits<double>::infinity()) const override;
+  Distance convex(const ConvexBody& body, const BodyPose& pose,
+                  double cutoff = std::numeric_limits<double>::infinity()) const override;
 
  private:
   std::shared_ptr<const FclConvexBody> hull_;

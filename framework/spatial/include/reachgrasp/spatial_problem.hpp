@@ -21,13 +21,15 @@ class SpatialProblem final : public GraspProblem {
   // mesh_surface's normals and neighbours. friction: μ finite and >= 0, edges >= 3.
   // std::invalid_argument otherwise (a mesh's with mesh_problem's words).
   //
-  // solid: the object's exact solid (a primitive's, FclSolid), or null for the convex hull
-  // of the vertices: the mesh itself when it is convex (every face on the hull's boundary,
-  // to 1e-9 of its size); otherwise a conservative stand-in, which its hollows are part
-  // of (a fingertip there penetrates it: such contacts are out of reach), and the
-  // description says so.
+  // solid: the object's exact solid (a primitive's), or null for the one `kind` names:
+  // MeshSolid, the mesh itself (mesh_solid.hpp), or FclSolid, the convex hull of the
+  // vertices: the mesh itself when it is convex (every face on the hull's boundary, to
+  // 1e-9 of its size); otherwise a conservative stand-in, which its hollows are part of (a
+  // fingertip there penetrates it: such contacts are out of reach), and the description
+  // says so.
+  enum class SolidKind { mesh, hull };
   SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::string description,
-                 std::shared_ptr<const Solid> solid = nullptr);
+                 std::shared_ptr<const Solid> solid = nullptr, SolidKind kind = SolidKind::hull);
 
   const ContactSurface& surface() const override { return surface_; }
   const FrictionModel& friction() const override { return friction_; }
@@ -55,6 +57,7 @@ class SpatialProblem final : public GraspProblem {
 // a 3-D object (the experiment reader).
 using SpatialProblemFactory = std::shared_ptr<const GraspProblem> (*)(TriangleMesh mesh, FrictionModel friction,
                                                                       std::string description,
-                                                                      std::shared_ptr<const Solid> solid);
+                                                                      std::shared_ptr<const Solid> solid,
+                                                                      SpatialProblem::SolidKind kind);
 
 }  // namespace reachgrasp
