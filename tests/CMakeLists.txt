@@ -111,6 +111,14 @@ if(TARGET reachgrasp_mesh_io)
   gtest_discover_tests(mesh_io_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+# The mesh itself as the solid (reachgrasp_spatial's MeshSolid), on the project's meshes.
+if(TARGET reachgrasp_spatial AND TARGET reachgrasp_mesh_io)
+  add_executable(spatial_tests spatial/mesh_solid_test.cpp)
+  target_link_libraries(spatial_tests PRIVATE reachgrasp_spatial reachgrasp_mesh_io GTest::gtest_main)
+  target_compile_definitions(spatial_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
+  gtest_discover_tests(spatial_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # hands/urdf's convex mesh bodies (FCL) against the core's exact box distances.
 if(TARGET reachgrasp_spatial)
   add_executable(fcl_convex_tests urdf/fcl_convex_test.cpp)

@@ -225,6 +225,53 @@ TEST_F(SahReachability, AFingertip3mmInsideIsRejectedAsPenetration) {
   EXPECT_NEAR(report.fingers[0].penetration, 3.0, 0.1);
 }
 
+// A solid whose guide (Solid::guide) is another: its own queries are `exact`'s.
+class GuidedSolid final : public Solid {
+ public:
+  GuidedSolid(const Solid& exact, const Solid& guide) : exact_(exact), guide_(guide) {
+    lower_ = exact.lower().cwiseMin(guide.lower());
+    upper_ = exact.upper().cwiseMax(guide.upper());
+  }
+  Distance point(const Vector3d& x) const override { return exact_.point(x); }
+  Distance segment(const Vector3d& a, const Vector3d& b, double cutoff) const override { return exact_.segment(a, b, cutoff); }
+  Distance box(const Vector3d& c, const Eigen::Matrix3d& r, const Vector3d& h, double cutoff) const override {
+    return exact_.box(c, r, h, cutoff);
+  }
+  Distance convex(const ConvexBody& body, const BodyPose& pose, double cutoff) const override {
+    return exact_.convex(body, pose, cutoff);
+  }
+  const Solid& guide() const override { return guide_; }
+
+ private:
+  const Solid &exact_, &guide_;
+};
+
+// The guide judges, the solid confirms: a configuration the guide finds executable is
+// judged again by the solid itself (here the thumb is 3 mm inside the solid but not its
+// guide), while one the guide rejects keeps the guide's measures, and the IK's residuals
+// are the guide's.
+TEST_F(SahReachability, WhatTheGuideFindsExecutableTheSolidJudgesAgain) {
+  std::vector<Vector2d> contour = object_->points();
+  for (Vector2d& p : contour)
+    if (p.y() < -24.999) p.y() -= 3.0;
+  const Prism moved(contour, 20.0);
+  const GuidedSolid lenient(moved, *solid_), strict(*solid_, moved);
+  const Reachability confirmed(*hand_, &lenient, criterion_), guided(*hand_, &strict, criterion_);
+  const ReachReport by_solid = confirmed.evaluate(targets_, q_);
+  EXPECT_EQ(by_solid.failures(), "penetration");
+  EXPECT_NEAR(by_solid.fingers[0].penetration, 3.0, 0.1);
+  const ReachReport by_guide = guided.evaluate(targets_, q_);
+  EXPECT_EQ(by_guide.failures(), "penetration");
+  EXPECT_NEAR(by_guide.fingers[0].penetration, 3.0, 0.1);
+  ReachWorkspace workspace;
+  Eigen::VectorXd lenient_residuals(confirmed.residual_count()), strict_residuals(guided.residual_count());
+  confirmed.residuals(targets_, q_, lenient_residuals, nullptr, workspace);
+  guided.residuals(targets_, q_, strict_residuals, nullptr, workspace);
+  const auto hinges = [&](const Eigen::VectorXd& r) { return r.tail(r.size() - confirmed.objective_count()).norm(); };
+  EXPECT_EQ(hinges(lenient_residuals), 0.0) << "the lenient guide sees no penetration";
+  EXPECT_GT(hinges(strict_residuals), 10.0) << "the strict guide's thumb hinge, 10 x (3 - 0.5)";
+}
+
 TEST_F(SahReachability, ALinkThroughTheObjectIsRejectedAsHandObject) {
   // The rectangle with a thin spike grown from its boundary to just past the middle of one
   // phalanx (seen from above), as a prism thick enough to reach it: that link goes

@@ -58,6 +58,7 @@ class MeshSolid final : public Solid {
   // The guide's fine spacing and band, as used.
   double spacing() const;
   double band() const { return options_.band; }
+  double inner_band() const { return options_.inner_band; }
 
  private:
   // Meeting: minus the guide's depth, strictly negative.
