@@ -401,14 +401,24 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     require(friction.edges >= 3 && friction.edges <= 64, config, name, "contact", "edges",
             "a number of cone edges in 3..64");
   }
-  // Plugins.
+  // Plugins. The defaults suit the problem: an exact FC test fast in its dimension (the
+  // planar hull's facets; in R^6 the simplex method's LP), and the hand's own closed-form
+  // IK where it has one, else the fast generic solver.
   experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, includes, loader, config);
-  experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", "qhull", entries, name, includes, loader, config);
+  experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", spatial ? "simplex" : "facet_enumeration", entries,
+                                                          name, includes, loader, config);
   experiment.sampler = configure_plugin<BoxSampler>("sampler", "grid", entries, name, includes, loader, config);
-  experiment.ik = configure_plugin<IkSolver>("ik", "closed_form", entries, name, includes, loader, config);
+  experiment.ik = configure_plugin<IkSolver>("ik", experiment.hand->has_closed_form() ? "closed_form" : "lm", entries,
+                                             name, includes, loader, config);
   // [search]
   SearchOptions& search = experiment.search;
   search.interrupt = stop.interrupt();
+  // A hand with fingertip bodies is judged by the authors' targets by default: each
+  // fingertip within 1.5 mm of its contact (object units: mm), R <= 1.5 mm a finger.
+  if (!experiment.hand->collision_bodies().empty()) {
+    search.reach.finger_tolerance = kAuthorsFingerTolerance;
+    search.reach.reach_tolerance = kAuthorsFingerTolerance * static_cast<double>(experiment.hand->finger_count());
+  }
   std::string start;
   {
     po::options_description options("[search]");

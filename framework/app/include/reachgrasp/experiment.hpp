@@ -38,6 +38,11 @@ struct ConfigEntry {
   Type type = Type::text;
 };
 
+// The authors' distance target for a hand with fingertip bodies (mm): each fingertip, and
+// each sphere centre against p − r n, within this of its target; the default
+// finger_tolerance of such a hand, and n times it its reach_tolerance.
+inline constexpr double kAuthorsFingerTolerance = 1.5;
+
 // A parsed and validated experiment, with its plugins loaded and its object built.
 struct Experiment {
   std::filesystem::path file;
