@@ -44,9 +44,12 @@ const std::string kSolvers[] = {"ceres", "nlopt", "lm"};
 // The solvers the suite checks: the plugins, and lm once more with its option
 // watch_hinges off (its default is on). A case's plugin and options:
 const std::string kSolverCases[] = {"ceres", "nlopt", "lm", "lm_unwatched"};
+// The generic solvers try every starting posture here (starts = 0; their default is the
+// first 4, what a search needs): the round trips start from any configuration.
 std::pair<std::string, std::map<std::string, std::string>> solver_setup(const std::string& solver_case) {
-  if (solver_case == "lm_unwatched") return {"lm", {{"watch_hinges", "false"}}};
-  return {solver_case, {}};
+  if (solver_case == "lm_unwatched") return {"lm", {{"watch_hinges", "false"}, {"starts", "0"}}};
+  if (solver_case == "closed_form") return {solver_case, {}};
+  return {solver_case, {{"starts", "0"}}};
 }
 
 struct HandCase {

@@ -413,6 +413,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // [search]
   SearchOptions& search = experiment.search;
   search.interrupt = stop.interrupt();
+  std::set<std::string> search_given;
   // A hand with fingertip bodies is judged by the authors' targets by default: each
   // fingertip within 1.5 mm of its contact (object units: mm), R <= 1.5 mm a finger.
   if (!experiment.hand->collision_bodies().empty()) {
@@ -440,9 +441,11 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("max_starts", option(&search.max_starts), "starting FC grasps, at most")
         ("start_candidates", option(&search.start_candidates), "random FC grasps to pick each start from")
         ("restart_after", option(&search.restart_after), "restart once a start's walk has computed this many ICRS without a lower merit (0: never)")
-        ("start", po::value(&start)->default_value("random"),
-         "first start 'i,j,...' in finger order, or 'random' (the best-epsilon random FC grasp)");
-    store_section("search", options, entries, config);
+        ("hand_starts", option(&search.hand_starts), "start = hand: best-margin candidates the hand is closed onto")
+        ("start", po::value(&start)->default_value(spatial ? "hand" : "random"),
+         "first start 'i,j,...' in finger order, 'random' (the best-margin random FC grasp) or 'hand' (the candidate the "
+         "hand reaches best once closed onto the surface; 3-D objects, the default there)");
+    search_given = store_section("search", options, entries, config);
     if (const std::optional<OptionProblem> problem = search.problem())
       throw InputError(location_of(config, name, "search", problem->key) + ": " + problem->message);
   }
@@ -469,7 +472,16 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   } else {
     experiment.problem = std::make_shared<const PlanarProblem>(make_object(spec, stop), friction.mu, spec.thickness);
   }
-  if (!start.empty() && start != "random") {
+  if (start == "hand") {
+    require(spatial, config, name, "search", "start", "random or contacts for a planar object (hand closes onto 3-D surfaces)");
+    search.start_choice = SearchOptions::StartChoice::hand;
+    // A walk from a hand-closed start that stagnates gives way to the next such start.
+    if (!search_given.count("restart_after")) {
+      search.restart_after = kHandStartRestartAfter;
+      for (ConfigEntry& entry : config)
+        if (entry.section == "search" && entry.key == "restart_after") entry.value = std::to_string(search.restart_after);
+    }
+  } else if (!start.empty() && start != "random") {
     const std::string where = location_of(config, name, "search", "start");
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.problem->size(), where);

@@ -85,4 +85,10 @@ void ContactSurface::set_tangents() {
   }
 }
 
+std::size_t ContactSurface::nearest(const Eigen::Vector3d& x) const {
+  Eigen::Index best = 0;
+  (points_.colwise() - x).colwise().squaredNorm().minCoeff(&best);
+  return static_cast<std::size_t>(best);
+}
+
 }  // namespace reachgrasp

@@ -42,6 +42,7 @@ std::optional<OptionProblem> SearchOptions::problem() const {
   if (!(max_seconds > 0.0)) return OptionProblem{"max_seconds", "expected a number > 0"};
   if (max_starts == 0) return OptionProblem{"max_starts", "expected an integer >= 1"};
   if (start_candidates == 0) return OptionProblem{"start_candidates", "expected an integer >= 1"};
+  if (hand_starts == 0) return OptionProblem{"hand_starts", "expected an integer >= 1"};
   return std::nullopt;
 }
 
@@ -341,6 +342,7 @@ class Search {
         pool_.push_back({grasp, quality.epsilon});
       }
       if (pool_.empty()) return std::nullopt;
+      if (options_.start_choice == SearchOptions::StartChoice::hand && !planar_) return close_hand_onto_best();
       // The best ε (the first drawn on ties); the pool never holds more than start_candidates.
       const auto best = std::max_element(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) {
         return a.epsilon < b.epsilon;
@@ -351,6 +353,47 @@ class Search {
       ++result_.fc_calls;
       if (problem_.evaluate(fc_test_, chosen).status == FcStatus::force_closure) return chosen;
     }
+  }
+
+  // start_choice hand: the hand closed onto the hand_starts best-margin candidates of the
+  // pool (they leave it), each in turn solved, its fingertips moved to the surface vertices
+  // nearest to them and solved again, until they stay or after kClosings solves. The
+  // force-closure grasp of least merit met (outside the boxes, its contacts touchable at
+  // once) is the start; failing one, the best-margin candidate.
+  static constexpr int kClosings = 4;
+  Grasp close_hand_onto_best() {
+    std::sort(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) { return a.epsilon > b.epsilon; });
+    const std::size_t seeds = std::min(options_.hand_starts, pool_.size());
+    std::optional<Grasp> best;
+    double best_merit = std::numeric_limits<double>::infinity();
+    FingertipKinematics kinematics;
+    ContactTargets targets;
+    current_assignment_ = 0;
+    for (std::size_t s = 0; s < seeds; ++s) {
+      Grasp grasp = pool_[s].grasp;
+      Eigen::VectorXd warm;
+      for (int closing = 0; closing < kClosings; ++closing) {
+        const IkResult& ik = cost(grasp, warm.size() ? &warm : nullptr);
+        if (ik.merit() < best_merit && (closing == 0 || is_force_closure(grasp))) best = grasp, best_merit = ik.merit();
+        if (reachable(ik)) break;
+        hand_.forward_kinematics(ik.variables, kinematics, false);
+        Grasp touched;
+        for (Eigen::Index i = 0; i < kinematics.positions.cols(); ++i) touched.push_back(surface_.nearest(kinematics.positions.col(i)));
+        fill_contact_targets(surface_, touched, targets);
+        if (touched == grasp || covered(touched, 0, boxes_.size()) || !reachability_.contacts_compatible(targets)) break;
+        warm = ik.variables;
+        grasp = touched;
+      }
+      if (best_merit == 0.0) break;
+    }
+    if (!best) best = pool_.front().grasp;
+    pool_.erase(pool_.begin(), pool_.begin() + static_cast<std::ptrdiff_t>(seeds));
+    return *best;
+  }
+
+  bool is_force_closure(const Grasp& grasp) {
+    ++result_.fc_calls;
+    return problem_.evaluate(fc_test_, grasp).status == FcStatus::force_closure;
   }
 
   void explore_from_start(std::size_t start) {

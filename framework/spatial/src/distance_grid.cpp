@@ -351,10 +351,16 @@ Solid::Distance DistanceGrid::convex(const ConvexBody& body, const BodyPose& pos
     if (v < best) best = v, best_point = x;
   };
   for (const Vector3d& v : body.vertices()) consider(pose.a + pose.rotation * v);
+  // Each edge's inner points, striding as a segment's samples do.
   for (const auto& [from, to] : body.edges()) {
     const Vector3d a = pose.a + pose.rotation * body.vertices()[from], b = pose.a + pose.rotation * body.vertices()[to];
-    const int intervals = static_cast<int>(std::ceil((b - a).norm() / spacing_));
-    for (int j = 1; j < intervals; ++j) consider(a + (static_cast<double>(j) / intervals) * (b - a));
+    const double length = (b - a).norm();
+    for (double along = spacing_; along < length;) {
+      const Vector3d x = a + (along / length) * (b - a);
+      const double v = level(x);
+      if (v < best) best = v, best_point = x;
+      along += std::max(spacing_, v - std::min(best, cutoff));
+    }
   }
   return best >= cutoff ? far(best_point) : point(best_point);
 }

@@ -42,6 +42,9 @@ struct ConfigEntry {
 // each sphere centre against p − r n, within this of its target; the default
 // finger_tolerance of such a hand, and n times it its reach_tolerance.
 inline constexpr double kAuthorsFingerTolerance = 1.5;
+// restart_after's default with start = hand (a 3-D object's default): a walk that goes this
+// many ICRS without a lower merit gives way to the next hand-closed start.
+inline constexpr std::size_t kHandStartRestartAfter = 5;
 
 // A parsed and validated experiment, with its plugins loaded and its object built.
 struct Experiment {

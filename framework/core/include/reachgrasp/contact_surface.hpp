@@ -45,6 +45,8 @@ class ContactSurface {
   std::span<const std::uint32_t> neighbours(std::size_t k) const {
     return {adjacency_.data() + first_[k], adjacency_.data() + first_[k + 1]};
   }
+  // The point nearest to x (the lowest index on ties; a linear scan). Requires size() > 0.
+  std::size_t nearest(const Eigen::Vector3d& x) const;
   // Whether it was made as a contour: its graph is the ring, its points in z = 0.
   bool is_contour() const { return contour_; }
 

@@ -57,7 +57,10 @@ class MultiStartIkSolver : public IkSolver {
 
  private:
   int max_iterations_;
-  int starts_ = 0;
+  // The warm start (a walk's parent grasp's configuration) and the hand's first 4
+  // postures: trying every posture at every grasp cost the SAH 12 solves an evaluation on
+  // the YCB scans, and found fewer grasps in 10 s.
+  int starts_ = 4;
 };
 
 }  // namespace reachgrasp

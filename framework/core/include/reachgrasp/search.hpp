@@ -36,6 +36,15 @@ struct SearchOptions {
   double max_seconds = 60.0;            // wall time of the search (s), > 0
   std::size_t max_starts = 10;          // starting FC grasps (graspable regions explored), >= 1
   std::size_t start_candidates = 100;   // random FC grasps drawn to pick a start from (best ε), >= 1
+  // How a start is picked when none is given (DESIGN §1.6 step 1): the best-margin
+  // candidate (random), or, by default on a 3-D object, the candidate the hand reaches
+  // best once closed onto the surface (hand: of the hand_starts best-margin candidates,
+  // each is solved, its fingertips are moved to the surface vertices nearest to them and
+  // solved again, up to 4 times; the force-closure grasp of least merit met this way is
+  // the start).
+  enum class StartChoice { random, hand };
+  StartChoice start_choice = StartChoice::random;
+  std::size_t hand_starts = 8;          // start_choice hand: candidates the hand is closed onto, >= 1
   // A start whose walk has computed this many ICRS in a row without evaluating a grasp of
   // lower merit than its best so far is abandoned, and the search restarts (DESIGN §1.6
   // step 4, on stagnation instead of exhaustion); 0: never (the paper's walk).
