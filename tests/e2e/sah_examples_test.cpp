@@ -163,6 +163,29 @@ TEST_P(SahSpatialExample, WalksToAGraspTheRealHandCanExecute) {
 INSTANTIATE_TEST_SUITE_P(Spatial, SahSpatialExample,
                          ::testing::Values("sphere_sah", "box_sah", "cylinder_sah", "torus_sah", "l_block_sah"));
 
+// The scanned YCB objects with the SAH and only [object] and [hand] (experiments/ycb): a
+// grasp found within a minute (experiments/bench/ycb_defaults.ini measures the rate and
+// speed at 10 s) that this test's own geometry finds executable against the reported mesh
+// itself, not its hull.
+class SahYcb : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(SahYcb, FindsAGraspTheRealHandCanExecuteOnTheScanItself) {
+  const auto& [object, seed] = GetParam();
+  const std::string name = object + "_sah";
+  const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/ycb/" + name + ".ini",
+                                        {"--set", "search.seed=" + std::to_string(seed), "--set", "search.max_seconds=60"},
+                                        name + std::to_string(seed));
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  EXPECT_NE(r["object"]["description"].get<std::string>().find("its solid is the mesh itself"), std::string::npos);
+  expect_executable(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scans, SahYcb,
+                         ::testing::Combine(::testing::Values("mustard", "drill", "banana"), ::testing::Values(1)),
+                         [](const auto& info) { return std::get<0>(info.param) + "_" + std::to_string(std::get<1>(info.param)); });
+
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
 // hands/sah walks to: the same status and contacts as hands/sah with the same exact
 // thumb frame (rigid_thumb; with sah.md's printed one, ex5 ends 1-4 points away), and a

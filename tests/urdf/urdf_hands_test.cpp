@@ -177,6 +177,7 @@ struct HandCase {
   std::string hand, shape;
   bool spatial = false;  // experiments/3d/<shape>_<hand>.ini
   bool walks = false;    // its start is one the hand does not reach (its file says so)
+  int ycb_seed = 0;      // > 0: experiments/ycb/<shape>_<hand>.ini (a scan, only [object] and [hand]) at this seed
 };
 void PrintTo(const HandCase& c, std::ostream* os) { *os << c.hand << "_" << c.shape; }
 
@@ -185,13 +186,15 @@ class UrdfHand : public ::testing::TestWithParam<HandCase> {};
 TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   const HandCase& c = GetParam();
   const std::string name = c.spatial ? c.shape + "_" + c.hand : c.hand + "_" + c.shape;
-  const RunOutcome run = run_experiment(
-      std::string(REACHGRASP_SOURCE_DIR) + (c.spatial ? "/experiments/3d/" : "/experiments/urdf/") + name + ".ini", {}, name);
+  const std::string folder = c.ycb_seed ? "/experiments/ycb/" : c.spatial ? "/experiments/3d/" : "/experiments/urdf/";
+  std::vector<std::string> extra;
+  if (c.ycb_seed) extra = {"--set", "search.seed=" + std::to_string(c.ycb_seed), "--set", "search.max_seconds=60"};
+  const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + folder + name + ".ini", extra, name);
   ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found");
   // An experiment that gives its start gives one the hand cannot reach: the walk must run.
-  if (r["config"]["search"]["start"] != "random" || c.walks)
+  if ((r["config"]["search"]["start"] != "random" && r["config"]["search"]["start"] != "hand") || c.walks)
     EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start: the walk was not exercised";
   const json& grasp = r["grasp"];
   const json& reported = grasp["hand"];
@@ -331,7 +334,14 @@ INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                                            HandCase{"barrett", "sphere", true, true}, HandCase{"barrett", "box", true},
                                            HandCase{"barrett", "cylinder", true},
                                            HandCase{"barrett", "torus", true, true},
-                                           HandCase{"barrett", "l_block", true, true}),
+                                           HandCase{"barrett", "l_block", true, true},
+                                           // The YCB scans with only [object] and [hand], against the mesh itself.
+                                           HandCase{"allegro", "mustard", true, false, 1},
+                                           HandCase{"allegro", "drill", true, false, 1},
+                                           HandCase{"allegro", "banana", true, false, 1},
+                                           HandCase{"barrett", "mustard", true, false, 1},
+                                           HandCase{"barrett", "drill", true, false, 1},
+                                           HandCase{"barrett", "banana", true, false, 1}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
 
 }  // namespace
