@@ -186,6 +186,45 @@ INSTANTIATE_TEST_SUITE_P(Scans, SahYcb,
                          ::testing::Combine(::testing::Values("mustard", "drill", "banana"), ::testing::Values(1)),
                          [](const auto& info) { return std::get<0>(info.param) + "_" + std::to_string(std::get<1>(info.param)); });
 
+// A grasp that needs a concavity: on a mug of this project's making (experiments/3d/
+// mug_sah.ini), the SAH finds a grasp with a fingertip inside the cup, which this test's
+// geometry finds executable against the mesh itself. The mug's convex hull holds the
+// cylinder of the cup's outer wall, so that fingertip would be inside the hull by more than
+// its radius: refused there. With solid = hull, the search's grasp has no contact inside.
+TEST(SahMug, AFingerInsideTheCupIsExecutableOnTheMeshAndOutOfBoundsOfItsHull) {
+  const std::string file = std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/mug_sah.ini";
+  const RunOutcome run = run_experiment(file, {}, "mug_sah");
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  expect_executable(r);
+  // The cup's axis: the centre of its rim, the highest vertices (the handle is lower).
+  const json& points = r["object"]["points"];
+  double top = -INFINITY, bottom = INFINITY;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    top = std::max(top, vector_at(points, k).z()), bottom = std::min(bottom, vector_at(points, k).z());
+  Vector3d axis = Vector3d::Zero();
+  int rim = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (vector_at(points, k).z() > top - 1e-6) axis += vector_at(points, k), ++rim;
+  axis /= rim;
+  const auto in_cup = [&](const Vector3d& x, double margin) {
+    const Vector3d radial(x.x() - axis.x(), x.y() - axis.y(), 0.0);
+    return radial.norm() < 55.0 - margin && x.z() < top - margin && x.z() > bottom + 5.0 + margin;  // the cavity
+  };
+  int tips_inside = 0;
+  const json& centres = r["grasp"]["hand"]["sphere_centres"];
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vector3d centre(centres[3 * i], centres[3 * i + 1], centres[3 * i + 2]);
+    tips_inside += in_cup(centre, 0.0);  // in the cavity, so inside the hull by more than 10 mm
+  }
+  EXPECT_GE(tips_inside, 1) << "no fingertip in the cup";
+  const RunOutcome hull = run_experiment(file, {"--set", "object.solid=hull"}, "mug_sah_hull");
+  ASSERT_EQ(hull.command.exit_code, 0) << hull.command.err;
+  for (const json& k : hull.result["grasp"]["contacts"])
+    EXPECT_FALSE(in_cup(vector_at(points, k), -0.5)) << "contact " << k << " is inside the cup";
+}
+
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp
 // hands/sah walks to: the same status and contacts as hands/sah with the same exact
 // thumb frame (rigid_thumb; with sah.md's printed one, ex5 ends 1-4 points away), and a
