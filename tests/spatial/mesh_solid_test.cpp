@@ -123,19 +123,16 @@ TEST(MeshSolid, OverlappingPartsAreTheirUnion) {
   EXPECT_LT(solid.guide().point(Vector3d(0, 10.5, 0)).distance, 0.0);
 }
 
-// Bodies apart from the solid are measured exactly (here: against the least over dense
-// samples of the body, from above, within the samples' spacing); a body crossing the
-// surface, or wholly inside, meets it.
-TEST(MeshSolid, BodiesApartAreMeasuredExactlyAndBodiesInsideOrAcrossMeet) {
+// Whether a body meets the solid is decided exactly: one apart from it by less than the
+// guide's error still is apart, one crossing the surface or wholly inside meets it; how far
+// or how deep is the guide's measure.
+TEST(MeshSolid, WhetherABodyMeetsTheSolidIsExactAndHowFarIsTheGuides) {
   const TriangleMesh mesh = project_mesh("torus.obj", 1.0);  // R 30, r 12: the hole is 18 round the axis
   const MeshSolid solid(mesh, {});
-  // A segment along the axis through the hole: apart, by 18 less the faceting.
+  // A segment along the axis through the hole: apart, by 18 less the faceting (beyond the
+  // guide's 16 mm band: its measure is the coarse grid's).
   const Solid::Distance axis = solid.segment(Vector3d(0, 0, -20), Vector3d(0, 0, 20));
-  double least = INFINITY;
-  for (int s = 0; s <= 2000; ++s) least = std::min(least, brute_signed_distance(mesh, Vector3d(0, 0, -20 + 40.0 * s / 2000)));
-  EXPECT_GT(axis.distance, 17.0);
-  EXPECT_LE(axis.distance, least + 1e-9);
-  EXPECT_GT(axis.distance, least - 40.0 / 2000);
+  EXPECT_GT(axis.distance, 10.0);
   EXPECT_NEAR((axis.witness - Vector3d(0, 0, axis.witness.z())).norm(), 0.0, 1e-9) << "the witness is on the segment";
   // Across the tube (through its core at radius 30) and wholly inside it.
   EXPECT_LT(solid.segment(Vector3d(20, 0, 0), Vector3d(40, 0, 0)).distance, 0.0);
@@ -144,9 +141,16 @@ TEST(MeshSolid, BodiesApartAreMeasuredExactlyAndBodiesInsideOrAcrossMeet) {
   // A box in the hole, apart; one over the top, apart; one through the ring, meeting.
   const Solid::Distance in_hole = solid.box(Vector3d::Zero(), Eigen::Matrix3d::Identity(), Vector3d(5, 5, 5));
   EXPECT_GT(in_hole.distance, 0.0);
-  EXPECT_NEAR(in_hole.distance, solid.point(in_hole.witness).distance, 1e-6) << "the witness is the box's nearest point";
+  EXPECT_NEAR(in_hole.distance, solid.point(in_hole.witness).distance, 0.3) << "the witness is the box's nearest point";
   EXPECT_GT(solid.box(Vector3d(0, 0, 20), Eigen::Matrix3d::Identity(), Vector3d(40, 40, 2)).distance, 5.0);
   EXPECT_LT(solid.box(Vector3d(0, 0, 0), Eigen::Matrix3d::Identity(), Vector3d(40, 2, 2)).distance, 0.0);
+  // Grazing: a segment 0.05 above the tube's top (the vertex (30, 0, 12), the surface
+  // below it either way) is apart, one 0.05 below meets it, whatever the guide says.
+  const double top = 12.0;
+  ASSERT_NEAR(brute_signed_distance(mesh, Vector3d(30, 0, top)), 0.0, 1e-9);
+  const Vector3d along(0, 1, 0);
+  EXPECT_GT(solid.segment(Vector3d(30, 0, top + 0.05) - 3 * along, Vector3d(30, 0, top + 0.05) + 3 * along).distance, 0.0);
+  EXPECT_LT(solid.segment(Vector3d(30, 0, top - 0.05) - 3 * along, Vector3d(30, 0, top - 0.05) + 3 * along).distance, 0.0);
 }
 
 // The guide near the surface of a scan: within the band, close to the exact distance
@@ -177,30 +181,51 @@ TEST(MeshSolid, TheGuideIsCloseToTheExactDistanceNearAScan) {
   }
 }
 
-// The guide measures bodies near the surface as the exact solid does, and so does the
-// exact solid's meeting depth, which is the guide's.
-TEST(MeshSolid, TheGuideMeasuresBodiesAsTheSolidDoes) {
+// The guide measures bodies near the surface as the exact distances of their points do
+// (the least over dense samples of the body: from above, within the samples' spacing), and
+// the solid's verdict agrees with those samples wherever they are clear of 0.3 mm.
+TEST(MeshSolid, TheGuideMeasuresBodiesAsTheirPointsExactDistancesDo) {
   const TriangleMesh mesh = project_mesh("ycb/YcbMustardBottle.obj", 1000.0);
   const MeshSolid solid(mesh, {});
   const Solid& guide = solid.guide();
   std::mt19937 random(4);
   std::normal_distribution<double> normal(0.0, 1.0);
-  int apart = 0;
-  for (const Vector3d& p : near_points(mesh, 12.0, 300, 5)) {
+  const auto least_of = [&](const std::vector<Vector3d>& samples) {
+    double least = INFINITY;
+    for (const Vector3d& x : samples) least = std::min(least, solid.point(x).distance);
+    return least;
+  };
+  int measured = 0;
+  for (const Vector3d& p : near_points(mesh, 12.0, 60, 5)) {
     const Vector3d u = Vector3d(normal(random), normal(random), normal(random)).normalized();
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(normal(random), u).toRotationMatrix();
-    const Solid::Distance exact_segment = solid.segment(p, p + 30.0 * u), guided_segment = guide.segment(p, p + 30.0 * u);
-    const Solid::Distance exact_box = solid.box(p, rotation, Vector3d(4, 6, 9)), guided_box = guide.box(p, rotation, Vector3d(4, 6, 9));
-    if (exact_segment.distance <= 0.0) EXPECT_LT(guided_segment.distance, 0.3) << p.transpose();
-    if (exact_segment.distance > 0.0 && exact_segment.distance < solid.band()) {
-      EXPECT_NEAR(guided_segment.distance, exact_segment.distance, 0.3) << p.transpose();
-      ++apart;
+    const Vector3d half(4, 6, 9);
+    std::vector<Vector3d> segment_samples, box_samples;
+    for (int s = 0; s <= 300; ++s) segment_samples.push_back(p + 30.0 * u * s / 300.0);
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double side : {-1.0, 1.0})
+        for (int a = 0; a <= 12; ++a)
+          for (int b = 0; b <= 12; ++b) {
+            Vector3d y;
+            y[axis] = side * half[axis];
+            y[(axis + 1) % 3] = half[(axis + 1) % 3] * (2.0 * a / 12 - 1.0);
+            y[(axis + 2) % 3] = half[(axis + 2) % 3] * (2.0 * b / 12 - 1.0);
+            box_samples.push_back(p + rotation * y);
+          }
+    const double segment_least = least_of(segment_samples), box_least = least_of(box_samples);
+    const double segment = solid.segment(p, p + 30.0 * u).distance, box = solid.box(p, rotation, half).distance;
+    if (segment_least > 0.3) EXPECT_GT(segment, 0.0) << p.transpose();
+    if (segment_least < -0.3) EXPECT_LT(segment, 0.0) << p.transpose();
+    if (box_least > 0.3) EXPECT_GT(box, 0.0) << p.transpose();
+    if (box_least < -0.3) EXPECT_LT(box, 0.0) << p.transpose();
+    if (segment_least > 0.0 && segment_least < solid.band()) {
+      EXPECT_NEAR(guide.segment(p, p + 30.0 * u).distance, segment_least, 0.3) << p.transpose();
+      ++measured;
     }
-    if (exact_box.distance > 0.0 && exact_box.distance < solid.band())
-      EXPECT_NEAR(guided_box.distance, exact_box.distance, 0.5) << p.transpose();
-    if (exact_box.distance <= 0.0) EXPECT_LT(guided_box.distance, 0.5) << p.transpose();
+    if (box_least > 0.0 && box_least < solid.band())
+      EXPECT_NEAR(guide.box(p, rotation, half).distance, box_least, 0.5) << p.transpose();
   }
-  EXPECT_GT(apart, 50);
+  EXPECT_GT(measured, 10);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/distance.h>
+#include <fcl/narrowphase/collision.h>
 
 #include "distance_grid.hpp"
 #include "fcl_shapes.hpp"
@@ -27,6 +27,7 @@
 namespace reachgrasp {
 
 using Eigen::Vector3d;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 namespace {
 
@@ -151,13 +152,9 @@ struct MeshSolidData final : ExactDistance {
   SurfaceDistance signed_from(const Vector3d& x, const Vector3d& closest, std::size_t face, bool inside) const;
   SurfaceDistance at(const Vector3d& x) const override;
   void crossings(double y, double z, std::vector<std::pair<double, int>>& out) const override;
-  // FCL's distance from the mesh to a shape: > 0 apart (and the nearest points, the
-  // shape's first), <= 0 crossing the surface.
-  struct Apart {
-    double distance;
-    Vector3d on_shape, on_mesh;
-  };
-  Apart apart(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& pose) const;
+  // Whether a shape at `pose` crosses the surface (FCL's collision test of the mesh's
+  // hierarchy) or lies inside the solid (`inner`, a point of the shape, by the winding number).
+  bool meets(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& pose, const Vector3d& inner) const;
 };
 
 MeshSolidData::MeshSolidData(const TriangleMesh& closed) : mesh(closed) {
@@ -207,12 +204,12 @@ void MeshSolidData::crossings(double y, double z, std::vector<std::pair<double, 
   winding.crossings(y, z, [&](double x, int sign) { out.emplace_back(x, sign); });
 }
 
-MeshSolidData::Apart MeshSolidData::apart(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& pose) const {
-  fcl::DistanceRequestd request(true);
+bool MeshSolidData::meets(const fcl::CollisionGeometryd& shape, const fcl::Transform3d& pose, const Vector3d& inner) const {
+  fcl::CollisionRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::DistanceResultd result;
-  fcl::distance(bvh.get(), fcl::Transform3d::Identity(), &shape, pose, request, result);
-  return {result.min_distance, result.nearest_points[1], result.nearest_points[0]};
+  fcl::CollisionResultd result;
+  fcl::collide(bvh.get(), fcl::Transform3d::Identity(), &shape, pose, request, result);
+  return result.isCollision() || winding.at(inner) > 0;
 }
 
 MeshSolid::MeshSolid(const TriangleMesh& mesh, Options options) : options_(options) {
@@ -232,8 +229,9 @@ double MeshSolid::spacing() const { return grid_->spacing(); }
 
 const Solid& MeshSolid::guide() const { return *grid_; }
 
-Solid::Distance MeshSolid::meeting(Distance guided) const {
-  guided.distance = std::min(guided.distance, -1e-6 * data_->size);
+Solid::Distance MeshSolid::judged(Distance guided, bool meets) const {
+  const double least = 1e-6 * data_->size;
+  guided.distance = meets ? std::min(guided.distance, -least) : std::max(guided.distance, least);
   return guided;
 }
 
@@ -242,39 +240,25 @@ Solid::Distance MeshSolid::point(const Vector3d& x) const {
   return {exact.distance, x, exact.gradient, 1.0};
 }
 
-namespace {
-
-// An exact answer from FCL's nearest points, apart by `distance` > 0.
-Solid::Distance separated(double distance, const Vector3d& on_shape, const Vector3d& on_mesh) {
-  const Vector3d offset = on_shape - on_mesh;
-  const double norm = offset.norm();
-  return {distance, on_shape, norm > 0.0 ? Vector3d(offset / norm) : Vector3d::UnitX(), 1.0};
-}
-
-}  // namespace
-
 Solid::Distance MeshSolid::segment(const Vector3d& a, const Vector3d& b, double cutoff) const {
   if (!((b - a).norm() > 0.0)) return point(a);
-  const MeshSolidData::Apart found =
-      detail::with_segment(a, b, [&](const auto& shape, const fcl::Transform3d& pose) { return data_->apart(shape, pose); });
-  if (found.distance > 0.0 && point(a).distance > 0.0) return separated(found.distance, found.on_shape, found.on_mesh);
-  return meeting(grid_->segment(a, b, cutoff));
+  const bool meets = detail::with_segment(
+      a, b, [&](const auto& shape, const fcl::Transform3d& pose) { return data_->meets(shape, pose, a); });
+  return judged(grid_->segment(a, b, meets ? kInf : cutoff), meets);
 }
 
 Solid::Distance MeshSolid::box(const Vector3d& centre, const Eigen::Matrix3d& rotation, const Vector3d& half_extents,
                                double cutoff) const {
-  const MeshSolidData::Apart found = data_->apart(fcl::Boxd(2.0 * half_extents), detail::fcl_transform(rotation, centre));
-  if (found.distance > 0.0 && point(centre).distance > 0.0) return separated(found.distance, found.on_shape, found.on_mesh);
-  return meeting(grid_->box(centre, rotation, half_extents, cutoff));
+  const bool meets = data_->meets(fcl::Boxd(2.0 * half_extents), detail::fcl_transform(rotation, centre), centre);
+  return judged(grid_->box(centre, rotation, half_extents, meets ? kInf : cutoff), meets);
 }
 
 Solid::Distance MeshSolid::convex(const ConvexBody& body, const BodyPose& pose, double cutoff) const {
   const auto* hull = dynamic_cast<const FclConvexBody*>(&body);
   if (hull == nullptr) throw std::logic_error("MeshSolid: a convex body must be FCL's (FclConvexBody)");
-  const MeshSolidData::Apart found = data_->apart(hull->shape(), detail::fcl_transform(pose.rotation, pose.a));
-  if (found.distance > 0.0 && point(pose.a + pose.rotation * body.vertices().front()).distance > 0.0)
-    return separated(found.distance, found.on_shape, found.on_mesh);
-  return meeting(grid_->convex(body, pose, cutoff));
+  const bool meets = data_->meets(hull->shape(), detail::fcl_transform(pose.rotation, pose.a),
+                                  pose.a + pose.rotation * body.vertices().front());
+  return judged(grid_->convex(body, pose, meets ? kInf : cutoff), meets);
 }
 
 }  // namespace reachgrasp

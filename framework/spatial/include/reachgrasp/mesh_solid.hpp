@@ -2,16 +2,16 @@
 // A closed triangle mesh itself as the object's solid, non-convex as it may be (issue 30):
 // a cup's inside and a handle's gap are free space. In reachgrasp_spatial.
 //
-// Two layers. The solid's own queries are exact where it matters: a point's signed
-// distance by its closest surface point (CGAL's AABB tree) and the sign of that feature's
-// angle-weighted pseudonormal (Bærentzen and Aanæs, 2005); a segment, a box or a convex
-// body by FCL's distance to the mesh's bounding-volume hierarchy when they are apart
-// (exact), and, when they meet (FCL finds them crossing the surface, or a point of theirs
-// is inside), minus the guide's depth (below), at least a millionth of the mesh's size:
-// the sign exact, the depth the guide's. Its guide() is a signed-distance grid, fast
-// enough for the IK's inner loop, whose distances are close to the exact ones near the
-// surface (MeshSolid::Options); Reachability judges with the guide and confirms every
-// configuration it finds executable with the exact queries.
+// Two layers. The solid's own queries are exact where they decide: a point's signed
+// distance exactly, by its closest surface point (CGAL's AABB tree) and the winding number
+// of a ray's crossings (inside where it is positive: overlapping parts are their union);
+// whether a segment, a box or a convex body meets the solid exactly (FCL's collision test
+// of the mesh's bounding-volume hierarchy, or a point of the body inside), with the
+// guide's measure of how far or how deep (at least a millionth of the mesh's size either
+// way). Its guide() is a signed-distance grid, fast enough for the IK's inner loop, whose
+// distances are close to the exact ones near the surface (distance_grid.hpp);
+// Reachability judges with the guide and confirms every configuration it finds
+// executable with these queries.
 
 #include <memory>
 
@@ -61,8 +61,9 @@ class MeshSolid final : public Solid {
   double inner_band() const { return options_.inner_band; }
 
  private:
-  // Meeting: minus the guide's depth, strictly negative.
-  Distance meeting(Distance guided) const;
+  // The guide's measure with the solid's sign: at most minus a millionth of the mesh's size
+  // where they meet, at least that apart.
+  Distance judged(Distance guided, bool meets) const;
   Options options_;
   std::unique_ptr<const MeshSolidData> data_;
   std::unique_ptr<const DistanceGrid> grid_;
