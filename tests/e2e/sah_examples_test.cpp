@@ -251,6 +251,17 @@ INSTANTIATE_TEST_SUITE_P(Paper, UrdfSahExample,
                          ::testing::Values("ex3_sah_rectangle", "ex4_sah_ellipse", "ex5_sah_star"));
 
 // An object the hand cannot hold: not found, exit 1, within the limits of its file.
+// A 3-D object too large for the hand, with every default (hand-closed starts, restarts):
+// not found, and the grasp it reports is force closure, as every grasp the search reports.
+TEST(SahObjects, TheHandCannotHoldA400mmCube) {
+  const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/sah/box_400.ini", {}, "box400");
+  ASSERT_EQ(run.command.exit_code, 1) << run.command.err << run.command.out;
+  EXPECT_EQ(run.result["status"], "not_found");
+  EXPECT_FALSE(run.result["grasp"]["reachable"].get<bool>());
+  EXPECT_TRUE(run.result["grasp"]["force_closure"].get<bool>());
+  EXPECT_GT(run.result["grasp"]["epsilon"].get<double>(), 0.0);
+}
+
 TEST(SahObjects, TheHandCannotHoldA400By200Rectangle) {
   const RunOutcome run =
       run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/sah/rectangle_400x200.ini", {}, "r400");

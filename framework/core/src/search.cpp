@@ -221,7 +221,9 @@ class Search {
   // The IK of a grasp (finger order), evaluated once per grasp: its cost R, its checks
   // and its merit. Contacts the fingertips cannot touch at once get no IK: a failed
   // result (never reachable, never a warm start) with the reason.
-  const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start) {
+  // The cost of a grasp, evaluated once. A grasp not known to be force closure
+  // (`force_closure` false: met while closing the hand) never becomes the cheapest.
+  const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start, bool force_closure = true) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
     IkRequest request{contact_targets(surface_, grasp), warm_start, &reachability_, &stop_};
     std::string why;
@@ -244,7 +246,7 @@ class Search {
     const IkResult& ik = costs_.emplace(grasp, ik_.solve(hand_, request)).first->second;
     result_.ik_solves += static_cast<std::size_t>(ik.starts);
     if (ik.merit() < start_best_merit_) start_best_merit_ = ik.merit(), icrs_without_progress_ = 0;
-    if (!best_ || ik.merit() < costs_.at(*best_).merit()) {
+    if (force_closure && (!best_ || ik.merit() < costs_.at(*best_).merit())) {
       best_ = grasp;
       best_assignment_ = current_assignment_;
     }
@@ -357,9 +359,9 @@ class Search {
 
   // start_choice hand: the hand closed onto the hand_starts best-margin candidates of the
   // pool (they leave it), each in turn solved, its fingertips moved to the surface vertices
-  // nearest to them and solved again, until they stay or after kClosings solves. The
-  // force-closure grasp of least merit met (outside the boxes, its contacts touchable at
-  // once) is the start; failing one, the best-margin candidate.
+  // nearest to them (outside the boxes, touchable at once) and solved again, until they
+  // stay or after kClosings solves. The force-closure grasp of least merit met is the
+  // start; the others met on the way are never the search's grasp.
   static constexpr int kClosings = 4;
   Grasp close_hand_onto_best() {
     std::sort(pool_.begin(), pool_.end(), [](const Candidate& a, const Candidate& b) { return a.epsilon > b.epsilon; });
@@ -373,9 +375,10 @@ class Search {
       Grasp grasp = pool_[s].grasp;
       Eigen::VectorXd warm;
       for (int closing = 0; closing < kClosings; ++closing) {
-        const IkResult& ik = cost(grasp, warm.size() ? &warm : nullptr);
-        if (ik.merit() < best_merit && (closing == 0 || is_force_closure(grasp))) best = grasp, best_merit = ik.merit();
-        if (reachable(ik)) break;
+        const bool force_closure = closing == 0 || is_force_closure(grasp);
+        const IkResult& ik = cost(grasp, warm.size() ? &warm : nullptr, force_closure);
+        if (force_closure && ik.merit() < best_merit) best = grasp, best_merit = ik.merit();
+        if (force_closure && reachable(ik)) break;
         hand_.forward_kinematics(ik.variables, kinematics, false);
         Grasp touched;
         for (Eigen::Index i = 0; i < kinematics.positions.cols(); ++i) touched.push_back(surface_.nearest(kinematics.positions.col(i)));
@@ -386,7 +389,7 @@ class Search {
       }
       if (best_merit == 0.0) break;
     }
-    if (!best) best = pool_.front().grasp;
+    if (!best) best = pool_.front().grasp;  // no merit finite: the best-margin candidate
     pool_.erase(pool_.begin(), pool_.begin() + static_cast<std::ptrdiff_t>(seeds));
     return *best;
   }
