@@ -58,11 +58,10 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
   EXPECT_EQ(r["object"]["tangents"].size(), points.size());
   EXPECT_GE(r["object"]["faces"].size(), points.size());  // a closed mesh: F = 2V - 4
   EXPECT_FALSE(r["object"].contains("thickness"));
-  // A mesh read from a file is its own solid (solid = mesh, the default), and the object's
-  // description says so.
+  // The meshes read from files are not convex; these files take their hull as the solid
+  // (solid = hull), and the object's description says so.
   const bool from_file = r["config"]["object"]["shape"] == "mesh";
-  EXPECT_EQ(r["object"]["description"].get<std::string>().find("its solid is the mesh itself") != std::string::npos,
-            from_file);
+  EXPECT_EQ(r["object"]["description"].get<std::string>().find("not convex") != std::string::npos, from_file);
 
   const std::vector<Vector3d> anchors = anchors_of(r);
   const double reach = reach_of(r);
