@@ -342,9 +342,9 @@ Reachability::ObjectChecks Reachability::measure_object(const Solid& solid, cons
     report.fingers[i].object_clearance = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const CollisionBody& body = bodies_[k];
-    // Confirming a guide's verdict, a body whose sphere is clear of the solid (a sound
-    // bound) keeps the guide's measure: only those that might meet it are asked again.
-    const bool clear = &guide != &solid && !body.fingertip && sphere_clear_of(guide, spheres[k], 0.0);
+    // Confirming a guide's verdict, a body whose sphere is clear of the solid itself keeps
+    // the guide's measure: only those that might meet it are asked again.
+    const bool clear = &guide != &solid && !body.fingertip && sphere_clear_of(solid, spheres[k], 0.0);
     const double core = solid_distance(clear ? guide : solid, body, poses[k]).distance;
     if (body.fingertip) {
       FingerReach& finger = report.fingers[static_cast<std::size_t>(body.finger)];

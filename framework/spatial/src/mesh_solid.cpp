@@ -219,7 +219,11 @@ MeshSolid::MeshSolid(const TriangleMesh& mesh, Options options) : options_(optio
   data_ = std::make_unique<const MeshSolidData>(mesh);
   lower_ = data_->mesh.vertices.rowwise().minCoeff();
   upper_ = data_->mesh.vertices.rowwise().maxCoeff();
-  const double spacing = options.spacing > 0.0 ? options.spacing : std::min(2.0, data_->size / 128.0);
+  // The default spacing, coarsened (by quarters) until the lattice fits kMaxNodes.
+  double spacing = options.spacing > 0.0 ? options.spacing : std::min(2.0, data_->size / 128.0);
+  const Vector3d extent = upper_ - lower_;
+  const auto nodes = [&](double s) { return ((extent.array() + 2.0 * (options.band + 6.0 * s)) / s + 1.0).prod(); };
+  while (options.spacing == 0.0 && nodes(spacing) > 0.9 * DistanceGrid::kMaxNodes) spacing *= 1.25;
   grid_ = std::make_unique<const DistanceGrid>(data_->mesh, spacing, options.band, options.inner_band, *data_);
 }
 

@@ -29,7 +29,8 @@ class MeshSolid final : public Solid {
  public:
   struct Options {
     // Node spacing of the guide's fine grid, object units, > 0; 0: the mesh's bounding-box
-    // diagonal / 128, at most 2.
+    // diagonal / 128, at most 2, coarser where the grid would pass 2e7 nodes (a large
+    // object in mm).
     double spacing = 0.0;
     // The fine grid covers every point within `band` of the surface outside it and
     // `inner_band` inside it, both > 0: outside, the largest fingertip or link radius it
