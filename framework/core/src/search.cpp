@@ -220,9 +220,9 @@ class Search {
 
   // The IK of a grasp (finger order), evaluated once per grasp: its cost R, its checks
   // and its merit. Contacts the fingertips cannot touch at once get no IK: a failed
-  // result (never reachable, never a warm start) with the reason.
-  // The cost of a grasp, evaluated once. A grasp not known to be force closure
-  // (`force_closure` false: met while closing the hand) never becomes the cheapest.
+  // result (never reachable, never a warm start) with the reason. A grasp not known to be
+  // force closure (`force_closure` false: met while closing the hand) is never the
+  // cheapest the search reports.
   const IkResult& cost(const Grasp& grasp, const Eigen::VectorXd* warm_start, bool force_closure = true) {
     if (auto known = costs_.find(grasp); known != costs_.end()) return known->second;
     IkRequest request{contact_targets(surface_, grasp), warm_start, &reachability_, &stop_};
@@ -378,10 +378,12 @@ class Search {
         const bool force_closure = closing == 0 || is_force_closure(grasp);
         const IkResult& ik = cost(grasp, warm.size() ? &warm : nullptr, force_closure);
         if (force_closure && ik.merit() < best_merit) best = grasp, best_merit = ik.merit();
-        if (force_closure && reachable(ik)) break;
+        if ((force_closure && reachable(ik)) || ik.variables.size() != static_cast<Eigen::Index>(hand_.variable_count()))
+          break;
         hand_.forward_kinematics(ik.variables, kinematics, false);
         Grasp touched;
-        for (Eigen::Index i = 0; i < kinematics.positions.cols(); ++i) touched.push_back(surface_.nearest(kinematics.positions.col(i)));
+        for (Eigen::Index i = 0; i < kinematics.positions.cols(); ++i)
+          touched.push_back(surface_.nearest(kinematics.positions.col(i)));
         fill_contact_targets(surface_, touched, targets);
         if (touched == grasp || covered(touched, 0, boxes_.size()) || !reachability_.contacts_compatible(targets)) break;
         warm = ik.variables;
