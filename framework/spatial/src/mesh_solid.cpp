@@ -147,8 +147,8 @@ struct MeshSolidData final : ExactDistance {
 
   explicit MeshSolidData(const TriangleMesh& closed);
   Vector3d corner(std::size_t face, int c) const { return mesh.vertices.col(mesh.faces[face][static_cast<std::size_t>(c)]); }
-  // The signed distance, its gradient, from the closest point on `face`, the distance
-  // to it and the point (the sign is the winding number's: `inside`).
+  // The signed distance of x and its gradient, given its closest surface point on `face`
+  // and whether it is inside (the winding number's verdict).
   SurfaceDistance signed_from(const Vector3d& x, const Vector3d& closest, std::size_t face, bool inside) const;
   SurfaceDistance at(const Vector3d& x) const override;
   void crossings(double y, double z, std::vector<std::pair<double, int>>& out) const override;
