@@ -45,6 +45,6 @@ echo "== ctest under ASan+UBSan ($build_dir)"
 # guarantee on three meshes (its oracle enumerates C(16, 6) hyperplanes per grasp); the
 # exhaustive one on a small mesh runs the same code here. And the SAH's walk on a sphere
 # (9 s in Release): its solid's queries run here in Solids.* and the 3-D walk in
-# SpatialExample. And the hands' searches on the YCB scans and the mug (SahYcb, SahMug; UrdfHand's): the mesh
+# SpatialExample. And the hands' searches on the YCB scans and the mug (SahYcb, SahMug, SahTable; UrdfHand's): the mesh
 # solid's queries run here in MeshSolid.*.
-ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahSpatialExample|SahYcb|SahMug|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree|SpatialIcr\.Sampled'
+ctest --output-on-failure -j"${JOBS:-2}" -E 'SahExample|SahSpatialExample|SahYcb|SahMug|SahTable|SahObjects|Determinism.*sah|hostile_inputs|IkConformance.*urdf|UrdfHand\.|FcSixDimensions\.PluginsAgree|SpatialIcr\.Sampled'

@@ -24,6 +24,7 @@
 #include "reachgrasp/reachability.hpp"
 #include "reachgrasp/search.hpp"
 #include "reachgrasp/shape_distance.hpp"
+#include "reachgrasp/support_plane.hpp"
 #include "conformance.hpp"
 #include "sah_reference.hpp"
 #include "urdf_hands.hpp"
@@ -389,13 +390,68 @@ TEST_F(SahReachability, ContactsCloserThanTheFingertipsAllowAreIncompatible) {
   EXPECT_NE(why.find("share a contact point"), std::string::npos) << why;
 }
 
-// The residuals' Jacobian (positions, normal hinges, depths, clearances) against central
-// differences, on configurations near a grasp of the rectangle where hinges are active.
+// On a support plane: the reported environment clearance is the least height of any body
+// above it by the independent model, at configurations around the grasp and planes through
+// the hand; the check fails exactly where that height is negative, and the violation grows
+// by the depth of each body below the plane.
+TEST_F(SahReachability, ABodyBelowTheSupportPlaneIsRejectedAsEnvironment) {
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> joint(-0.3, 0.3), offset(-20.0, 60.0);
+  int below = 0, above = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd q = q_;
+    for (Eigen::Index k = 6; k < q.size(); ++k) q[k] += joint(random);
+    const Vector3d up = Vector3d(joint(random), joint(random), 1.0).normalized();
+    const SupportPlane plane(up, offset(random), 0.0);
+    const ReachReport without = evaluate(q, targets_, &*solid_);
+    const ReachReport report = Reachability(*hand_, &*solid_, criterion_, &plane).evaluate(targets_, q);
+    const std::vector<double> heights = ref::body_heights(reference_of(q), up, plane.offset());
+    const double lowest = *std::min_element(heights.begin(), heights.end());
+    double depths = 0.0;
+    for (double height : heights) depths += std::max(0.0, -height);
+    EXPECT_NEAR(report.environment_clearance, lowest, 1e-6) << trial;
+    EXPECT_EQ(report.environment, lowest < 0.0 ? CheckStatus::fail : CheckStatus::pass) << trial;
+    EXPECT_NEAR(report.violation, without.violation + depths, 1e-6) << trial;  // each body's depth
+    EXPECT_EQ(without.environment, CheckStatus::not_applicable);
+    (lowest < 0.0 ? below : above) += 1;
+  }
+  EXPECT_GT(below, 20);
+  EXPECT_GT(above, 20);
+}
+
+// With a support plane, a contact is touchable only where the fingertip sphere tangent at
+// it (centre p − r n) is at least the clearance above the plane.
+TEST_F(SahReachability, ContactsWhoseFingertipWouldBeTooNearThePlaneAreIncompatible) {
+  std::string why;
+  // The rectangle's contacts lie in z = 0 with normals in it: their tip spheres reach
+  // 10 mm below. A plane 12 mm below with clearance 1 leaves room; 10.5 mm below does not.
+  const SupportPlane room(Vector3d::UnitZ(), 12.0, 1.0), tight(Vector3d::UnitZ(), 10.5, 1.0);
+  EXPECT_TRUE(Reachability(*hand_, &*solid_, criterion_, &room).contacts_compatible(targets_, &why)) << why;
+  EXPECT_FALSE(Reachability(*hand_, &*solid_, criterion_, &tight).contacts_compatible(targets_, &why));
+  EXPECT_NE(why.find("finger 0"), std::string::npos) << why;
+  EXPECT_NEAR(Reachability(*hand_, &*solid_, criterion_, &tight)
+                  .support_margin(0, targets_.points.col(0), targets_.normals.col(0)),
+              -0.5, 1e-9);
+  // Tilted so that finger 2's contact is higher than the others: only finger 2 may touch.
+  const Vector3d up = Vector3d(0.0, 1.0, 1.0).normalized();
+  const SupportPlane tilted(up, 0.0, 0.0);
+  const Reachability on_tilted(*hand_, &*solid_, criterion_, &tilted);
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    const double r = ref::kTipRadius;
+    const Vector3d p = targets_.points.col(i), n = targets_.normals.col(i);
+    EXPECT_NEAR(on_tilted.support_margin(static_cast<std::size_t>(i), p, n), up.dot(p - r * n) - r, 1e-9) << i;
+  }
+}
+
+// The residuals' Jacobian (positions, normal hinges, depths, clearances, heights above a
+// support plane through the hand) against central differences, on configurations near a
+// grasp of the rectangle where hinges are active.
 TEST_F(SahReachability, ResidualJacobianMatchesFiniteDifferences) {
   ReachCriterion strict = criterion_;
   strict.normal_tolerance_deg = 0.5;  // make the normal hinges active
   strict.penetration_tolerance = 0.2;
-  const Reachability reachability(*hand_, &*solid_, strict);
+  const SupportPlane plane(Vector3d(0.2, 0.1, 1.0).normalized(), 0.0, 0.0);
+  const Reachability reachability(*hand_, &*solid_, strict, &plane);
   std::mt19937_64 random(41);
   std::normal_distribution<double> noise(0.0, 1.0);
   ReachWorkspace workspace;
@@ -454,14 +510,16 @@ TEST(UrdfReachability, AllegroResidualJacobianMatchesFiniteDifferences) {
   ReachCriterion criterion;
   criterion.normal_tolerance_deg = 0.5;
   criterion.penetration_tolerance = 0.2;
-  const Reachability reachability(*hand, &solid, criterion);
+  const SupportPlane plane(Vector3d(-0.1, 0.2, 1.0).normalized(), 5.0, 0.0);  // through the hand
+  const Reachability reachability(*hand, &solid, criterion, &plane);
   const ContactTargets targets = contact_targets(object.surface(), Grasp{395, 29, 183, 213});
+  const auto environment_rows = static_cast<Eigen::Index>(hand->collision_bodies().size());  // the last rows
   const std::vector<Eigen::VectorXd> postures = hand->starting_postures(targets);
   std::mt19937_64 random(43);
   std::normal_distribution<double> noise(0.0, 1.0);
   ReachWorkspace workspace;
   const Eigen::Index rows = reachability.residual_count();
-  int compared = 0, active_hinges = 0;
+  int compared = 0, active_hinges = 0, active_environment = 0;
   for (int trial = 0; trial < 40; ++trial) {
     Eigen::VectorXd q = postures[static_cast<std::size_t>(trial) % postures.size()];
     for (Eigen::Index k = 0; k < q.size(); ++k) q[k] += (k < 3 ? 4.0 : 0.15) * noise(random);
@@ -498,6 +556,7 @@ TEST(UrdfReachability, AllegroResidualJacobianMatchesFiniteDifferences) {
       if (kink[static_cast<std::size_t>(row)]) continue;
       ++compared;
       if (row >= reachability.objective_count() && r[row] != 0.0) ++active_hinges;
+      if (row >= rows - environment_rows && r[row] != 0.0) ++active_environment;
       const double scale = std::max(1.0, numeric.row(row).norm());
       EXPECT_LT((jacobian.row(row) - numeric.row(row)).norm(), 1e-3 * scale)
           << "trial " << trial << ", residual " << row << "\nanalytic " << jacobian.row(row) << "\nnumeric  "
@@ -506,6 +565,7 @@ TEST(UrdfReachability, AllegroResidualJacobianMatchesFiniteDifferences) {
   }
   EXPECT_GT(compared, 40 * 20);
   EXPECT_GT(active_hinges, 40) << "the constraints were hardly ever active";
+  EXPECT_GT(active_environment, 40) << "no body was below the support plane";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // thickness (no plugin or framework check is asked); the walk ran past its first box
 // (more than one ICRS, as in the paper, which walked 32 to 65); and the contacts are FC by an oracle that shares no code with the
 // framework's hull.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -223,6 +224,68 @@ TEST(SahMug, AFingerInsideTheCupIsExecutableOnTheMeshAndOutOfBoundsOfItsHull) {
   ASSERT_EQ(hull.command.exit_code, 0) << hull.command.err;
   for (const json& k : hull.result["grasp"]["contacts"])
     EXPECT_FALSE(in_cup(vector_at(points, k), -0.5)) << "contact " << k << " is inside the cup";
+}
+
+// An object on a table (experiments/ycb/mustard_table_sah.ini): the SAH grasps the mustard
+// bottle standing on the plane z under its lowest point. By this test's own geometry: the
+// plane is under the lowest vertex; the contacts the result excludes are exactly those
+// where the fingertip sphere tangent at the contact (centre p − r n) would come within the
+// clearance of the plane, the underside among them, and no contact of the grasp is one;
+// every body of the hand recomputed from the reported joints is above the plane, and the
+// grasp is executable on the scan itself. `check` refuses a grasp with a contact on the
+// base, naming the plane, and the figure draws it.
+TEST(SahTable, NoContactOnTheUndersideAndEveryBodyAboveThePlane) {
+  const std::string file = std::string(REACHGRASP_SOURCE_DIR) + "/experiments/ycb/mustard_table_sah.ini";
+  const RunOutcome run = run_experiment(file, {}, "mustard_table_sah");
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  const json& points = r["object"]["points"];
+  const json& normals = r["object"]["normals"];
+  double lowest = INFINITY;
+  std::size_t base = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) lowest = std::min(lowest, vector_at(points, k).z());
+  const json& plane = r["environment"]["plane"];
+  EXPECT_EQ(plane["normal"], json::array({0.0, 0.0, 1.0}));
+  EXPECT_NEAR(plane["offset"].get<double>(), -lowest, 1e-9);
+  const double clearance = plane["clearance"];
+  const auto tip_lowest = [&](std::size_t k) {  // the tangent fingertip sphere's lowest point, above the plane
+    return (vector_at(points, k) - ref::kTipRadius * vector_at(normals, k)).z() - ref::kTipRadius - lowest;
+  };
+  std::size_t excluded = 0, underside = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    excluded += tip_lowest(k) < clearance;
+    if (vector_at(points, k).z() - lowest < 5.0 && vector_at(normals, k).z() > 0.5) {  // faces the table
+      ++underside;
+      EXPECT_LT(tip_lowest(k), clearance) << "vertex " << k << " of the underside is not excluded";
+    }
+    base += vector_at(points, k).z() == lowest;
+  }
+  EXPECT_GT(underside, 100u);
+  EXPECT_EQ(plane["excluded_contacts"], json::array({excluded, excluded, excluded, excluded}));
+  for (const json& k : r["grasp"]["contacts"]) EXPECT_GE(tip_lowest(k), clearance) << "contact " << k;
+
+  ref::Configuration c;
+  recompute(r, c);
+  const std::vector<double> heights = ref::body_heights(c, Vector3d::UnitZ(), -lowest);
+  const double least = *std::min_element(heights.begin(), heights.end());
+  EXPECT_GE(least, 0.0) << "a body of the hand is below the table";
+  EXPECT_EQ(r["grasp"]["reach"]["checks"]["environment"], "pass");
+  EXPECT_NEAR(r["grasp"]["reach"]["hand"]["environment_clearance"].get<double>(), least, 1e-6);
+  expect_executable(r);
+  EXPECT_NE(run.figure.find("class=\"support-plane\""), std::string::npos);
+
+  std::size_t bottom = 0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (vector_at(points, k).z() == lowest) bottom = k;
+  const std::vector<std::size_t> contacts = r["grasp"]["contacts"];
+  const std::string on_base = std::to_string(bottom) + "," + std::to_string(contacts[1]) + "," +
+                              std::to_string(contacts[2]) + "," + std::to_string(contacts[3]);
+  const CommandResult check = run_command({"check", file, "--contacts", on_base});
+  const json verdict = json::parse(check.out);
+  EXPECT_FALSE(verdict["contacts_compatible"].get<bool>()) << check.out;
+  EXPECT_NE(verdict["contacts_message"].get<std::string>().find("support plane"), std::string::npos) << check.out;
+  EXPECT_GE(base, 1u);
 }
 
 // The SAH written as a URDF (hands/sah), run by the urdf plugin, walks to the grasp

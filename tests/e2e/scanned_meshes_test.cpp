@@ -1,7 +1,8 @@
 // Scanned meshes as published (issue 30): a mesh wound inward and a mesh with a small hole
 // are repaired on the way in, with a warning and object.repairs, and every contact index
 // in and out is the file's own vertex number (its `v` lines, from 0), which the old reader
-// (assimp, numbering vertices by first use) did not keep.
+// (assimp, numbering vertices by first use) did not keep; a scan decimated to `points`
+// says which of the file's vertices it kept.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +115,36 @@ TEST(ScannedMeshes, AreRepairedAndTheirContactIndicesAreTheFilesVertexNumbers) {
     EXPECT_NE(refused.err.find(name == "inward" ? "wound inward" : "open: edge"), std::string::npos) << refused.err;
     EXPECT_NE(refused.err.find("[object] repair = true"), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(dir / "refused"));
+  }
+  fs::remove_all(dir);
+}
+
+// A scan with more vertices than `points` is decimated to at most that many (and not far
+// fewer), each a vertex of the file's, unmoved: result.json's object.file_vertices gives
+// each point's number in the file, after the re-winding of an inward scan too.
+TEST(ScannedMeshes, LargerThanPointsAreDecimatedToVerticesOfTheFilesOwn) {
+  const fs::path dir = scratch_directory("decimated_mesh");
+  const ScannedBall ball(dir / "ball.obj", wind_inward);
+  const fs::path experiment = dir / "ball.ini";
+  std::ofstream(experiment) << "[object]\nshape = mesh\nfile = ball.obj\npoints = 400\n"
+                            << "[hand]\nplugin = free_fingertips\nfingers = 3\n";
+  const CommandResult r = run_command({"run", experiment.string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(read_file(dir / "out" / "result.json"));
+  const auto& points = result["object"]["points"];
+  const auto numbers = result["object"]["file_vertices"].get<std::vector<std::uint32_t>>();
+  EXPECT_LE(points.size(), 400u);
+  EXPECT_GE(points.size(), 380u);
+  ASSERT_EQ(numbers.size(), points.size());
+  EXPECT_NE(result["object"]["description"].get<std::string>().find("decimated"), std::string::npos);
+  const auto point = [&](std::size_t k) {
+    const auto p = points[k].get<std::vector<double>>();
+    return Vector3d(p[0], p[1], p[2]);
+  };
+  const Vector3d shift = point(0) - ball.file_vertices.col(numbers[0]);
+  for (std::size_t k = 0; k < numbers.size(); ++k) {
+    ASSERT_LT(numbers[k], ball.file_vertices.cols());
+    EXPECT_LT((point(k) - ball.file_vertices.col(numbers[k]) - shift).norm(), 1e-9) << "point " << k;
   }
   fs::remove_all(dir);
 }

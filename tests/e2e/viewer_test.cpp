@@ -92,7 +92,8 @@ std::vector<std::vector<unsigned char>> png_pixels(const std::string& png, int& 
 // A run whose page is drawn: free fingertips (regions, no bodies); the SAH (capsules,
 // spheres and its palm box), given as its start a grasp it reaches, so that the page, not
 // the walk, is what the case costs; the Barrett (convex links) from its file's own start
-// (a walk of 5 ICRS, 0.3 s, whose last regions face the camera).
+// (a walk of 5 ICRS, 0.3 s, whose last regions face the camera); free fingertips on a
+// table (the support plane drawn under the sphere).
 struct ViewCase {
   std::string experiment;
   std::vector<std::string> overrides;
@@ -133,6 +134,7 @@ TEST_P(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
   ASSERT_EQ(digest["regions"].size(), last.size());
   for (std::size_t i = 0; i < last.size(); ++i) EXPECT_EQ(digest["regions"][i], last[i]["members"]);
   EXPECT_EQ(digest["bodies"], result["grasp"]["hand"].value("bodies", json::array()).size());
+  EXPECT_EQ(digest["plane"], result.contains("environment"));
 
   // The screenshot is not blank: a fifth of its pixels or more are not the white background
   // (the object, the hand); where there are regions, the first finger's red among them.
@@ -156,7 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
     Spatial, Viewer,
     ::testing::Values(ViewCase{"sphere_free_fingertips", {}},
                       ViewCase{"sphere_sah", {"--set", "search.start=189,489,812,867"}},
-                      ViewCase{"sphere_barrett", {}}));
+                      ViewCase{"sphere_barrett", {}},
+                      ViewCase{"sphere_free_fingertips", {"--set", "environment.plane=z"}}));
 
 }  // namespace
 }  // namespace reachgrasp::testing

@@ -243,6 +243,28 @@ inline double palm_lower_bound(const Configuration& c, const Solid& solid, doubl
 // configuration against per-finger targets (contact points, inward normals) and, where
 // given, a solid (depths and clearances to it are then measured; otherwise they stay
 // at their neutral values). Clearances are lower bounds (brute force above).
+// The height above the plane {x : up·x + offset = 0} (up unit) of each body's lowest
+// point: the fingertip spheres, the phalanx and thumb-base capsules, the palm box.
+inline std::vector<double> body_heights(const Configuration& c, const Vector3d& up, double offset) {
+  const auto height = [&](const Vector3d& x) { return up.dot(x) + offset; };
+  std::vector<double> heights;
+  const auto capsule = [&](const Vector3d& a, const Vector3d& b, double radius) {
+    heights.push_back(std::min(height(a), height(b)) - radius);
+  };
+  const auto all = fingers(c);
+  for (const Finger& f : all) {
+    capsule(f.centre, f.centre, kTipRadius);
+    capsule(f.base, f.second, kPhalanxRadius);
+    capsule(f.second, f.third, kPhalanxRadius);
+    capsule(f.third, f.distal_end, kPhalanxRadius);
+  }
+  capsule(c.wrist.topLeftCorner<3, 3>() * kThumbPivot + c.wrist.topRightCorner<3, 1>(), all[0].base, kThumbBaseRadius);
+  double palm = INFINITY;
+  for (const Vector3d& corner : palm_corners(c)) palm = std::min(palm, height(corner));
+  heights.push_back(palm);
+  return heights;
+}
+
 struct Measures {
   double cost = 0;                       // Σ fingertip-to-contact distances
   double worst_distance = 0;             // fingertip to contact

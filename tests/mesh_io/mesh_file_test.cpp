@@ -1,9 +1,12 @@
 // Mesh files (mesh_file.hpp, assimp): a generated box written by this test as OBJ, ASCII
 // STL and ASCII PLY reads back as the same closed solid (its vertices joined, its volume
-// by the divergence theorem), scaled; bad files are refused with words naming them.
+// by the divergence theorem), scaled; bad files are refused with words naming them; a
+// large mesh is decimated to vertices of the file's own.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <set>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -171,6 +174,34 @@ TEST_F(MeshFiles, RepairsMakeAScanAsPublishedClosed) {
     EXPECT_EQ(read.mesh.vertices.leftCols(mesh.vertices.cols()), mesh.vertices) << file;
     EXPECT_NEAR(enclosed_volume(read.mesh), 3.0, 1e-9) << file;
   }
+}
+
+// A mesh with more vertices than asked for is decimated on reading (decimate_mesh, CGAL's
+// edge collapse): at most as many vertices and not far fewer, still a closed solid, every
+// vertex one of the file's, unmoved and kept once, numbered in file_vertices; the surface
+// close to the sphere it was sampled from (every face within 2 of its radius 50, its volume
+// within 3 %). A mesh with as many or fewer is read as it is.
+TEST_F(MeshFiles, ALargeMeshIsDecimatedToVerticesOfTheFilesOwn) {
+  const fs::path file = obj(sphere_mesh(50.0, 160, 80), "sphere.obj");
+  const TriangleMesh as_read = read_mesh_file(file);
+  ASSERT_GT(as_read.vertices.cols(), 12000);
+  const ClosedMeshFile read = read_closed_mesh_file(file, 1.0, std::nullopt, 2000);
+  const Eigen::Index n = read.mesh.vertices.cols();
+  EXPECT_LE(n, 2000);
+  EXPECT_GE(n, 1900);
+  EXPECT_EQ(mesh_problem(read.mesh), std::nullopt);
+  ASSERT_EQ(read.file_vertices.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(std::set<std::uint32_t>(read.file_vertices.begin(), read.file_vertices.end()).size(), read.file_vertices.size());
+  for (Eigen::Index k = 0; k < n; ++k)
+    ASSERT_EQ(read.mesh.vertices.col(k), as_read.vertices.col(read.file_vertices[static_cast<std::size_t>(k)])) << k;
+  for (const auto& face : read.mesh.faces) {
+    const Eigen::Vector3d centroid =
+        (read.mesh.vertices.col(face[0]) + read.mesh.vertices.col(face[1]) + read.mesh.vertices.col(face[2])) / 3.0;
+    EXPECT_GT(centroid.norm(), 48.0);
+  }
+  const double ball = 4.0 / 3.0 * std::numbers::pi * 50.0 * 50.0 * 50.0;
+  EXPECT_NEAR(enclosed_volume(read.mesh), ball, 0.03 * ball);
+  EXPECT_TRUE(read_closed_mesh_file(file, 1.0, std::nullopt, static_cast<std::size_t>(as_read.vertices.cols())).file_vertices.empty());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "reachgrasp/axis_text.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
@@ -30,8 +31,8 @@ namespace {
 
 using text::trim;
 
-const std::array<const char*, 8> kSections = {"object", "contact", "hand", "fc_test",
-                                              "sampler", "ik", "search", "output"};
+const std::array<const char*, 9> kSections = {"object", "contact", "environment", "hand", "fc_test",
+                                              "sampler", "ik",     "search",      "output"};
 
 bool is_section(const std::string& name) {
   return std::find(kSections.begin(), kSections.end(), name) != kSections.end();
@@ -355,7 +356,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     options.add_options()
         ("shape", po::value(&spec.shape)->default_value(""),
          "planar: rectangle | trapezium | ellipse | star | polygon | point_file; 3-D: sphere | box | cylinder | superquadric | mesh")
-        ("points", option(&spec.points), "boundary points after resampling; 3-D: contact candidates, at least (>= 8)")
+        ("points", option(&spec.points), "boundary points after resampling; 3-D: contact candidates, at least (a mesh file: subdivided up to, decimated down to; >= 8)")
         ("width", option(&spec.width), "rectangle, box: extent along x")
         ("height", option(&spec.height), "rectangle, trapezium, box: extent along y")
         ("depth", option(&spec.depth), "box: extent along z")
@@ -401,6 +402,23 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     require(friction.edges >= 3 && friction.edges <= 64, config, name, "contact", "edges",
             "a number of cone edges in 3..64");
   }
+  // [environment]
+  std::string plane = "none";
+  double gap = 0.0, clearance = kDefaultSupportClearance;
+  {
+    po::options_description options("[environment]");
+    options.add_options()
+        ("plane", po::value(&plane)->default_value(plane), "3-D objects: the support plane the object stands on, none or its upward normal in the object's frame (z, -y, ... or 'x y z')")
+        ("gap", option(&gap), "the plane's distance below the object's lowest point (object units, >= 0; 0: the object stands on it)")
+        ("clearance", option(&clearance), "a fingertip touching a contact is at least this high above the plane (object units, >= 0)");
+    store_section("environment", options, entries, config);
+    require(plane == "none" || (spatial && parse_axis(plane)), config, name, "environment", "plane",
+            spatial ? "none or an axis (x, -y, ...) or three finite numbers not all zero"
+                    : "none for a planar object (a support plane is for 3-D objects)");
+    require(std::isfinite(gap) && gap >= 0.0, config, name, "environment", "gap", "a finite distance >= 0");
+    require(std::isfinite(clearance) && clearance >= 0.0, config, name, "environment", "clearance",
+            "a finite height >= 0");
+  }
   // Plugins. The defaults suit the problem: an exact FC test fast in its dimension (the
   // planar hull's facets; in R^6 the simplex method's LP), and the hand's own closed-form
   // IK where it has one, else the fast generic solver.
@@ -435,6 +453,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("check_fingertip_collision", option(&search.reach.check_fingertip_collision), "apply the fingertip-fingertip check (4)")
         ("check_hand_object", option(&search.reach.check_hand_object), "apply the links and palm against the object check (5)")
         ("check_hand_self", option(&search.reach.check_hand_self), "apply the finger against finger check (6)")
+        ("check_environment", option(&search.reach.check_environment), "apply the bodies above the support plane check (7)")
         ("max_iterations", option(&search.max_iterations), "ICRS computed, at most")
         ("max_evaluations", option(&search.max_evaluations), "reachability costs evaluated, at most")
         ("max_seconds", option(&search.max_seconds), "wall time of the search (s), at most")
@@ -462,10 +481,14 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   if (spatial) {
     SpatialObject object = make_spatial_object(spec);
     experiment.object_repairs = object.repairs;
+    experiment.object_file_vertices = object.file_vertices;
+    std::optional<SupportPlane> support;
+    if (plane != "none") support = SupportPlane::under(object.mesh.vertices, *parse_axis(plane), gap, clearance);
     const auto make = variable_beside<SpatialProblemFactory>(REACHGRASP_SPATIAL_FILE, "reachgrasp_make_spatial_problem");
     try {
       experiment.problem = make(std::move(object.mesh), friction, std::move(object.description), std::move(object.solid),
-                                object.solid_is_hull ? SpatialProblem::SolidKind::hull : SpatialProblem::SolidKind::mesh);
+                                object.solid_is_hull ? SpatialProblem::SolidKind::hull : SpatialProblem::SolidKind::mesh,
+                                std::move(support));
     } catch (const std::invalid_argument& error) {
       throw InputError(name + ": [object]: " + error.what());
     }

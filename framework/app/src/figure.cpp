@@ -194,8 +194,9 @@ struct SpatialView {
 struct Drawn {
   const ContactSurface& surface;
   const std::string& description;
-  const Object* contour;     // planar
-  const TriangleMesh* mesh;  // 3-D
+  const Object* contour;         // planar
+  const TriangleMesh* mesh;      // 3-D
+  const SupportPlane* support;   // 3-D, the plane it stands on (or null)
 };
 
 class Figure {
@@ -285,6 +286,23 @@ class Figure {
     for (const Eigen::Vector3d& tip : result.hand.fingertips) bounds.add(view.plane(tip));
     for (const auto& link : result.hand.links)
       for (const Eigen::Vector3d& p : link) bounds.add(view.plane(p));
+    // The support plane: the square on it, centred under the object, of 1.5 times the
+    // object's largest extent on the plane.
+    std::array<Eigen::Vector3d, 4> table;
+    if (const SupportPlane* plane = drawn_.support) {
+      const Eigen::Vector3d& up = plane->normal();
+      const Eigen::Vector3d e1 = up.unitOrthogonal(), e2 = up.cross(e1);
+      Bounds on_plane;
+      for (Eigen::Index k = 0; k < mesh.vertices.cols(); ++k)
+        on_plane.add({e1.dot(mesh.vertices.col(k)), e2.dot(mesh.vertices.col(k))});
+      const Vector2d middle = 0.5 * (on_plane.lo + on_plane.hi);
+      const double half = 0.75 * on_plane.extent();
+      for (int c = 0; c < 4; ++c) {
+        const Vector2d at = middle + half * Vector2d(c == 1 || c == 2 ? 1 : -1, c >= 2 ? 1 : -1);
+        table[static_cast<std::size_t>(c)] = at.x() * e1 + at.y() * e2 - plane->offset() * up;
+        bounds.add(view.plane(table[static_cast<std::size_t>(c)]));
+      }
+    }
     const double size = bounds.extent() > 0 ? bounds.extent() : 1.0;
     view.left = kMargin;
     view.top = kTop;
@@ -293,6 +311,10 @@ class Figure {
     body_ << "<g class=\"panel-object\">\n"
           << "<rect class=\"frame\" x=\"" << num(view.left) << "\" y=\"" << num(view.top) << "\" width=\""
           << num(kPanel) << "\" height=\"" << num(kPanel) << "\" fill=\"none\" stroke=\"#cccccc\"/>\n";
+
+    if (drawn_.support)
+      body_ << "<polygon class=\"support-plane\" fill=\"#c8b89a\" fill-opacity=\"0.5\" stroke=\"#a08c6a\" points=\""
+            << points_attribute({view(table[0]), view(table[1]), view(table[2]), view(table[3])}) << "\"/>\n";
 
     std::vector<std::pair<double, std::size_t>> facing;  // depth, face
     const auto corner = [&](std::size_t f, int c) { return Eigen::Vector3d(mesh.vertices.col(mesh.faces[f][c])); };
@@ -670,7 +692,7 @@ class Figure {
 }  // namespace
 
 std::string render_figure_svg(const Object& object, const SearchResult& result, const FigureOptions& options) {
-  return Figure({object.surface(), object.description(), &object, nullptr}, result, options).render();
+  return Figure({object.surface(), object.description(), &object, nullptr, nullptr}, result, options).render();
 }
 
 std::string render_figure_svg(const GraspProblem& problem, const SearchResult& result, FigureOptions options) {
@@ -678,7 +700,8 @@ std::string render_figure_svg(const GraspProblem& problem, const SearchResult& r
     options.thickness = planar->solid()->thickness();
     return render_figure_svg(planar->object(), result, options);
   }
-  return Figure({problem.surface(), problem.description(), nullptr, problem.mesh()}, result, options).render();
+  return Figure({problem.surface(), problem.description(), nullptr, problem.mesh(), problem.support()}, result, options)
+      .render();
 }
 
 }  // namespace reachgrasp

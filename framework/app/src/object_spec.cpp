@@ -26,7 +26,6 @@ namespace fs = std::filesystem;
 
 // The most contact candidates of a 3-D object (memory: ~1 kB a point, most of it the
 // primitive wrenches and the search's index of boxes).
-constexpr std::size_t kMaxSpatialPoints = 100000;
 
 // Millimetres per unit of a mesh file, or nullopt for a unit this does not know.
 std::optional<double> millimetres_per(const std::string& unit) {
@@ -272,9 +271,12 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
     const std::optional<MeshRepair> repair =
         spec.repair ? std::optional<MeshRepair>(MeshRepair{spec.max_hole}) : std::nullopt;
     try {
-      ClosedMeshFile read = mesh_reader()(spec.file, *millimetres_per(spec.unit) * spec.scale, repair);
+      // More vertices than `points` (or, not given, kMaxSpatialPoints): decimated to it.
+      const std::size_t most = spec.given_keys.count("points") ? spec.points : kMaxSpatialPoints;
+      ClosedMeshFile read = mesh_reader()(spec.file, *millimetres_per(spec.unit) * spec.scale, repair, most);
       object.mesh = std::move(read.mesh);
       object.repairs = std::move(read.repairs);
+      object.file_vertices = std::move(read.file_vertices);
     } catch (const std::runtime_error& error) {
       const std::string what = error.what();
       std::string hint;
@@ -287,10 +289,11 @@ SpatialObject make_spatial_object(const ObjectSpec& spec) {
     if (spec.given_keys.count("points")) object.mesh = subdivide_mesh(std::move(object.mesh), spec.points);
     if (static_cast<std::size_t>(object.mesh.vertices.cols()) > kMaxSpatialPoints)
       throw InputError(section(spec) + "file: " + spec.file.string() + ": " +
-                       std::to_string(object.mesh.vertices.cols()) + " vertices" +
-                       (spec.given_keys.count("points") ? " once subdivided" : "") + ": expected at most " +
+                       std::to_string(object.mesh.vertices.cols()) + " vertices once subdivided: expected at most " +
                        std::to_string(kMaxSpatialPoints));
     description = "mesh " + spec.file.string();
+    if (!object.file_vertices.empty())
+      description += ", decimated to its vertices kept by CGAL's edge collapse (object.file_vertices: their file numbers)";
     object.solid_is_hull = spec.solid == "hull";
   }
   object.mesh.vertices.colwise() -= centre_of_mass(object.mesh);

@@ -91,7 +91,8 @@ json reach_json(const ReachReport& reach, const std::vector<std::string>& finger
                    {"penetration", to_string(reach.penetration)},
                    {"fingertip_collision", to_string(reach.fingertip_collision)},
                    {"hand_object", to_string(reach.hand_object)},
-                   {"hand_self", to_string(reach.hand_self)}};
+                   {"hand_self", to_string(reach.hand_self)},
+                   {"environment", to_string(reach.environment)}};
   json& fingers = out["fingers"] = json::array();
   for (std::size_t i = 0; i < reach.finger_count; ++i) {
     const FingerReach& f = reach.fingers[i];
@@ -104,7 +105,8 @@ json reach_json(const ReachReport& reach, const std::vector<std::string>& finger
                        {"finger_clearance", number(f.finger_clearance)}});
   }
   const bool collision_free = reach.fingertip_collision != CheckStatus::fail &&
-                              reach.hand_object != CheckStatus::fail && reach.hand_self != CheckStatus::fail;
+                              reach.hand_object != CheckStatus::fail && reach.hand_self != CheckStatus::fail &&
+                              reach.environment != CheckStatus::fail;
   double smallest = std::numeric_limits<double>::infinity();
   for (double clearance : {reach.hand_object_clearance, reach.hand_self_clearance})
     if (!std::isnan(clearance)) smallest = std::min(smallest, clearance);
@@ -112,7 +114,8 @@ json reach_json(const ReachReport& reach, const std::vector<std::string>& finger
                  {"smallest_clearance", number(smallest)},
                  {"object_clearance", number(reach.hand_object_clearance)},
                  {"palm_clearance", number(reach.palm_clearance)},
-                 {"self_clearance", number(reach.hand_self_clearance)}};
+                 {"self_clearance", number(reach.hand_self_clearance)},
+                 {"environment_clearance", number(reach.environment_clearance)}};
   return out;
 }
 
@@ -184,6 +187,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   obj["description"] = problem.description();
   obj["torque_scale"] = problem.torque_scale();
   if (!experiment.object_repairs.empty()) obj["repairs"] = experiment.object_repairs;
+  if (!experiment.object_file_vertices.empty()) obj["file_vertices"] = experiment.object_file_vertices;
   if (const PlanarProblem* planar = problem.planar()) obj["thickness"] = planar->solid()->thickness();
   // A contour's points and normals as [x, y]; any other surface's as [x, y, z].
   const ContactSurface& surface = problem.surface();
@@ -206,6 +210,22 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   }
   doc["contact"]["friction"] = problem.friction().mu;
   if (!problem.planar()) doc["contact"]["cone_edges"] = problem.friction().edges;
+  if (const SupportPlane* plane = problem.support()) {
+    // The plane {x : normal·x + offset = 0} in the object frame, and how many contact
+    // candidates each finger's fingertip cannot touch above it.
+    const Reachability reachability(*experiment.hand, problem.solid(), experiment.search.reach, plane);
+    json excluded = json::array();
+    for (std::size_t i = 0; i < experiment.hand->finger_count(); ++i) {
+      std::size_t count = 0;
+      for (std::size_t k = 0; k < surface.size(); ++k)
+        count += reachability.support_margin(i, surface.point(k), surface.normal(k)) < 0.0;
+      excluded.push_back(count);
+    }
+    doc["environment"]["plane"] = {{"normal", vector_json(plane->normal())},
+                                   {"offset", plane->offset()},
+                                   {"clearance", plane->clearance()},
+                                   {"excluded_contacts", excluded}};
+  }
 
   if (result.has_grasp) {
     json& grasp = doc["grasp"];
@@ -256,7 +276,7 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   check.grasp = grasp;
   check.fc = problem.evaluate(*experiment.fc_test, grasp);
   check.quality = problem.quality(grasp);
-  const Reachability reachability(*experiment.hand, problem.solid(), experiment.search.reach);
+  const Reachability reachability(*experiment.hand, problem.solid(), experiment.search.reach, problem.support());
   reachability.check_kinematics();  // a hand of broken kinematics is bad input, not an IK failure
   const ContactTargets targets = contact_targets(problem.surface(), grasp);
   std::string why;

@@ -142,6 +142,18 @@ constexpr const char* kViewer = R"JS(
       }
     });
 
+    // The support plane, a square under the object twice its size (environment.plane:
+    // normal·x + offset = 0).
+    const plane = data.environment && data.environment.plane;
+    if (plane) {
+      const up = vector(plane.normal);
+      const foot = geometry.boundingSphere.center.clone().sub(up.clone().multiplyScalar(up.dot(geometry.boundingSphere.center) + plane.offset));
+      const table = new THREE.Mesh(new THREE.PlaneGeometry(4 * size, 4 * size),
+                                   new THREE.MeshLambertMaterial({color: 0xc8b89a, side: THREE.DoubleSide, transparent: true, opacity: 0.6}));
+      table.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), up);
+      table.position.copy(foot);
+      scene.add(table);
+    }
     scene.add(new THREE.AmbientLight(0xffffff, 0.45));
     const light = new THREE.DirectionalLight(0xffffff, 0.7);
     light.position.set(1, 0.6, 1.4);
@@ -166,7 +178,7 @@ constexpr const char* kViewer = R"JS(
     });
     draw();
     document.getElementById('digest').textContent = JSON.stringify({status: data.status, points: n,
-        faces: object.faces.length, contacts: contacts, regions: regions, bodies: drawnBodies});
+        faces: object.faces.length, contacts: contacts, regions: regions, bodies: drawnBodies, plane: !!plane});
     if (document.body.dataset.status !== 'error') document.body.dataset.status = 'drawn';
   } catch (e) {
     fail(e && e.stack ? e.stack : e);

@@ -9,8 +9,10 @@
 
 #include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/error.hpp"
+#include "reachgrasp/format.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/shape_distance.hpp"
+#include "reachgrasp/support_plane.hpp"
 
 namespace reachgrasp {
 
@@ -155,7 +157,7 @@ std::optional<OptionProblem> ReachCriterion::problem() const {
 }
 
 bool ReachReport::feasible() const {
-  for (CheckStatus check : {normal, penetration, fingertip_collision, hand_object, hand_self})
+  for (CheckStatus check : {normal, penetration, fingertip_collision, hand_object, hand_self, environment})
     if (check == CheckStatus::fail) return false;
   return true;
 }
@@ -169,15 +171,16 @@ double ReachReport::max_distance() const {
 std::string ReachReport::failures() const {
   const std::pair<const char*, CheckStatus> checks[] = {
       {"distance", distance},       {"normal", normal},           {"penetration", penetration},
-      {"fingertip_collision", fingertip_collision}, {"hand_object", hand_object}, {"hand_self", hand_self}};
+      {"fingertip_collision", fingertip_collision}, {"hand_object", hand_object}, {"hand_self", hand_self},
+      {"environment", environment}};
   std::string names;
   for (const auto& [name, status] : checks)
     if (status == CheckStatus::fail) names += (names.empty() ? "" : ", ") + std::string(name);
   return names;
 }
 
-Reachability::Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion)
-    : hand_(hand), solid_(solid), criterion_(criterion), bodies_(hand.collision_bodies()),
+Reachability::Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion, const SupportPlane* support)
+    : hand_(hand), solid_(solid), criterion_(criterion), support_(support), bodies_(hand.collision_bodies()),
       normals_(hand.has_fingertip_normals()) {
   validate_bodies();
   const auto fingers = static_cast<Index>(hand.finger_count());
@@ -189,6 +192,7 @@ Reachability::Reachability(const Hand& hand, const Solid* solid, ReachCriterion 
     residual_count_ += static_cast<Index>(bodies_.size()) - (has_bodies ? fingers : 0);
   if (criterion_.check_fingertip_collision) residual_count_ += static_cast<Index>(fingertip_pairs_.size());
   if (criterion_.check_hand_self) residual_count_ += static_cast<Index>(finger_pairs_.size());
+  if (support_ && criterion_.check_environment) residual_count_ += static_cast<Index>(bodies_.size());
 }
 
 void Reachability::validate_bodies() {
@@ -293,6 +297,24 @@ ReachReport Reachability::evaluate(const ContactTargets& targets, const Eigen::V
   };
   object_statuses();
 
+  // 7. The support plane: every body's height above it, or without bodies each fingertip's.
+  if (support_) {
+    bool above = true;
+    const auto height = [&](double clearance, std::ptrdiff_t finger) {
+      report.environment_clearance = fmin_nan(report.environment_clearance, clearance);
+      above = above && clearance >= 0.0;
+      if (!c.check_environment) return;
+      report.violation += std::max(0.0, -clearance);
+      if (finger >= 0 && clearance < 0.0) report.fingers[static_cast<std::size_t>(finger)].failed = true;
+    };
+    if (has_bodies)
+      for (std::size_t k = 0; k < bodies_.size(); ++k)
+        height(solid_distance(*support_, bodies_[k], poses[k]).distance - bodies_[k].radius, bodies_[k].finger);
+    else
+      for (Index i = 0; i < n; ++i) height(support_->height(kinematics.positions.col(i)), i);
+    report.environment = status_of(c.check_environment, true, above);
+  }
+
   // 4, 6. Between fingers. The clearances are exact minima, but a pair is measured only
   // if the gap of its bounding spheres, a lower bound of its clearance, is not positive
   // (the pair may fail a check or add to the violation) or is below a minimum it could
@@ -386,7 +408,22 @@ bool Reachability::contacts_compatible(const ContactTargets& targets, std::strin
                (ri + rj == 0.0 ? " share a contact point" : " cannot touch their contacts without intersecting");
       return false;
     }
+  for (Index i = 0; i < n; ++i) {
+    const double margin = support_margin(static_cast<std::size_t>(i), targets.points.col(i), targets.normals.col(i));
+    if (margin >= 0.0) continue;
+    if (why)
+      *why = "finger " + std::to_string(i) + "'s fingertip touching its contact is " +
+             format_number(margin + support_->clearance()) + " above the support plane, less than its clearance " +
+             format_number(support_->clearance());
+    return false;
+  }
   return true;
+}
+
+double Reachability::support_margin(std::size_t finger, const Vector3d& point, const Vector3d& normal) const {
+  if (!support_) return std::numeric_limits<double>::infinity();
+  const double r = fingertip_radius(finger);
+  return support_->height(point - r * normal) - r - support_->clearance();
 }
 
 double Reachability::squared_residual_goal(std::size_t fingers) const {
@@ -530,6 +567,13 @@ void Reachability::residuals(const ContactTargets& targets, const Eigen::VectorX
   };
   if (c.check_fingertip_collision) pair_hinges(fingertip_pairs_);
   if (c.check_hand_self) pair_hinges(finger_pairs_);
+  if (support_ && c.check_environment)
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const Solid::Distance lowest = solid_distance(*support_, bodies_[k], bodies.poses[k]);
+      hinge(margin - (lowest.distance - bodies_[k].radius), [&](JacobianRow out) {
+        add_point_gradient(bodies, k, lowest.witness, lowest.direction, -weight, out);
+      });
+    }
   if (!residuals.allFinite()) throw std::domain_error("the kinematics gave a non-finite residual");
 }
 

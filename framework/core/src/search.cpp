@@ -167,7 +167,7 @@ class Search {
   Search(const GraspProblem& problem, const Hand& hand, const ForceClosureTest& fc_test, const BoxSampler& sampler,
          const IkSolver& ik, const SearchOptions& options)
       : problem_(problem), surface_(problem.surface()), planar_(problem.planar()), hand_(hand), fc_test_(fc_test),
-        sampler_(sampler), ik_(ik), options_(options), reachability_(hand, problem.solid(), options.reach),
+        sampler_(sampler), ik_(ik), options_(options), reachability_(hand, problem.solid(), options.reach, problem.support()),
         random_(options.seed),
         assignments_(hand.distinct_assignments()), began_(Clock::now()),
         stop_(options.interrupt, began_ + std::chrono::duration_cast<Clock::duration>(

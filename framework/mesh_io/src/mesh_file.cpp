@@ -66,11 +66,20 @@ TriangleMesh read_mesh_file(const fs::path& file, double scale) {
   return mesh;
 }
 
-ClosedMeshFile read_closed_mesh_file(const fs::path& file, double scale, const std::optional<MeshRepair>& repair) {
-  ClosedMeshFile read{read_mesh_file(file, scale), {}};
+ClosedMeshFile read_closed_mesh_file(const fs::path& file, double scale, const std::optional<MeshRepair>& repair,
+                                     std::size_t max_vertices) {
+  ClosedMeshFile read{read_mesh_file(file, scale), {}, {}};
   if (repair) read.repairs = repair_mesh(read.mesh, *repair);
   if (const std::optional<std::string> problem = mesh_problem(read.mesh))
     throw std::runtime_error(file.string() + ": the mesh bounds no solid: " + *problem);
+  if (max_vertices > 0 && static_cast<std::size_t>(read.mesh.vertices.cols()) > max_vertices) {
+    DecimatedMesh decimated = decimate_mesh(read.mesh, max_vertices);
+    if (const std::optional<std::string> problem = mesh_problem(decimated.mesh))
+      throw std::runtime_error(file.string() + ": decimated to " + std::to_string(max_vertices) +
+                               " vertices, the mesh bounds no solid: " + *problem);
+    read.mesh = std::move(decimated.mesh);
+    read.file_vertices = std::move(decimated.kept);
+  }
   return read;
 }
 

@@ -46,9 +46,9 @@ bool convex_mesh(const TriangleMesh& mesh) {
 }  // namespace
 
 SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::string description,
-                               std::shared_ptr<const Solid> solid, SolidKind kind)
+                               std::shared_ptr<const Solid> solid, SolidKind kind, std::optional<SupportPlane> support)
     : mesh_(std::move(mesh)), surface_(mesh_surface(mesh_)), friction_(friction), description_(std::move(description)),
-      solid_(std::move(solid)) {
+      solid_(std::move(solid)), support_(std::move(support)) {
   if (!solid_ && kind == SolidKind::mesh) {
     const auto itself = std::make_shared<const MeshSolid>(mesh_, MeshSolid::Options{});
     description_ += "; its solid is the mesh itself (IK guided by a distance grid of spacing " +
@@ -94,7 +94,8 @@ IndependentContactRegions SpatialProblem::regions(const Grasp& seed, double qual
 extern "C" __attribute__((visibility("default"))) const reachgrasp::SpatialProblemFactory reachgrasp_make_spatial_problem =
     [](reachgrasp::TriangleMesh mesh, reachgrasp::FrictionModel friction, std::string description,
        std::shared_ptr<const reachgrasp::Solid> solid,
-       reachgrasp::SpatialProblem::SolidKind kind) -> std::shared_ptr<const reachgrasp::GraspProblem> {
+       reachgrasp::SpatialProblem::SolidKind kind,
+       std::optional<reachgrasp::SupportPlane> support) -> std::shared_ptr<const reachgrasp::GraspProblem> {
   return std::make_shared<const reachgrasp::SpatialProblem>(std::move(mesh), friction, std::move(description),
-                                                            std::move(solid), kind);
+                                                            std::move(solid), kind, std::move(support));
 };

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "reachgrasp/axis_text.hpp"
 #include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/hand.hpp"
 #include "reachgrasp/options.hpp"
@@ -75,20 +76,10 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-// An axis: x, y, z, -x, -y, -z, or three numbers (not all zero), as a unit vector.
+// An axis as a unit vector (parse_axis), or SpecError for `key`.
 Eigen::Vector3d axis(const std::string& key, const std::string& text) {
-  const std::vector<std::string> w = words(text);
-  if (w.size() == 1) {
-    const std::string& name = w[0];
-    const bool negative = name.size() == 2 && name[0] == '-';
-    const char letter = name.empty() ? '?' : name.back();
-    if ((name.size() == 1 || negative) && letter >= 'x' && letter <= 'z')
-      return (negative ? -1.0 : 1.0) * Eigen::Vector3d::Unit(letter - 'x');
-  }
-  const std::vector<double> v = numbers(key, text);
-  if (v.size() != 3 || Eigen::Vector3d(v[0], v[1], v[2]).norm() == 0.0)
-    throw SpecError(key, "expected an axis (x, -y, ...) or three numbers not all zero, got '" + text + "'");
-  return Eigen::Vector3d(v[0], v[1], v[2]).normalized();
+  if (const std::optional<Eigen::Vector3d> unit = reachgrasp::parse_axis(text)) return *unit;
+  throw SpecError(key, "expected an axis (x, -y, ...) or three finite numbers not all zero, got '" + text + "'");
 }
 
 class UrdfHand final : public reachgrasp::Hand {

@@ -2,6 +2,7 @@
 // Experiment files: INI sections [object] [contact] [hand] [fc_test] [sampler] [ik]
 // [search] [output], read with Boost.Program_options (DESIGN §3).
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -42,6 +43,9 @@ struct ConfigEntry {
 // each sphere centre against p − r n, within this of its target; the default
 // finger_tolerance of such a hand, and n times it its reach_tolerance.
 inline constexpr double kAuthorsFingerTolerance = 1.5;
+// [environment] clearance's default (mm, object units): a fingertip touching a contact
+// keeps this far above the support plane.
+inline constexpr double kDefaultSupportClearance = 1.0;
 // restart_after's default with start = hand (a 3-D object's default): a walk that goes this
 // many ICRS without a lower merit gives way to the next hand-closed start.
 inline constexpr std::size_t kHandStartRestartAfter = 5;
@@ -57,6 +61,9 @@ struct Experiment {
   // What was repaired in a mesh file to make it bound a solid (repair_mesh), one sentence
   // each: result.json's object.repairs, and a warning of the command.
   std::vector<std::string> object_repairs;
+  // A decimated mesh file's: point k is the file's vertex object_file_vertices[k]
+  // (result.json's object.file_vertices); empty where point k is vertex k.
+  std::vector<std::uint32_t> object_file_vertices;
   SearchOptions search;
   OutputOptions output;
   PluginPtr<Hand> hand;

@@ -3,6 +3,7 @@
 // file, made into a planar Object (DESIGN §1.1) or a 3-D object's closed mesh (issue 14).
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -18,6 +19,8 @@ namespace reachgrasp {
 
 // Most boundary points an object may be resampled to (memory: ~200 bytes a point).
 inline constexpr std::size_t kMaxObjectPoints = 1000000;
+// A 3-D object's contact candidates, at most: a mesh file with more is decimated.
+inline constexpr std::size_t kMaxSpatialPoints = 100000;
 
 // What the [object] section of an experiment file asks for. Lengths are in the
 // object's own unit (the paper's examples: arbitrary units; the SAH examples: mm).
@@ -25,9 +28,11 @@ struct ObjectSpec {
   // Planar: rectangle | trapezium | ellipse | star | polygon | point_file.
   // 3-D: sphere | box | cylinder | superquadric | mesh.
   std::string shape;
-  // Planar: boundary points after arc-length resampling. 3-D: contact candidates, at least
-  // (a primitive: the first of its resolutions with as many vertices; a mesh file: midpoint
-  // subdivision until it has as many, and as read when the key is not given). 8..kMaxObjectPoints.
+  // Planar: boundary points after arc-length resampling. 3-D: contact candidates (a
+  // primitive: the first of its resolutions with at least as many vertices; a mesh file:
+  // midpoint subdivision until it has at least as many, decimation to at most as many
+  // (decimate_mesh), and as read when the key is not given, decimated to
+  // kMaxSpatialPoints if it has more). 8..kMaxObjectPoints.
   std::size_t points = 200;
   double width = 12.0;        // rectangle, box: extent along x, > 0
   double height = 6.0;        // rectangle, trapezium, box: extent along y, > 0
@@ -102,6 +107,8 @@ struct SpatialObject {
   TriangleMesh mesh;
   std::string description;
   std::vector<std::string> repairs;  // a mesh file's: what repair_mesh did, one sentence each
+  // A decimated mesh file's: point k is the file's vertex file_vertices[k] (empty: vertex k).
+  std::vector<std::uint32_t> file_vertices;
   // A sphere's and a box's exact solid (BallSolid, BoxSolid), a cylinder's (its Prism);
   // null for the others, whose solid SpatialProblem makes: a mesh file's as `solid` says,
   // a superquadric's its mesh's convex hull (the mesh itself: it is convex).

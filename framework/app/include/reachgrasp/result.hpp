@@ -20,7 +20,11 @@ namespace reachgrasp {
 // object.thickness (the mesh is the solid). 3: config's values are typed (numbers and
 // booleans as JSON numbers and booleans; an infinite number as its text), not all strings.
 // 4: object.repairs (a mesh file's repairs, one sentence each), where it was repaired.
-inline constexpr int kResultSchemaVersion = 4;
+// 5: environment.plane (normal, offset, clearance, excluded_contacts per finger) where the
+// object stands on a support plane; the reach reports' check "environment" and
+// hand.environment_clearance; object.file_vertices (each point's vertex number in the
+// file) where a mesh file was decimated.
+inline constexpr int kResultSchemaVersion = 5;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.

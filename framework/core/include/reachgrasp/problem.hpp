@@ -14,6 +14,7 @@
 #include "reachgrasp/object.hpp"
 #include "reachgrasp/prism.hpp"
 #include "reachgrasp/solid.hpp"
+#include "reachgrasp/support_plane.hpp"
 #include "reachgrasp/wrench.hpp"
 
 namespace reachgrasp {
@@ -45,6 +46,8 @@ class GraspProblem {
   // The solid the hand's bodies are checked against, or null (checks 3 and 5 then do not
   // apply).
   virtual const Solid* solid() const { return nullptr; }
+  // The support plane the object stands on (DESIGN §1.1), or null: no environment.
+  virtual const SupportPlane* support() const { return nullptr; }
   // A 3-D object's closed mesh, whose vertices are the contact candidates; null for a
   // contour.
   virtual const TriangleMesh* mesh() const { return nullptr; }

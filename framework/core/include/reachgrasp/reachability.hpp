@@ -17,7 +17,8 @@
 
 namespace reachgrasp {
 
-class Solid;  // solid.hpp
+class Solid;         // solid.hpp
+class SupportPlane;  // support_plane.hpp
 
 // The criterion's keys ([search] section). Lengths are in object units.
 struct ReachCriterion {
@@ -35,6 +36,7 @@ struct ReachCriterion {
   bool check_fingertip_collision = true;
   bool check_hand_object = true;
   bool check_hand_self = true;
+  bool check_environment = true;
 
   // The first field out of range: its key and what is expected (as Plugin::validate()).
   std::optional<OptionProblem> problem() const;
@@ -74,9 +76,11 @@ struct ReachReport {
   CheckStatus fingertip_collision = CheckStatus::not_applicable;  // 4. fingertips intersecting each other
   CheckStatus hand_object = CheckStatus::not_applicable;          // 5. links or palm intersecting the object
   CheckStatus hand_self = CheckStatus::not_applicable;            // 6. a finger's bodies intersecting another's
+  CheckStatus environment = CheckStatus::not_applicable;          // 7. bodies (or, without, fingertips) below the support plane
   double palm_clearance = std::numeric_limits<double>::quiet_NaN();         // palm bodies to the object
   double hand_object_clearance = std::numeric_limits<double>::quiet_NaN();  // links and palm to the object
   double hand_self_clearance = std::numeric_limits<double>::quiet_NaN();    // between bodies of different fingers
+  double environment_clearance = std::numeric_limits<double>::quiet_NaN();  // every body (fingertip) above the plane
 
   // How far the configuration is from meeting checks 2–6, object units, >= 0; 0 exactly
   // when none fails. The excess of each failed quantity over its tolerance, summed: a
@@ -85,7 +89,7 @@ struct ReachReport {
   double violation = 0.0;
 
   bool reachable() const { return distance == CheckStatus::pass && feasible(); }
-  bool feasible() const;  // checks 2–6 pass or do not apply
+  bool feasible() const;  // checks 2–7 pass or do not apply
   double max_distance() const;
   // The names of the failed checks, ", "-separated ("" if none).
   std::string failures() const;
@@ -99,8 +103,8 @@ struct ReachWorkspace {
 };
 
 // The criterion applied to one hand on one object. Immutable after construction and
-// thread-safe; hand and solid must outlive it. `solid` may be null (no object solid:
-// checks 3 and 5 do not apply). Where the solid has a guide (Solid::guide: MeshSolid's
+// thread-safe; hand, solid and support must outlive it. `solid` may be null (no object
+// solid: checks 3 and 5 do not apply), `support` too (no environment: check 7 does not). Where the solid has a guide (Solid::guide: MeshSolid's
 // distance grid), the residuals and the checks of a configuration use it, and a
 // configuration that passes every check is judged again by the solid itself: what is
 // reported reachable is the solid's verdict, the measures of one that is not are the
@@ -109,10 +113,11 @@ class Reachability {
  public:
   // Throws std::logic_error if the hand's bodies are malformed (a finger with no or two
   // fingertip bodies, a fingertip that is not a sphere).
-  Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion);
+  Reachability(const Hand& hand, const Solid* solid, ReachCriterion criterion, const SupportPlane* support = nullptr);
 
   const Hand& hand() const { return hand_; }
   const Solid* solid() const { return solid_; }
+  const SupportPlane* support() const { return support_; }
   const ReachCriterion& criterion() const { return criterion_; }
   const std::vector<CollisionBody>& bodies() const { return bodies_; }
   // The radius of finger i's fingertip body (0 without bodies).
@@ -132,8 +137,15 @@ class Reachability {
 
   // Whether fingertips can touch these contacts at once: distinct contact points and, for
   // sphere tips, spheres tangent at their contacts (centres p_i − r_i n_i) that do not
-  // intersect. If not, *why names the fingers.
+  // intersect; with a support plane, each such sphere (a point tip: its contact) at least
+  // the plane's clearance above it. That excludes the underside of an object on a table,
+  // and every contact too near the table for the fingertip, whatever its friction cone.
+  // If not, *why names the fingers.
   bool contacts_compatible(const ContactTargets& targets, std::string* why = nullptr) const;
+  // The lowest point of finger i's fingertip touching `point` (inward normal `normal`),
+  // above the support plane less its clearance: >= 0 where the finger may touch it (+inf
+  // without a support plane).
+  double support_margin(std::size_t finger, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const;
 
   // Least-squares residuals for an IK. The objective: per finger the 3 position errors
   // q_i − p_i (object units) and, for a hand with normals, the 3 errors of the authors'
@@ -145,7 +157,8 @@ class Reachability {
   // ‖e‖ > chord (e = ν_i − n_i, chord that of half normal_tolerance, r_i the tip radius
   // or 1); then kConstraintWeight · max(0, g) for each fingertip depth beyond
   // ½ penetration_tolerance, each link or palm clearance to the object below
-  // ½ penetration_tolerance, and each clearance between fingers' bodies below it. Only
+  // ½ penetration_tolerance, each clearance between fingers' bodies below it, and each
+  // body's height above the support plane below it. Only
   // checks that are on and apply get residuals. `residuals` has residual_count() entries; with jacobian != nullptr it
   // gets d residuals / dq (residual_count() x variable_count()). Throws std::logic_error
   // on data of the wrong size, std::domain_error on non-finite kinematics.
@@ -186,6 +199,7 @@ class Reachability {
   const Hand& hand_;
   const Solid* solid_;
   ReachCriterion criterion_;
+  const SupportPlane* support_;
   std::vector<CollisionBody> bodies_;
   std::vector<std::ptrdiff_t> fingertip_body_;  // per finger, index into bodies_ (-1: none)
   std::vector<BodyPair> fingertip_pairs_;       // check 4

@@ -5,6 +5,7 @@
 // distances (fcl_convex.hpp). In reachgrasp_spatial.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -26,10 +27,11 @@ class SpatialProblem final : public GraspProblem {
   // vertices: the mesh itself when it is convex (every face on the hull's boundary, to
   // 1e-9 of its size); otherwise a conservative stand-in, which its hollows are part of (a
   // fingertip there penetrates it: such contacts are out of reach), and the description
-  // says so.
+  // says so. support: the plane the object stands on, in the object frame, if any.
   enum class SolidKind { mesh, hull };
   SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::string description,
-                 std::shared_ptr<const Solid> solid = nullptr, SolidKind kind = SolidKind::hull);
+                 std::shared_ptr<const Solid> solid = nullptr, SolidKind kind = SolidKind::hull,
+                 std::optional<SupportPlane> support = std::nullopt);
 
   const ContactSurface& surface() const override { return surface_; }
   const FrictionModel& friction() const override { return friction_; }
@@ -37,6 +39,7 @@ class SpatialProblem final : public GraspProblem {
   const std::string& description() const override { return description_; }
   const TriangleMesh* mesh() const override { return &mesh_; }
   const Solid* solid() const override { return solid_.get(); }
+  const SupportPlane* support() const override { return support_ ? &*support_ : nullptr; }
   void grasp_wrenches(const Grasp& grasp, Eigen::MatrixXd& out) const override;
   // ε by the 6-D hull (qhull, merged: a few milliseconds).
   GraspQuality quality(const Grasp& grasp) const override;
@@ -50,6 +53,7 @@ class SpatialProblem final : public GraspProblem {
   std::string description_;
   Eigen::MatrixXd wrenches_;  // 6 x (N m): contact k's primitive wrenches in columns k m .. k m + m - 1
   std::shared_ptr<const Solid> solid_;
+  std::optional<SupportPlane> support_;
 };
 
 // SpatialProblem's constructor as a function, exported under the C name
@@ -58,6 +62,7 @@ class SpatialProblem final : public GraspProblem {
 using SpatialProblemFactory = std::shared_ptr<const GraspProblem> (*)(TriangleMesh mesh, FrictionModel friction,
                                                                       std::string description,
                                                                       std::shared_ptr<const Solid> solid,
-                                                                      SpatialProblem::SolidKind kind);
+                                                                      SpatialProblem::SolidKind kind,
+                                                                      std::optional<SupportPlane> support);
 
 }  // namespace reachgrasp
