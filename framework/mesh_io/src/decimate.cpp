@@ -1,4 +1,10 @@
 // decimate_mesh (mesh_file.hpp) by CGAL's edge-collapse simplification.
+
+// CGAL's default random generator (CGAL/Random.h, reached from the simplification) is
+// thread_local unless this is set: this library, loaded with dlopen, would then carry a
+// TLS segment, which LeakSanitizer's tracer crashes on at exit (scripts/sanitize.sh, every
+// test that loads the urdf hand plugin). Decimation runs on the calling thread alone.
+#define CGAL_HAS_NO_THREADS
 #include <cstdint>
 #include <map>
 #include <stdexcept>
