@@ -31,9 +31,14 @@ struct HandCase {
   std::filesystem::path directory;  // of its library
   std::vector<double> free_span;    // see conformance::random_configuration
   std::string urdf_hand = {};       // for the urdf plugin: the hand under hands/
+  std::map<std::string, std::string> keys = {};  // ... and [hand] keys beyond its hand.ini,
+  std::string variant = {};                      // named so
 };
+std::string case_name(const HandCase& c) {
+  return c.name + (c.urdf_hand.empty() ? "" : "_" + c.urdf_hand) + (c.variant.empty() ? "" : "_" + c.variant);
+}
 
-void PrintTo(const HandCase& c, std::ostream* os) { *os << c.name << (c.urdf_hand.empty() ? "" : " " + c.urdf_hand); }
+void PrintTo(const HandCase& c, std::ostream* os) { *os << case_name(c); }
 
 const HandCase kHands[] = {
     {"two_finger_opening", REACHGRASP_PLUGIN_DIR, {10.0, 10.0, M_PI}},
@@ -42,6 +47,8 @@ const HandCase kHands[] = {
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "sah"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "allegro"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett", testing::kBh8Coupling, "bh8"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "allegro", testing::kAllegroThreeFingers, "three"},
 };
 
 constexpr int kConfigurations = 20;
@@ -52,7 +59,7 @@ class HandConformance : public ::testing::TestWithParam<HandCase> {
     if (!conformance::plugin_built("hand", GetParam().name, GetParam().directory))
       GTEST_SKIP() << "hand plugin '" << GetParam().name << "' is not built";
     if (!GetParam().urdf_hand.empty()) {
-      hand_ = testing::load_urdf_hand(loader_, GetParam().urdf_hand);
+      hand_ = testing::load_urdf_hand(loader_, GetParam().urdf_hand, GetParam().keys);
     } else {
       hand_ = loader_.load<Hand>(GetParam().name);
       const auto problem = configure_plugin_options(*hand_, {});
@@ -187,7 +194,7 @@ TEST_P(HandConformance, AClosedFormReachesAConfigurationsOwnFingertips) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Hands, HandConformance, ::testing::ValuesIn(kHands),
-                         [](const auto& info) { return info.param.name + (info.param.urdf_hand.empty() ? "" : "_" + info.param.urdf_hand); });
+                         [](const auto& info) { return case_name(info.param); });
 
 }  // namespace
 }  // namespace reachgrasp

@@ -46,6 +46,7 @@ struct Case {
   std::string urdf;
   std::string tip_links = "left_tip right_tip";
   std::vector<std::string> expected;  // in the message
+  std::string couple = "";            // [hand] couple
 };
 
 class UrdfFiles : public ::testing::TestWithParam<Case> {};
@@ -60,7 +61,7 @@ TEST_P(UrdfFiles, AreRefusedNamingTheFileAndTheElement) {
   std::ofstream(dir / "grip.ini") << "[object]\nshape = rectangle\nwidth = 30\nheight = 20\npoints = 100\n"
                                   << "[hand]\nplugin = urdf\nurdf = hand.urdf\nscale = 1000\nfingers = left right\n"
                                   << "tip_links = " << c.tip_links << "\ntip_normal = z\n"
-                                  << "[ik]\nplugin = lm\n";
+                                  << (c.couple.empty() ? "" : "couple = " + c.couple + "\n") << "[ik]\nplugin = lm\n";
   const CommandResult r = run_command({"run", (dir / "grip.ini").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   for (const std::string& part : c.expected) EXPECT_NE(r.err.find(part), std::string::npos) << part << " in: " << r.err;
@@ -94,7 +95,18 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"a_chain_that_does_not_reach_the_tip", gripper(), "left_tip palm",
              {"[hand] tip_links", "tip link 'palm'", "no movable joint between the root link 'palm' and it"}},
         Case{"no_tip_for_a_finger", gripper(), "left_tip",
-             {"[hand] tip_links", "expected one tip link per finger (2 fingers), got 1"}}),
+             {"[hand] tip_links", "expected one tip link per finger (2 fingers), got 1"}},
+        Case{"couple_to_a_missing_joint", gripper(), "left_tip right_tip",
+             {"grip.ini:", "[hand] couple", "couple 'right'", "no such joint 'ghost'"}, "right = ghost"},
+        Case{"couple_of_a_fixed_joint", gripper(), "left_tip right_tip",
+             {"[hand] couple", "joint 'left_tip_joint' is fixed"}, "left_tip_joint = left"},
+        Case{"couple_cycle", gripper(), "left_tip right_tip", {"[hand] couple", "form a cycle"}, "right = left, left = right"},
+        Case{"couple_not_a_formula", gripper(), "left_tip right_tip",
+             {"[hand] couple", "expected 'JOINT = a * MASTER + b'", "right = 2 *"}, "right = 2 *"},
+        // right in -1..1 rad needs left in -1 - pi .. 1 - pi: none of left's -1..1.
+        Case{"couple_beyond_the_limits", gripper(), "left_tip right_tip",
+             {"[hand] couple", "joint 'right' follows 'left'", "no value of it keeps both within their limits"},
+             "right = 1 * left + 180"}),
     [](const auto& info) { return info.param.name; });
 
 // A device or a pipe named as the URDF is refused at once, not read for ever.

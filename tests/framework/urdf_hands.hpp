@@ -34,6 +34,16 @@ inline std::map<std::string, std::string> urdf_hand_keys(const std::string& name
   return keys;
 }
 
+// The Barrett coupled as the real BH8 (experiments/3d/box_barrett_bh8.ini's [hand] couple):
+// one spread for fingers 1 and 2, each distal joint a third of its medial one.
+inline const std::map<std::string, std::string> kBh8Coupling = {
+    {"couple", "finger_2_prox_joint = -1 * finger_1_prox_joint, finger_1_dist_joint = 0.3333 * finger_1_med_joint, "
+               "finger_2_dist_joint = 0.3333 * finger_2_med_joint, finger_3_dist_joint = 0.3333 * finger_3_med_joint"}};
+
+// Three of the Allegro's four fingers (experiments/3d/box_allegro_three.ini's).
+inline const std::map<std::string, std::string> kAllegroThreeFingers = {
+    {"fingers", "thumb index middle"}, {"tip_links", "link_15.0_tip link_3.0_tip link_7.0_tip"}};
+
 inline PluginPtr<Hand> load_urdf_hand(const PluginLoader& loader, const std::string& name,
                                       const std::map<std::string, std::string>& extra = {}) {
   PluginPtr<Hand> hand = loader.load<Hand>("urdf");

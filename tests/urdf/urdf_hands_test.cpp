@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -173,36 +174,49 @@ Shape sample(const urdf::Collision& collision, const Eigen::Isometry3d& link, do
   return shape;
 }
 
-struct HandCase {
-  std::string hand, shape;
-  bool spatial = false;  // experiments/3d/<shape>_<hand>.ini
-  bool walks = false;    // its start is one the hand does not reach (its file says so)
-  int ycb_seed = 0;      // > 0: experiments/ycb/<shape>_<hand>.ini (a scan, only [object] and [hand]) at this seed
+// The [hand] keys in effect (result.json's config.hand, as text).
+std::map<std::string, std::string> hand_keys(const json& r) {
+  std::map<std::string, std::string> keys;
+  for (const auto& [key, value] : r["config"]["hand"].items()) keys[key] = value.is_string() ? value.get<std::string>() : value.dump();
+  return keys;
+}
+
+// The spec's couplings "J = a * M + b, ..." (b in degrees), as this test reads them.
+struct Coupled {
+  std::string master;
+  double multiplier, offset;  // offset in rad
 };
-void PrintTo(const HandCase& c, std::ostream* os) { *os << c.hand << "_" << c.shape; }
+std::map<std::string, Coupled> couplings_of(const std::string& text) {
+  std::map<std::string, Coupled> out;
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    for (char& ch : item)
+      if (ch == '=' || ch == '*') ch = ' ';
+    std::istringstream in(item);
+    std::string joint, first, sign;
+    double a = 1.0, b = 0.0;
+    in >> joint >> first;
+    Coupled c{first, 1.0, 0.0};
+    if (std::isdigit(static_cast<unsigned char>(first.back())) || first == "-1") {
+      a = std::stod(first);
+      in >> c.master;
+    }
+    if (in >> sign >> b) c.offset = (sign == "-" ? -b : b) * M_PI / 180.0;
+    c.multiplier = a;
+    out[joint] = c;
+  }
+  return out;
+}
 
-class UrdfHand : public ::testing::TestWithParam<HandCase> {};
-
-TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
-  const HandCase& c = GetParam();
-  const std::string name = c.spatial ? c.shape + "_" + c.hand : c.hand + "_" + c.shape;
-  const std::string folder = c.ycb_seed ? "/experiments/ycb/" : c.spatial ? "/experiments/3d/" : "/experiments/urdf/";
-  std::vector<std::string> extra;
-  if (c.ycb_seed) extra = {"--set", "search.seed=" + std::to_string(c.ycb_seed), "--set", "search.max_seconds=60"};
-  const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + folder + name + ".ini", extra, name);
-  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
-  const json& r = run.result;
-  ASSERT_EQ(r["status"], "found");
-  // An experiment that gives its start gives one the hand cannot reach: the walk must run.
-  if ((r["config"]["search"]["start"] != "random" && r["config"]["search"]["start"] != "hand") || c.walks)
-    EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start: the walk was not exercised";
+// A found grasp of a URDF hand, checked with this test's own geometry (the file's opening
+// comment): the hand's keys in effect (config.hand; `directory`: where a relative urdf
+// is), its URDF by KDL and urdfdom, the joints and coupled joints as reported. `sampled`:
+// the surface samples checked.
+void expect_executable_grasp(const json& r, const std::string& directory, bool spatial, int& sampled) {
   const json& grasp = r["grasp"];
   const json& reported = grasp["hand"];
-
-  // The spec (the test's input) and the hand as KDL and urdfdom read its URDF.
-  const std::map<std::string, std::string> keys = urdf_hand_keys(c.hand);
-  const std::string directory = hand_directory(c.hand);
-  const std::string urdf_file = directory + "/" + keys.at("urdf");
+  const std::map<std::string, std::string> keys = hand_keys(r);
+  const std::string urdf_file = keys.at("urdf").front() == '/' ? keys.at("urdf") : directory + "/" + keys.at("urdf");
   const double scale = std::stod(keys.at("scale"));
   const double radius = scale * std::stod(keys.at("tip_radius"));
   const Vector3d offset = words_to_vector(keys.at("tip_offset"));
@@ -213,36 +227,58 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
     for (std::string w; g >> w;) ignored.push_back(w);
   }
   KDL::Tree tree;
-  ASSERT_TRUE(kdl_parser::treeFromFile(urdf_file, tree));
+  EXPECT_TRUE(kdl_parser::treeFromFile(urdf_file, tree));
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
-  ASSERT_TRUE(model);
+  if (!model) {
+    ADD_FAILURE() << "urdfdom cannot read " << urdf_file;
+    return;
+  }
   const std::string root = tree.getRootSegment()->first;
 
+  // Every joint, variable or coupled, within the URDF's limits; a coupled joint at the
+  // value its coupling gives (the URDF's <mimic>, or the spec's `couple`, which replaces it).
   std::map<std::string, double> joints;
-  for (std::size_t j = 0; j < reported["joint_names"].size(); ++j) {
-    const std::string joint = reported["joint_names"][j];
-    const double value = reported["joints"][j];
-    joints[joint] = value;
-    const auto& limits = model->getJoint(joint)->limits;
-    EXPECT_GE(value, limits->lower - 1e-9) << joint;
-    EXPECT_LE(value, limits->upper + 1e-9) << joint;
-  }
+  const auto take = [&](const json& names, const json& values) {
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      const std::string joint = names[j];
+      const double value = values[j];
+      joints[joint] = value;
+      const auto& limits = model->getJoint(joint)->limits;
+      if (model->getJoint(joint)->type == urdf::Joint::CONTINUOUS || !limits) continue;
+      EXPECT_GE(value, limits->lower - 1e-9) << joint;
+      EXPECT_LE(value, limits->upper + 1e-9) << joint;
+    }
+  };
+  take(reported["joint_names"], reported["joints"]);
+  if (reported.contains("coupled_joints")) take(reported["coupled_joint_names"], reported["coupled_joints"]);
+  std::map<std::string, Coupled> couplings;
+  for (const auto& [name, joint] : model->joints_)
+    if (joint->mimic) couplings[name] = {joint->mimic->joint_name, joint->mimic->multiplier, joint->mimic->offset};
+  for (const auto& [name, c] : couplings_of(keys.count("couple") ? keys.at("couple") : "")) couplings[name] = c;
+  for (const auto& [name, c] : couplings)
+    if (joints.count(name) && joints.count(c.master))
+      EXPECT_NEAR(joints[name], c.multiplier * joints[c.master] + c.offset, 1e-9) << name << " does not follow " << c.master;
   Eigen::Isometry3d wrist;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) wrist.matrix()(i, j) = reported["wrist"][i][j];
-  // A link's frame in the object (object units), by KDL.
+  // A link's frame in the object (object units), by KDL; a joint of no used finger's chain
+  // (not reported) at 0 or its limit nearest 0.
+  const auto value_of = [&](const std::string& joint) {
+    if (const auto found = joints.find(joint); found != joints.end()) return found->second;
+    const auto& limits = model->getJoint(joint)->limits;
+    return limits && model->getJoint(joint)->type != urdf::Joint::CONTINUOUS ? std::clamp(0.0, limits->lower, limits->upper)
+                                                                              : 0.0;
+  };
   const auto frame_of = [&](const std::string& link) {
     KDL::Chain chain;
     EXPECT_TRUE(tree.getChain(root, link, chain)) << link;
     KDL::JntArray q(chain.getNrOfJoints());
     for (unsigned s = 0, k = 0; s < chain.getNrOfSegments(); ++s)
-      if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed)
-        q(k++) = joints.at(chain.getSegment(s).getJoint().getName());
+      if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) q(k++) = value_of(chain.getSegment(s).getJoint().getName());
     KDL::Frame f;
     KDL::ChainFkSolverPos_recursive(chain).JntToCart(q, f);
     return wrist * to_eigen(f, scale);
   };
-
   const ObjectModel object = object_model(r);
   // The model itself: inside just past a contact along its (inward) normal, outside before it.
   for (std::size_t k = 0; k < r["object"]["points"].size(); k += 97) {
@@ -284,9 +320,9 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
       }
     finger_of[link_name] = finger;
     for (const urdf::CollisionSharedPtr& collision : link->collision_array)
-      shapes[link_name].push_back(sample(*collision, frame_of(link_name), scale, directory));
+      shapes[link_name].push_back(
+          sample(*collision, frame_of(link_name), scale, std::filesystem::path(urdf_file).parent_path().string()));
   }
-  int sampled = 0;
   for (const auto& [link, list] : shapes)
     for (const Shape& shape : list)
       for (const Vector3d& x : shape.surface) {
@@ -303,10 +339,8 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
   EXPECT_GT(sampled, 1000);
 
   // Force closure, by the oracle.
-  if (c.spatial) {
+  if (spatial) {
     EXPECT_GT(brute_force_epsilon_6d(wrenches_of(r, grasp["contacts"])), 0.0) << "the contacts are not force closure";
-    std::cout << "[ urdf ] " << name << ": " << r["search"]["icrs"].size() << " ICRS, search "
-              << r["timing"]["search"].get<double>() << " s, " << sampled << " surface samples checked" << std::endl;
     return;
   }
   const double mu = r["contact"]["friction"];
@@ -323,6 +357,34 @@ TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
     }
   }
   EXPECT_GT(brute_force_epsilon(wrenches), 0.0) << "the contacts are not force closure";
+}
+
+struct HandCase {
+  std::string hand, shape;
+  bool spatial = false;  // experiments/3d/<shape>_<hand>.ini
+  bool walks = false;    // its start is one the hand does not reach (its file says so)
+  int ycb_seed = 0;      // > 0: experiments/ycb/<shape>_<hand>.ini (a scan, only [object] and [hand]) at this seed
+};
+void PrintTo(const HandCase& c, std::ostream* os) { *os << c.hand << "_" << c.shape; }
+
+class UrdfHand : public ::testing::TestWithParam<HandCase> {};
+
+TEST_P(UrdfHand, FindsAGraspItsOwnGeometryConfirms) {
+  const HandCase& c = GetParam();
+  const std::string name = c.spatial ? c.shape + "_" + c.hand : c.hand + "_" + c.shape;
+  const std::string folder = c.ycb_seed ? "/experiments/ycb/" : c.spatial ? "/experiments/3d/" : "/experiments/urdf/";
+  std::vector<std::string> extra;
+  if (c.ycb_seed) extra = {"--set", "search.seed=" + std::to_string(c.ycb_seed), "--set", "search.max_seconds=60"};
+  const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + folder + name + ".ini", extra, name);
+  ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+  const json& r = run.result;
+  ASSERT_EQ(r["status"], "found");
+  // An experiment that gives its start gives one the hand cannot reach: the walk must run.
+  if ((r["config"]["search"]["start"] != "random" && r["config"]["search"]["start"] != "hand") || c.walks)
+    EXPECT_GT(r["search"]["icrs"].size(), 1u) << "found at the start: the walk was not exercised";
+  const std::string hand = c.hand.substr(0, c.hand.find('_'));  // allegro_three: hands/allegro
+  int sampled = 0;
+  expect_executable_grasp(r, hand_directory(hand), c.spatial, sampled);
   std::cout << "[ urdf ] " << name << ": " << r["search"]["icrs"].size() << " ICRS, search "
             << r["timing"]["search"].get<double>() << " s, " << sampled << " surface samples checked" << std::endl;
 }
@@ -341,8 +403,62 @@ INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                                            HandCase{"allegro", "banana", true, false, 1},
                                            HandCase{"barrett", "mustard", true, false, 1},
                                            HandCase{"barrett", "drill", true, false, 1},
-                                           HandCase{"barrett", "banana", true, false, 1}),
+                                           HandCase{"barrett", "banana", true, false, 1},
+                                           // Three of the Allegro's four fingers; the Barrett coupled as the BH8.
+                                           HandCase{"allegro_three", "box", true}, HandCase{"barrett_bh8", "box", true}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
+
+// A hand with mimic joints whose coupled joints have tighter limits than their masters:
+// the Barrett's URDF with each distal joint a <mimic> of its medial joint at a third of
+// its rate (its limits -0.785..0 rad, the medial's -2.44..0). The plugin bounds each medial
+// variable to 3 x 0.785 rad, so that no solve can break the distal limit, and the grasps it
+// finds on the box (seeds 1..3) keep every joint, master and coupled, within the URDF's
+// limits, with the coupled joints' values reported, by this test's own geometry.
+TEST(UrdfMimic, ACoupledJointWithTighterLimitsThanItsMasterKeepsThemInEveryGrasp) {
+  const std::filesystem::path dir = scratch_directory("mimic_barrett");
+  std::string text = read_file(hand_directory("barrett") + "/bhand_model.urdf");
+  for (int f = 1; f <= 3; ++f) {
+    const std::string finger = "finger_" + std::to_string(f);
+    const std::string joint = "<joint name=\"" + finger + "_dist_joint\" type=\"revolute\">";
+    const auto at = text.find(joint);
+    ASSERT_NE(at, std::string::npos) << joint;
+    text.insert(at + joint.size(), "\n    <mimic joint=\"" + finger + "_med_joint\" multiplier=\"0.3333\" offset=\"0\"/>");
+  }
+  const std::filesystem::path urdf = dir / "bhand_mimic.urdf";
+  std::ofstream(urdf) << text;
+  std::filesystem::create_directory_symlink(hand_directory("barrett") + "/meshes", dir / "meshes");
+
+  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
+  const PluginPtr<Hand> hand = load_urdf_hand(loader, "barrett", {{"urdf", urdf.string()}});
+  ASSERT_EQ(hand->variable_count(), 6u + 5u + 6u) << "three distal joints follow their medial joints";
+  Eigen::VectorXd lower, upper;
+  hand->variable_bounds(lower, upper);
+  const HandConfiguration rest = hand->describe(lower.cwiseMax(-1e3).cwiseMin(upper));
+  int medial = 0;
+  for (std::size_t j = 0; j < rest.joint_names.size(); ++j)
+    if (rest.joint_names[j].ends_with("_med_joint")) {
+      ++medial;
+      EXPECT_NEAR(lower[6 + static_cast<Eigen::Index>(j)], -0.785 / 0.3333, 1e-9) << rest.joint_names[j];
+      EXPECT_EQ(upper[6 + static_cast<Eigen::Index>(j)], 0.0) << rest.joint_names[j];
+    }
+  EXPECT_EQ(medial, 3);
+  EXPECT_EQ(rest.coupled_joint_names.size(), 3u);
+
+  for (int seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    // box_barrett_bh8.ini's defaults, with the URDF's mimics as the only couplings.
+    const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/box_barrett_bh8.ini",
+                                          {"--set", "hand.urdf=" + urdf.string(), "--set", "hand.couple=", "--set",
+                                           "search.seed=" + std::to_string(seed)},
+                                          "mimic_barrett_" + std::to_string(seed));
+    ASSERT_EQ(run.command.exit_code, 0) << run.command.err << run.command.out;
+    ASSERT_EQ(run.result["status"], "found");
+    ASSERT_EQ(run.result["grasp"]["hand"]["coupled_joint_names"].size(), 3u);
+    int sampled = 0;
+    expect_executable_grasp(run.result, hand_directory("barrett"), true, sampled);
+  }
+  std::filesystem::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace reachgrasp::testing

@@ -31,6 +31,10 @@ json hand_json(const HandConfiguration& hand) {
   json out;
   out["joints"] = hand.joints;
   out["joint_names"] = hand.joint_names;
+  if (!hand.coupled_joints.empty()) {
+    out["coupled_joints"] = hand.coupled_joints;
+    out["coupled_joint_names"] = hand.coupled_joint_names;
+  }
   out["fingertips"] = json::array();
   for (const Eigen::Vector3d& tip : hand.fingertips) out["fingertips"].push_back(vector_json(tip));
   if (hand.wrist) {

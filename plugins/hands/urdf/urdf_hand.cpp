@@ -12,6 +12,8 @@
 //   tip_offset      the sphere centre in the tip link ("x y z")
 //   tip_normal      the contact direction at zero contact angles in the tip link: an axis
 //                   (x, -y, ...) or "x y z"
+//                   (tip_offset, tip_normal, contact_angles: one value for every finger,
+//                   or one per finger, ';'-separated: a thumb's tip frame is its own)
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
@@ -21,6 +23,10 @@
 //                   "x y z yaw pitch roll" (object units; Z-Y-X Euler angles)
 //   postures        "" (derived from the joint ranges), or starting joint values,
 //                   ','-separated postures of space-separated values in variable order
+//   couple          couplings the URDF does not state (or in place of its <mimic>), ','-
+//                   separated: "JOINT = a * MASTER + b" (a and b optional; b in degrees
+//                   for a revolute joint): JOINT is no variable but follows MASTER
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -76,6 +82,45 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
+// One coupling "JOINT = a * MASTER + b" (a * and + b optional, b may be - b).
+reachgrasp::urdf_hand::Spec::Couple coupling(const std::string& text) {
+  const auto bad = [&] {
+    return SpecError("couple", "expected 'JOINT = a * MASTER + b' (a * and + b optional), got '" + text + "'");
+  };
+  const auto number = [&](std::string word) {
+    word = words(word).size() == 1 ? words(word)[0] : "?";
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(word, &used);
+    } catch (const std::exception&) {
+      throw bad();
+    }
+    if (used != word.size() || !std::isfinite(value)) throw bad();
+    return value;
+  };
+  reachgrasp::urdf_hand::Spec::Couple c;
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || words(text.substr(0, equals)).size() != 1) throw bad();
+  c.joint = words(text.substr(0, equals))[0];
+  std::string rest = text.substr(equals + 1);
+  if (const std::size_t times = rest.find('*'); times != std::string::npos) {
+    c.multiplier = number(rest.substr(0, times));
+    rest = rest.substr(times + 1);
+  }
+  // The offset: after the last + or - that follows the master's name.
+  const std::vector<std::string> w = words(rest);
+  if (w.empty()) throw bad();
+  c.master = w[0];
+  const std::string tail = rest.substr(rest.find(w[0]) + w[0].size());
+  if (!words(tail).empty()) {
+    const std::string sign = words(tail)[0].substr(0, 1);
+    if (sign != "+" && sign != "-") throw bad();
+    c.offset = (sign == "-" ? -1.0 : 1.0) * number(tail.substr(tail.find(sign) + 1));
+  }
+  return c;
+}
+
 // An axis as a unit vector (parse_axis), or SpecError for `key`.
 Eigen::Vector3d axis(const std::string& key, const std::string& text) {
   if (const std::optional<Eigen::Vector3d> unit = reachgrasp::parse_axis(text)) return *unit;
@@ -93,7 +138,9 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("tip_radius", &tip_radius_,
              "fingertip sphere radius (URDF units); 0: the tip link's own collision sphere", reachgrasp::at_least(0.0))
         .add("tip_offset", &tip_offset_, "fingertip sphere centre in the tip link, 'x y z' (URDF units)")
-        .add("tip_normal", &tip_normal_, "contact direction at zero contact angles, tip link frame: x, -y, ... or 'x y z'")
+        .add("tip_normal", &tip_normal_,
+             "contact direction at zero contact angles, tip link frame: x, -y, ... or 'x y z' (or one per finger, "
+             "';'-separated)")
         .add("contact_angles", &contact_angles_,
              "'' (none), or 'AXIS lower upper, AXIS lower upper' (degrees): two virtual angles placing the contact "
              "on the fingertip sphere")
@@ -103,7 +150,10 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("wrist", &wrist_, "'free', or the fixed object-from-root pose 'x y z yaw pitch roll' (object units, degrees)")
         .add("postures", &postures_,
              "'' (derived from the joint ranges), or starting joint values: ','-separated postures of space-separated "
-             "values in variable order (degrees; URDF units for prismatic joints)");
+             "values in variable order (degrees; URDF units for prismatic joints)")
+        .add("couple", &couple_,
+             "'' (the URDF's couplings only), or ','-separated 'JOINT = a * MASTER + b' (b in degrees; URDF units "
+             "for prismatic joints): couplings the URDF does not state, or in place of its <mimic>");
   }
 
   std::string capabilities() const override {
@@ -163,28 +213,48 @@ class UrdfHand final : public reachgrasp::Hand {
       throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(s.fingers.size()) +
                                        " fingers), got " + std::to_string(s.tip_links.size()));
     s.tip_radius = tip_radius_;
-    const std::vector<double> offset = numbers("tip_offset", tip_offset_);
-    if (offset.size() != 3) throw SpecError("tip_offset", "expected 'x y z', got '" + tip_offset_ + "'");
-    s.tip_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
-    s.tip_normal = axis("tip_normal", tip_normal_);
-    if (!words(contact_angles_).empty()) {
-      const std::vector<std::string> angles = split(contact_angles_, ',');
-      if (angles.size() != 2)
-        throw SpecError("contact_angles", "expected 'AXIS lower upper, AXIS lower upper', got '" + contact_angles_ + "'");
-      s.contact_angles = true;
+    // tip_offset, tip_normal and contact_angles: one value for every finger, or one per
+    // finger, ';'-separated.
+    const std::vector<std::string> offsets = split(tip_offset_, ';'), normals = split(tip_normal_, ';');
+    const std::vector<std::string> angles = words(contact_angles_).empty() ? std::vector<std::string>{""}
+                                                                           : split(contact_angles_, ';');
+    const std::size_t n = s.fingers.size();
+    const auto per_finger = [&](const char* key, const std::vector<std::string>& values) {
+      if (values.size() != 1 && values.size() != n)
+        throw SpecError(key, "expected one value for every finger or one per finger (" + std::to_string(n) +
+                                 "), ';'-separated, got " + std::to_string(values.size()));
+    };
+    per_finger("tip_offset", offsets);
+    per_finger("tip_normal", normals);
+    per_finger("contact_angles", angles);
+    const std::size_t tips = std::max({offsets.size(), normals.size(), angles.size()});
+    s.tips.assign(tips, {});
+    for (std::size_t f = 0; f < tips; ++f) {
+      reachgrasp::urdf_hand::Spec::Tip& tip = s.tips[f];
+      const auto of = [&](const std::vector<std::string>& values) { return values[values.size() == 1 ? 0 : f]; };
+      const std::vector<double> offset = numbers("tip_offset", of(offsets));
+      if (offset.size() != 3) throw SpecError("tip_offset", "expected 'x y z', got '" + of(offsets) + "'");
+      tip.offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+      tip.normal = axis("tip_normal", of(normals));
+      const std::string& range = of(angles);
+      if (words(range).empty()) continue;
+      const std::vector<std::string> both = split(range, ',');
+      if (both.size() != 2)
+        throw SpecError("contact_angles", "expected 'AXIS lower upper, AXIS lower upper', got '" + range + "'");
+      tip.contact_angles = true;
       for (std::size_t k = 0; k < 2; ++k) {
-        std::vector<std::string> w = words(angles[k]);
+        std::vector<std::string> w = words(both[k]);
         if (w.size() != 3 && w.size() != 5)
-          throw SpecError("contact_angles", "expected 'AXIS lower upper', got '" + angles[k] + "'");
+          throw SpecError("contact_angles", "expected 'AXIS lower upper', got '" + both[k] + "'");
         const std::vector<double> limits = numbers("contact_angles", w[w.size() - 2] + " " + w.back());
         w.resize(w.size() - 2);
         std::string axis_text;
         for (const std::string& word : w) axis_text += word + " ";
-        s.angle_axes[k] = axis("contact_angles", axis_text);
+        tip.angle_axes[k] = axis("contact_angles", axis_text);
         if (!(limits[0] <= limits[1]))
-          throw SpecError("contact_angles", "angle " + std::to_string(k + 1) + ": lower above upper in '" + angles[k] + "'");
-        s.angle_limits[k][0] = limits[0] * kDeg;
-        s.angle_limits[k][1] = limits[1] * kDeg;
+          throw SpecError("contact_angles", "angle " + std::to_string(k + 1) + ": lower above upper in '" + both[k] + "'");
+        tip.angle_limits[k][0] = limits[0] * kDeg;
+        tip.angle_limits[k][1] = limits[1] * kDeg;
       }
     }
     s.ignore_collision = words(ignore_collision_);
@@ -196,6 +266,8 @@ class UrdfHand final : public reachgrasp::Hand {
       w.linear() = reachgrasp::euler_zyx(pose[3] * kDeg, pose[4] * kDeg, pose[5] * kDeg);
       s.wrist = w;
     }
+    if (!words(couple_).empty())
+      for (const std::string& item : split(couple_, ',')) s.couplings.push_back(coupling(item));
     if (!words(postures_).empty())
       for (const std::string& posture : split(postures_, ',')) {
         const std::vector<double> values = numbers("postures", posture);
@@ -205,7 +277,7 @@ class UrdfHand final : public reachgrasp::Hand {
   }
 
   std::string urdf_, fingers_, tip_links_, tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
-      ignore_collision_, wrist_ = "free", postures_;
+      ignore_collision_, wrist_ = "free", postures_, couple_;
   double scale_ = 1.0, tip_radius_ = 0.0;
   std::optional<reachgrasp::urdf_hand::Model> model_;
 };

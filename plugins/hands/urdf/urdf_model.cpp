@@ -86,6 +86,51 @@ Eigen::Isometry3d isometry(const urdf::Pose& pose, double scale) {
 
 std::string in_quotes(const std::string& name) { return "'" + name + "'"; }
 
+// Joint j follows joints_[master] (value = multiplier · master's + offset), or master -1.
+struct Coupling {
+  int master = -1;
+  double multiplier = 1.0, offset = 0.0;
+  bool from_spec = false;
+};
+
+// Every joint's coupling: the URDF's <mimic>s, then the spec's, which replace them (its
+// offsets in degrees for a revolute joint). Names that are no joint, fixed joints and
+// cycles are refused naming the key and the joint.
+std::vector<Coupling> coupling_table(const urdf::ModelInterface& model, const std::vector<Spec::Couple>& couple,
+                                     const std::vector<std::string>& names, const std::vector<bool>& fixed,
+                                     const std::vector<bool>& angle, const std::string& where) {
+  std::map<std::string, int> index;
+  for (std::size_t j = 0; j < names.size(); ++j) index[names[j]] = static_cast<int>(j);
+  const auto joint_named = [&](const std::string& name, const std::string& key, const std::string& element) {
+    const auto found = index.find(name);
+    if (found == index.end()) throw SpecError(key, element + "no such joint " + in_quotes(name));
+    if (fixed[static_cast<std::size_t>(found->second)])
+      throw SpecError(key, element + "joint " + in_quotes(name) + " is fixed");
+    return found->second;
+  };
+  std::vector<Coupling> table(names.size());
+  for (std::size_t j = 0; j < names.size(); ++j)
+    if (const auto& mimic = model.joints_.at(names[j])->mimic)
+      table[j] = {joint_named(mimic->joint_name, "urdf",
+                              where + "joint " + in_quotes(names[j]) + ": <mimic joint=\"" + mimic->joint_name + "\">: "),
+                  mimic->multiplier, mimic->offset, false};
+  for (const Spec::Couple& c : couple) {
+    const std::string element = where + "couple " + in_quotes(c.joint) + ": ";
+    const auto j = static_cast<std::size_t>(joint_named(c.joint, "couple", element));
+    table[j] = {joint_named(c.master, "couple", element), c.multiplier,
+                angle[j] ? c.offset * std::numbers::pi / 180.0 : c.offset, true};
+  }
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    std::set<int> seen = {static_cast<int>(j)};
+    for (int k = table[j].master; k >= 0; k = table[static_cast<std::size_t>(k)].master)
+      if (!seen.insert(k).second)
+        throw SpecError(table[j].from_spec ? "couple" : "urdf",
+                        where + "joint " + in_quotes(names[j]) + ": its couplings form a cycle");
+  }
+  return table;
+}
+
+
 // The vertices (3 x N, in the mesh file's units) of a collision mesh, named as the URDF
 // names it (relative to the URDF's directory); throws SpecError naming `element`.
 Eigen::Matrix3Xd read_mesh(const std::string& name, const fs::path& directory, const std::string& element) {
@@ -107,14 +152,9 @@ Model::Model(const Spec& spec)
     : file_(spec.urdf),
       finger_names_(spec.fingers),
       fixed_wrist_(spec.wrist),
-      contact_angles_(spec.contact_angles),
-      scale_(spec.scale),
-      tip_normal_(spec.tip_normal) {
+      contact_angles_(std::any_of(spec.tips.begin(), spec.tips.end(), [](const Spec::Tip& t) { return t.contact_angles; })),
+      scale_(spec.scale) {
   const double scale = spec.scale;
-  angle_axes_[0] = spec.angle_axes[0];
-  angle_axes_[1] = spec.angle_axes[1];
-  for (int k = 0; k < 2; ++k)
-    for (int e = 0; e < 2; ++e) angle_limits_[k][e] = spec.angle_limits[k][e];
   const urdf::ModelInterfaceSharedPtr model = parse(file_);
   const std::string where = file_ + ": ";
 
@@ -186,11 +226,15 @@ Model::Model(const Spec& spec)
       throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) +
                                        ": no movable joint between the root link " + in_quotes(links_[0].name) +
                                        " and it (the chain does not reach the tip)");
+    if (spec.tips.size() != 1 && spec.tips.size() != spec.fingers.size())
+      throw SpecError("tip_offset", "expected one fingertip for every finger or one per finger (" +
+                                        std::to_string(spec.fingers.size()) + "), got " + std::to_string(spec.tips.size()));
     Fingertip fingertip;
     fingertip.link = found->second;
+    fingertip.tip = spec.tips[spec.tips.size() == 1 ? 0 : f];
     if (spec.tip_radius <= 0.0) tip_sphere_link.insert(found->second);
     if (spec.tip_radius > 0.0) {
-      fingertip.centre = scale * spec.tip_offset;
+      fingertip.centre = scale * fingertip.tip.offset;
       fingertip.radius = scale * spec.tip_radius;
     } else {
       const urdf::LinkConstSharedPtr& link = urdf_links[static_cast<std::size_t>(found->second)];
@@ -212,57 +256,100 @@ Model::Model(const Spec& spec)
   }
 
   // Variables: the wrist, then the independent joints in the order the chains meet
-  // them, then the contact angles.
+  // them, then the contact angles. A coupled joint (the URDF's <mimic>, or the spec's
+  // couplings, which take precedence) follows its master, through chains of couplings.
   wrist_count_ = fixed_wrist_ ? 0 : 6;
-  std::map<std::string, int> joint_index;
-  for (std::size_t j = 0; j < joints_.size(); ++j) joint_index[joints_[j].name] = static_cast<int>(j);
+  std::vector<Coupling> couplings;
+  {
+    std::vector<std::string> names;
+    std::vector<bool> fixed, angle;
+    for (const Joint& joint : joints_) {
+      names.push_back(joint.name);
+      fixed.push_back(joint.type == JointType::fixed);
+      angle.push_back(joint.type == JointType::revolute);
+    }
+    couplings = coupling_table(*model, spec.couplings, names, fixed, angle, where);
+  }
   std::vector<double> lower, upper;
   std::vector<bool> variable_is_angle;  // revolute or continuous (postures are in degrees)
+  const auto limits_of = [&](const Joint& joint, double& low, double& high) {
+    const urdf::JointConstSharedPtr& source = model->joints_.at(joint.name);
+    const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
+    low = bounded ? source->limits->lower : -std::numeric_limits<double>::infinity();
+    high = bounded ? source->limits->upper : std::numeric_limits<double>::infinity();
+  };
   const auto variable_of = [&](int master) {
     Joint& joint = joints_[static_cast<std::size_t>(master)];
     if (joint.variable < 0) {
       joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
       variable_names_.push_back(joint.name);
       variable_is_angle.push_back(joint.type == JointType::revolute);
-      const urdf::JointConstSharedPtr& source = model->joints_.at(joint.name);
-      const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
-      lower.push_back(bounded ? source->limits->lower : -std::numeric_limits<double>::infinity());
-      upper.push_back(bounded ? source->limits->upper : std::numeric_limits<double>::infinity());
+      lower.emplace_back();
+      upper.emplace_back();
+      limits_of(joint, lower.back(), upper.back());
     }
     return joint.variable;
   };
-  for (const Fingertip& finger : fingers_)
-    for (const int j : links_[static_cast<std::size_t>(finger.link)].movable) {
-      Joint& joint = joints_[static_cast<std::size_t>(j)];
-      if (joint.variable >= 0) continue;
-      // Follow the mimics to the joint that is free: value = multiplier master + offset.
-      double multiplier = 1.0, offset = 0.0;
-      int current = j;
-      std::set<int> seen = {j};
-      for (;;) {
-        const urdf::JointConstSharedPtr& source = model->joints_.at(joints_[static_cast<std::size_t>(current)].name);
-        if (!source->mimic) break;
-        const auto master = joint_index.find(source->mimic->joint_name);
-        if (master == joint_index.end())
-          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
-                                      source->mimic->joint_name + "\">: the file has no such joint");
-        if (joints_[static_cast<std::size_t>(master->second)].type == JointType::fixed)
-          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
-                                      source->mimic->joint_name + "\">: that joint is fixed");
-        if (!seen.insert(master->second).second)
-          throw SpecError("urdf", where + "joint " + in_quotes(source->name) + ": <mimic joint=\"" +
-                                      source->mimic->joint_name + "\">: the mimics form a cycle");
-        offset += multiplier * source->mimic->offset;
-        multiplier *= source->mimic->multiplier;
-        current = master->second;
-      }
-      const int variable = variable_of(current);
-      if (current != j) {
-        joint.variable = variable;
-        joint.multiplier = multiplier;
-        joint.offset = offset;
-      }
+  // Joint j driven by its master's variable (value = multiplier · q + offset).
+  const auto drive = [&](std::size_t j) {
+    Joint& joint = joints_[j];
+    double multiplier = 1.0, offset = 0.0;
+    int current = static_cast<int>(j);
+    for (const Coupling* c = &couplings[j]; c->master >= 0; c = &couplings[static_cast<std::size_t>(current)]) {
+      offset += multiplier * c->offset;
+      multiplier *= c->multiplier;
+      current = c->master;
     }
+    const int variable = variable_of(current);
+    if (current != static_cast<int>(j)) {
+      joint.variable = variable;
+      joint.multiplier = multiplier;
+      joint.offset = offset;
+      coupled_.push_back(j);
+    }
+  };
+  for (const Fingertip& finger : fingers_)
+    for (const int j : links_[static_cast<std::size_t>(finger.link)].movable)
+      if (joints_[static_cast<std::size_t>(j)].variable < 0) drive(static_cast<std::size_t>(j));
+  // Joints on no finger's chain: coupled to a variable, they follow it; else they are
+  // frozen at 0, or the limit nearest it, and become part of the link they hang from.
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    Joint& joint = joints_[j];
+    if (joint.type == JointType::fixed || joint.variable >= 0) continue;
+    int master = static_cast<int>(j);
+    while (couplings[static_cast<std::size_t>(master)].master >= 0) master = couplings[static_cast<std::size_t>(master)].master;
+    if (master != static_cast<int>(j) && joints_[static_cast<std::size_t>(master)].variable >= 0) {
+      drive(j);
+      continue;
+    }
+    double low = 0.0, high = 0.0;
+    limits_of(joint, low, high);
+    const double value = std::clamp(0.0, low, high);
+    joint.origin = joint.origin * (joint.type == JointType::revolute
+                                       ? Eigen::Isometry3d(Eigen::AngleAxisd(value, joint.axis))
+                                       : Eigen::Isometry3d(Eigen::Translation3d(scale * value * joint.axis)));
+    joint.type = JointType::fixed;
+  }
+  for (Link& link : links_)
+    std::erase_if(link.movable, [&](int j) { return joints_[static_cast<std::size_t>(j)].type == JointType::fixed; });
+  // A coupled joint's own limits bound its master's variable: every joint within its
+  // limits whatever the solver does within the variables' bounds.
+  for (const std::size_t j : coupled_) {
+    const Joint& joint = joints_[j];
+    double low = 0.0, high = 0.0;
+    limits_of(joint, low, high);
+    const auto v = static_cast<std::size_t>(joint.variable) - wrist_count_;
+    if (joint.multiplier != 0.0) {
+      double a = (low - joint.offset) / joint.multiplier, b = (high - joint.offset) / joint.multiplier;
+      if (a > b) std::swap(a, b);
+      lower[v] = std::max(lower[v], a);
+      upper[v] = std::min(upper[v], b);
+    }
+    if (!(lower[v] <= upper[v]) || (joint.multiplier == 0.0 && !(joint.offset >= low && joint.offset <= high)))
+      throw SpecError(couplings[j].from_spec ? "couple" : "urdf",
+                      where + "joint " + in_quotes(joint.name) + " follows " + in_quotes(variable_names_[v]) +
+                          ": no value of it keeps both within their limits");
+  }
   joint_count_ = variable_names_.size();
   joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
   joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
@@ -428,8 +515,8 @@ void Model::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) cons
   if (contact_angles_)
     for (Index f = 0; f < static_cast<Index>(fingers_.size()); ++f)
       for (Index k = 0; k < 2; ++k) {
-        lower[w + n + 2 * f + k] = angle_limits_[k][0];
-        upper[w + n + 2 * f + k] = angle_limits_[k][1];
+        lower[w + n + 2 * f + k] = fingers_[static_cast<std::size_t>(f)].tip.angle_limits[k][0];
+        upper[w + n + 2 * f + k] = fingers_[static_cast<std::size_t>(f)].tip.angle_limits[k][1];
       }
 }
 
@@ -497,12 +584,13 @@ void Model::add_angular_jacobian(const Frames& frames, int link, Rows&& rows) co
   }
 }
 
-void Model::contact_direction(double a, double b, Vector3d& u, Vector3d* du_da, Vector3d* du_db) const {
-  const Eigen::AngleAxisd first(a, angle_axes_[0]), second(b, angle_axes_[1]);
-  const Vector3d inner = second * tip_normal_;
+void Model::contact_direction(const Spec::Tip& tip, double a, double b, Vector3d& u, Vector3d* du_da,
+                              Vector3d* du_db) {
+  const Eigen::AngleAxisd first(a, tip.angle_axes[0]), second(b, tip.angle_axes[1]);
+  const Vector3d inner = second * tip.normal;
   u = first * inner;
-  if (du_da) *du_da = angle_axes_[0].cross(u);
-  if (du_db) *du_db = first * angle_axes_[1].cross(inner);
+  if (du_da) *du_da = tip.angle_axes[0].cross(u);
+  if (du_db) *du_db = first * tip.angle_axes[1].cross(inner);
 }
 
 void Model::forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const {
@@ -528,9 +616,9 @@ void Model::fingertips(const Eigen::VectorXd& q, const Frames& frames, Fingertip
     const Eigen::Isometry3d& frame = frames.links[static_cast<std::size_t>(tip.link)];
     Vector3d u, du_da, du_db;
     if (contact_angles_)
-      contact_direction(q[first_angle + 2 * f], q[first_angle + 2 * f + 1], u, &du_da, &du_db);
+      contact_direction(tip.tip, q[first_angle + 2 * f], q[first_angle + 2 * f + 1], u, &du_da, &du_db);
     else
-      u = tip_normal_;
+      u = tip.tip.normal;
     const Vector3d normal = frame.linear() * u;
     const Vector3d contact = frame * tip.centre + tip.radius * normal;
     out.positions.col(f) = contact;
@@ -582,6 +670,11 @@ HandConfiguration Model::describe(const Eigen::VectorXd& q) const {
   HandConfiguration hand;
   hand.joint_names = variable_names_;
   hand.joints.assign(q.data() + wrist_count_, q.data() + wrist_count_ + joint_count_);
+  for (const std::size_t j : coupled_) {
+    const Joint& joint = joints_[j];
+    hand.coupled_joint_names.push_back(joint.name);
+    hand.coupled_joints.push_back(joint.multiplier * q[joint.variable] + joint.offset);
+  }
   hand.wrist = frames.links[0].matrix();
   std::vector<double> centres;
   std::vector<Vector3d> palm = {frames.wrist_translation};
@@ -616,7 +709,8 @@ Eigen::VectorXd Model::with_joints(const Eigen::VectorXd& joints) const {
     for (Index f = 0; f < static_cast<Index>(fingers_.size()); ++f)
       for (Index k = 0; k < 2; ++k)
         q[static_cast<Index>(wrist_count_ + joint_count_) + 2 * f + k] =
-            std::clamp(0.0, angle_limits_[k][0], angle_limits_[k][1]);
+            std::clamp(0.0, fingers_[static_cast<std::size_t>(f)].tip.angle_limits[k][0],
+                       fingers_[static_cast<std::size_t>(f)].tip.angle_limits[k][1]);
   return q;
 }
 

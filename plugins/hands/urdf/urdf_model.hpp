@@ -9,8 +9,11 @@
 //            object-from-root transform x_object = R x_root + t (as hands/sah);
 //   then     one variable per independent joint (revolute and continuous: rad;
 //            prismatic: URDF length units), in the order the fingers' chains meet them
-//            from the root (fingers in spec order); a mimic joint is not a variable: its
-//            value is multiplier · (its master's) + offset, through chains of mimics;
+//            from the root (fingers in spec order); a coupled joint (<mimic>, or the
+//            spec's couplings) is not a variable: its value is multiplier · (its
+//            master's) + offset, through chains of couplings, and its own limits bound
+//            its master's variable; a joint on no finger's chain that follows no variable
+//            is frozen at 0 (or its limit nearest 0);
 //   then     with contact angles, two per finger (rad), in finger order.
 //
 // A fingertip is a sphere (centre and radius in its tip link). Its contact point is
@@ -38,16 +41,28 @@ struct Spec {
   double scale = 1.0;                   // object units per URDF length unit
   std::vector<std::string> fingers;     // names, finger order
   std::vector<std::string> tip_links;   // one per finger
-  // The fingertip sphere, in each tip link, URDF units; radius 0: the tip link's own
-  // collision sphere (centre and radius).
+  // The fingertip sphere's radius, URDF units; 0: each tip link's own collision sphere
+  // (centre and radius).
   double tip_radius = 0.0;
-  Eigen::Vector3d tip_offset = Eigen::Vector3d::Zero();
-  Eigen::Vector3d tip_normal = Eigen::Vector3d::UnitZ();  // unit, tip link frame
-  bool contact_angles = false;
-  Eigen::Vector3d angle_axes[2] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};  // unit
-  double angle_limits[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // rad, lower <= upper
+  // A fingertip in its tip link: the sphere's centre (URDF units), the contact direction
+  // at zero contact angles, and the contact angles' axes and ranges.
+  struct Tip {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit
+    bool contact_angles = false;
+    Eigen::Vector3d angle_axes[2] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};  // unit
+    double angle_limits[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // rad, lower <= upper
+  };
+  std::vector<Tip> tips = {Tip{}};  // one shared by every finger, or one per finger
   std::vector<std::string> ignore_collision;            // links whose collision geometry is left out
   std::optional<Eigen::Isometry3d> wrist;               // fixed object-from-root (object units)
+  // Couplings a URDF does not state, or in place of its <mimic>: joint = multiplier ·
+  // master + offset (offset in degrees for a revolute joint, URDF units for a prismatic one).
+  struct Couple {
+    std::string joint, master;
+    double multiplier = 1.0, offset = 0.0;
+  };
+  std::vector<Couple> couplings;
   // Starting joint values in variable order, degrees for revolute and continuous joints
   // and URDF units for prismatic ones; empty: derived from the ranges.
   std::vector<Eigen::VectorXd> postures;
@@ -93,6 +108,7 @@ class Model {
     int link = -1;
     Eigen::Vector3d centre;  // tip link frame, object units
     double radius = 0.0;     // object units
+    Spec::Tip tip;           // its normal and contact angles
   };
   struct Body {
     int link = -1;
@@ -119,10 +135,10 @@ class Model {
   // Adds the angular velocity of `link` per unit of each variable into the 3 rows `rows`.
   template <class Rows>
   void add_angular_jacobian(const Frames& frames, int link, Rows&& rows) const;
-  // The contact direction u in the tip link frame at contact angles (a, b), and its
-  // derivatives.
-  void contact_direction(double a, double b, Eigen::Vector3d& u, Eigen::Vector3d* du_da,
-                         Eigen::Vector3d* du_db) const;
+  // The contact direction u of `tip` in its link's frame at contact angles (a, b), and
+  // its derivatives.
+  static void contact_direction(const Spec::Tip& tip, double a, double b, Eigen::Vector3d& u, Eigen::Vector3d* du_da,
+                                Eigen::Vector3d* du_db);
   // Joint values (the variables between the wrist and the contact angles) -> q with the
   // wrist at identity and contact angles 0.
   Eigen::VectorXd with_joints(const Eigen::VectorXd& joints) const;
@@ -134,6 +150,7 @@ class Model {
   std::vector<Fingertip> fingers_;
   std::vector<std::string> finger_names_;
   std::vector<std::string> variable_names_;  // the joint variables
+  std::vector<std::size_t> coupled_;         // joints that follow a variable they are not (by joints_ index)
   Eigen::VectorXd joint_lower_, joint_upper_;
   std::vector<Body> bodies_;
   std::vector<CollisionBody> body_specs_;
@@ -141,8 +158,6 @@ class Model {
   std::size_t wrist_count_ = 6, joint_count_ = 0, variable_count_ = 0;
   bool contact_angles_ = false;
   double scale_ = 1.0;
-  Eigen::Vector3d tip_normal_, angle_axes_[2];
-  double angle_limits_[2][2] = {};
   std::vector<Eigen::VectorXd> postures_;  // joint variables
 };
 

@@ -73,6 +73,10 @@ struct BodyPoses {
 struct HandConfiguration {
   std::vector<std::string> joint_names;
   std::vector<double> joints;             // in the hand's reference order (rad, or units named)
+  // Joints that are no variable but follow one (a URDF's <mimic>, a [hand] coupling), in
+  // the units of joints.
+  std::vector<std::string> coupled_joint_names;
+  std::vector<double> coupled_joints;
   std::optional<Eigen::Matrix4d> wrist;   // object-from-palm rigid transform, if the hand has a palm
   std::vector<Eigen::Vector3d> fingertips;  // fingertip contact points, object frame
   std::vector<std::pair<std::string, std::vector<double>>> extras;  // model-specific values
