@@ -49,6 +49,9 @@ const HandCase kHands[] = {
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "barrett", testing::kBh8Coupling, "bh8"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "allegro", testing::kAllegroThreeFingers, "three"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "shadow"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "leap"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "dclaw"},
 };
 
 constexpr int kConfigurations = 20;

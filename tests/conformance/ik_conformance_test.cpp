@@ -78,6 +78,10 @@ const HandCase kHands[] = {
     // round trips (R 5 mm; more iterations do not help), where lm solves all 200.
     {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "barrett", testing::kBh8Coupling, "bh8", {{"ceres", 0.98}}},
     {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "allegro", testing::kAllegroThreeFingers, "three"},
+    // The Shadow (five fingers, 20 joint variables): ceres in 4 of 200, lm in 2 of 200.
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "shadow", {}, "", {{"ceres", 0.98}}},
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "leap"},
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "dclaw"},
 };
 
 std::string case_name(const HandCase& c) {

@@ -23,7 +23,9 @@
 #include <functional>
 #include <memory>
 #include <map>
+#include <random>
 #include <set>
+#include <tuple>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -190,19 +192,20 @@ std::map<std::string, Coupled> couplings_of(const std::string& text) {
   std::map<std::string, Coupled> out;
   std::stringstream items(text);
   for (std::string item; std::getline(items, item, ',');) {
-    for (char& ch : item)
-      if (ch == '=' || ch == '*') ch = ' ';
-    std::istringstream in(item);
-    std::string joint, first, sign;
-    double a = 1.0, b = 0.0;
-    in >> joint >> first;
-    Coupled c{first, 1.0, 0.0};
-    if (std::isdigit(static_cast<unsigned char>(first.back())) || first == "-1") {
-      a = std::stod(first);
-      in >> c.master;
+    const std::size_t equals = item.find('=');
+    std::istringstream left(item.substr(0, equals));
+    std::string joint, right = item.substr(equals + 1);
+    left >> joint;
+    Coupled c{"", 1.0, 0.0};
+    if (const std::size_t times = right.find('*'); times != std::string::npos) {
+      c.multiplier = std::stod(right.substr(0, times));
+      right = right.substr(times + 1);
     }
+    std::istringstream in(right);
+    std::string sign;
+    double b = 0.0;
+    in >> c.master;
     if (in >> sign >> b) c.offset = (sign == "-" ? -b : b) * M_PI / 180.0;
-    c.multiplier = a;
     out[joint] = c;
   }
   return out;
@@ -219,7 +222,13 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
   const std::string urdf_file = keys.at("urdf").front() == '/' ? keys.at("urdf") : directory + "/" + keys.at("urdf");
   const double scale = std::stod(keys.at("scale"));
   const double radius = scale * std::stod(keys.at("tip_radius"));
-  const Vector3d offset = words_to_vector(keys.at("tip_offset"));
+  // tip_offset: one for every finger, or one per finger ('|'-separated).
+  std::vector<Vector3d> offsets;
+  {
+    std::stringstream list(keys.at("tip_offset"));
+    for (std::string item; std::getline(list, item, '|');) offsets.push_back(words_to_vector(item));
+  }
+  const auto offset_of = [&](std::size_t finger) { return offsets[offsets.size() == 1 ? 0 : finger]; };
   std::vector<std::string> tips, ignored;
   {
     std::istringstream t(keys.at("tip_links")), g(keys.count("ignore_collision") ? keys.at("ignore_collision") : "");
@@ -294,7 +303,7 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
   for (std::size_t i = 0; i < tips.size(); ++i) {
     const std::size_t k = grasp["contacts"][i];
     const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k);
-    const Vector3d centre = frame_of(tips[i]) * (scale * offset);
+    const Vector3d centre = frame_of(tips[i]) * (scale * offset_of(i));
     EXPECT_LE((centre - (p - radius * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
     EXPECT_GE(object.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
     centres.push_back(centre);
@@ -319,9 +328,10 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
         break;
       }
     finger_of[link_name] = finger;
-    for (const urdf::CollisionSharedPtr& collision : link->collision_array)
-      shapes[link_name].push_back(
-          sample(*collision, frame_of(link_name), scale, std::filesystem::path(urdf_file).parent_path().string()));
+    for (std::size_t k = 0; k < link->collision_array.size(); ++k)  // "LINK:k" leaves out the k-th alone
+      if (std::find(ignored.begin(), ignored.end(), link_name + ":" + std::to_string(k + 1)) == ignored.end())
+        shapes[link_name].push_back(sample(*link->collision_array[k], frame_of(link_name), scale,
+                                           std::filesystem::path(urdf_file).parent_path().string()));
   }
   for (const auto& [link, list] : shapes)
     for (const Shape& shape : list)
@@ -405,7 +415,14 @@ INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                                            HandCase{"barrett", "drill", true, false, 1},
                                            HandCase{"barrett", "banana", true, false, 1},
                                            // Three of the Allegro's four fingers; the Barrett coupled as the BH8.
-                                           HandCase{"allegro_three", "box", true}, HandCase{"barrett_bh8", "box", true}),
+                                           HandCase{"allegro_three", "box", true}, HandCase{"barrett_bh8", "box", true},
+                                           // The hands of the field: a ball and a scan each, every key its default.
+                                           HandCase{"shadow", "sphere", true}, HandCase{"leap", "sphere", true},
+                                           HandCase{"dclaw", "sphere", true}, HandCase{"shadow", "mustard", true, false, 1},
+                                           HandCase{"leap", "mustard", true, false, 1},
+                                           HandCase{"dclaw", "mustard", true, false, 1},
+                                           // Three of the Shadow's five fingers.
+                                           HandCase{"shadow_three", "sphere", true}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
 
 // A hand with mimic joints whose coupled joints have tighter limits than their masters:
@@ -459,6 +476,89 @@ TEST(UrdfMimic, ACoupledJointWithTighterLimitsThanItsMasterKeepsThemInEveryGrasp
   }
   std::filesystem::remove_all(dir);
 }
+
+// The urdf plugin's kinematics against KDL's (kdl_parser's tree of the same URDF): at 100
+// random configurations within the bounds of each hand of hands/ (the coupled BH8 and the
+// three-fingered Allegro too), every fingertip sphere centre the plugin reports is KDL's
+// tip link frame, at the reported wrist, joints and coupled joints, times the tip offset;
+// and every coupled joint is its coupling of its master.
+class UrdfKinematics : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
+  const auto& [name, variant] = GetParam();
+  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
+                                                   : variant == "three" ? kAllegroThreeFingers
+                                                                        : std::map<std::string, std::string>{};
+  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
+  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
+  const std::map<std::string, std::string> keys = urdf_hand_keys(name, extra);
+  const std::string urdf_file = hand_directory(name) + "/" + keys.at("urdf");
+  const double scale = std::stod(keys.at("scale"));
+  std::vector<std::string> tips;
+  std::vector<Vector3d> offsets;
+  {
+    std::istringstream t(keys.at("tip_links"));
+    for (std::string w; t >> w;) tips.push_back(w);
+    std::stringstream list(keys.at("tip_offset"));
+    for (std::string item; std::getline(list, item, '|');) offsets.push_back(words_to_vector(item));
+  }
+  KDL::Tree tree;
+  ASSERT_TRUE(kdl_parser::treeFromFile(urdf_file, tree));
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
+  std::map<std::string, Coupled> couplings;
+  for (const auto& [joint_name, joint] : model->joints_)
+    if (joint->mimic) couplings[joint_name] = {joint->mimic->joint_name, joint->mimic->multiplier, joint->mimic->offset};
+  for (const auto& [joint_name, c] : couplings_of(keys.count("couple") ? keys.at("couple") : "")) couplings[joint_name] = c;
+  Eigen::VectorXd lower, upper;
+  hand->variable_bounds(lower, upper);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::VectorXd q(lower.size());
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      const double lo = std::isfinite(lower[k]) ? lower[k] : (k < 3 ? -100.0 : -M_PI);
+      const double hi = std::isfinite(upper[k]) ? upper[k] : (k < 3 ? 100.0 : M_PI);
+      q[k] = lo + (hi - lo) * unit(random);
+    }
+    const HandConfiguration c = hand->describe(q);
+    std::map<std::string, double> joints;
+    for (std::size_t j = 0; j < c.joint_names.size(); ++j) joints[c.joint_names[j]] = c.joints[j];
+    for (std::size_t j = 0; j < c.coupled_joint_names.size(); ++j) joints[c.coupled_joint_names[j]] = c.coupled_joints[j];
+    for (const auto& [joint_name, cp] : couplings)
+      if (joints.count(joint_name) && joints.count(cp.master))
+        ASSERT_NEAR(joints[joint_name], cp.multiplier * joints[cp.master] + cp.offset, 1e-12) << joint_name;
+    Eigen::Isometry3d wrist(*c.wrist);
+    std::vector<double> centres;
+    for (const auto& [key, values] : c.extras)
+      if (key == "sphere_centres") centres = values;
+    ASSERT_EQ(centres.size(), 3 * tips.size());
+    for (std::size_t f = 0; f < tips.size(); ++f) {
+      KDL::Chain chain;
+      ASSERT_TRUE(tree.getChain(tree.getRootSegment()->first, tips[f], chain));
+      KDL::JntArray values(chain.getNrOfJoints());
+      for (unsigned s = 0, k = 0; s < chain.getNrOfSegments(); ++s)
+        if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) {
+          const std::string joint = chain.getSegment(s).getJoint().getName();
+          const auto& limits = model->getJoint(joint)->limits;
+          values(k++) = joints.count(joint) ? joints[joint] : std::clamp(0.0, limits->lower, limits->upper);  // frozen
+        }
+      KDL::Frame frame;
+      KDL::ChainFkSolverPos_recursive(chain).JntToCart(values, frame);
+      const Vector3d expected = wrist * to_eigen(frame, scale) * (scale * offsets[offsets.size() == 1 ? 0 : f]);
+      const Vector3d got(centres[3 * f], centres[3 * f + 1], centres[3 * f + 2]);
+      ASSERT_LT((got - expected).norm(), 1e-9) << tips[f] << " at trial " << trial;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Hands, UrdfKinematics,
+                         ::testing::Values(std::tuple{"allegro", ""}, std::tuple{"allegro", "three"},
+                                           std::tuple{"barrett", ""}, std::tuple{"barrett", "bh8"},
+                                           std::tuple{"shadow", ""}, std::tuple{"leap", ""}, std::tuple{"dclaw", ""}),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + (std::get<1>(info.param).empty() ? "" : "_") +
+                                  std::get<1>(info.param);
+                         });
 
 }  // namespace
 }  // namespace reachgrasp::testing

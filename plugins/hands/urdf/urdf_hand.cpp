@@ -13,11 +13,12 @@
 //   tip_normal      the contact direction at zero contact angles in the tip link: an axis
 //                   (x, -y, ...) or "x y z"
 //                   (tip_offset, tip_normal, contact_angles: one value for every finger,
-//                   or one per finger, ';'-separated: a thumb's tip frame is its own)
+//                   or one per finger, '|'-separated: a thumb's tip frame is its own)
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
-//   ignore_collision  links whose collision geometry is left out (the fingertip sphere
+//   ignore_collision  links whose collision geometry is left out, or "LINK:k" its k-th
+//                   <collision> element alone, from 1 (the fingertip sphere
 //                   stands for a tip link's own, say)
 //   wrist           "free" (6 variables), or the fixed object-from-root pose
 //                   "x y z yaw pitch roll" (object units; Z-Y-X Euler angles)
@@ -140,13 +141,13 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("tip_offset", &tip_offset_, "fingertip sphere centre in the tip link, 'x y z' (URDF units)")
         .add("tip_normal", &tip_normal_,
              "contact direction at zero contact angles, tip link frame: x, -y, ... or 'x y z' (or one per finger, "
-             "';'-separated)")
+             "'|'-separated)")
         .add("contact_angles", &contact_angles_,
              "'' (none), or 'AXIS lower upper, AXIS lower upper' (degrees): two virtual angles placing the contact "
              "on the fingertip sphere")
         .add("ignore_collision", &ignore_collision_,
-             "links whose collision geometry is left out (space-separated), e.g. a tip link whose geometry the "
-             "fingertip sphere stands for")
+             "links whose collision geometry is left out (space-separated; LINK:k: its k-th <collision> alone, from "
+             "1), e.g. a tip link's mesh the fingertip sphere stands for")
         .add("wrist", &wrist_, "'free', or the fixed object-from-root pose 'x y z yaw pitch roll' (object units, degrees)")
         .add("postures", &postures_,
              "'' (derived from the joint ranges), or starting joint values: ','-separated postures of space-separated "
@@ -214,15 +215,15 @@ class UrdfHand final : public reachgrasp::Hand {
                                        " fingers), got " + std::to_string(s.tip_links.size()));
     s.tip_radius = tip_radius_;
     // tip_offset, tip_normal and contact_angles: one value for every finger, or one per
-    // finger, ';'-separated.
-    const std::vector<std::string> offsets = split(tip_offset_, ';'), normals = split(tip_normal_, ';');
+    // finger, '|'-separated ('#' and ';' start comments in an experiment file).
+    const std::vector<std::string> offsets = split(tip_offset_, '|'), normals = split(tip_normal_, '|');
     const std::vector<std::string> angles = words(contact_angles_).empty() ? std::vector<std::string>{""}
-                                                                           : split(contact_angles_, ';');
+                                                                           : split(contact_angles_, '|');
     const std::size_t n = s.fingers.size();
     const auto per_finger = [&](const char* key, const std::vector<std::string>& values) {
       if (values.size() != 1 && values.size() != n)
         throw SpecError(key, "expected one value for every finger or one per finger (" + std::to_string(n) +
-                                 "), ';'-separated, got " + std::to_string(values.size()));
+                                 "), '|'-separated, got " + std::to_string(values.size()));
     };
     per_finger("tip_offset", offsets);
     per_finger("tip_normal", normals);

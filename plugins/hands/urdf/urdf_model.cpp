@@ -375,10 +375,21 @@ Model::Model(const Spec& spec)
       else if (h.empty()) finger_of[l] = finger_of[static_cast<std::size_t>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent)];
     }
   }
+  // A link's name leaves out all its collision elements, "LINK:k" its k-th (from 1).
   std::set<std::string> ignored;
   for (const std::string& name : spec.ignore_collision) {
-    if (!link_index.count(name))
-      throw SpecError("ignore_collision", "link " + in_quotes(name) + ": " + file_ + " has no such link");
+    const std::string link_name = name.substr(0, name.find(':'));
+    const auto found = link_index.find(link_name);
+    if (found == link_index.end())
+      throw SpecError("ignore_collision", "link " + in_quotes(link_name) + ": " + file_ + " has no such link");
+    if (link_name != name) {
+      const std::string number = name.substr(link_name.size() + 1);
+      const std::size_t count = urdf_links[static_cast<std::size_t>(found->second)]->collision_array.size();
+      if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos || number.size() > 6 ||
+          std::stoul(number) < 1 || std::stoul(number) > count)
+        throw SpecError("ignore_collision", in_quotes(name) + ": link " + in_quotes(link_name) + " has " +
+                                                std::to_string(count) + " <collision> elements (numbered from 1)");
+    }
     ignored.insert(name);
   }
   const auto add_bodies_of = [&](std::size_t l, int finger) {
@@ -387,7 +398,7 @@ Model::Model(const Spec& spec)
     int number = 0;
     for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
       ++number;
-      if (!collision || !collision->geometry) continue;
+      if (!collision || !collision->geometry || ignored.count(link->name + ":" + std::to_string(number))) continue;
       // The tip link's sphere that is the fingertip body is not a body twice.
       if (tip_sphere_link.count(static_cast<int>(l)) && collision->geometry->type == urdf::Geometry::SPHERE) continue;
       const Eigen::Isometry3d origin = isometry(collision->origin, scale);
