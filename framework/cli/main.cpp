@@ -215,17 +215,19 @@ class ProgressLine {
   std::thread thread_;
 };
 
-// A mesh used as repaired, not as read: on standard error, one line a repair.
-void warn_of_repairs(const Experiment& experiment) {
+// A mesh used as repaired, not as read, and what may be wrong: on standard error, one line
+// each.
+void print_warnings(const Experiment& experiment) {
   for (const std::string& repair : experiment.object_repairs)
     std::cerr << "warning: " << experiment.object_spec.file.string() << ": " << repair << "\n";
+  for (const std::string& warning : experiment.warnings) std::cerr << "warning: " << warning << "\n";
 }
 
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
-  warn_of_repairs(experiment);
+  print_warnings(experiment);
   OutputDirectory output(line.out.empty() ? default_output_directory("out", line.experiment) : fs::path(line.out),
                          {"result.json", "figure.svg", "view.html"});
   const fs::path& out = output.path();
@@ -275,7 +277,7 @@ int run(const CommandLine& line) {
 int check(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   const Experiment experiment = load_experiment(line.experiment, line.overrides, loader, interrupt_token());
-  warn_of_repairs(experiment);
+  print_warnings(experiment);
   std::cout << check_contacts_json(experiment, line.contacts) << std::flush;
   if (!std::cout) throw InputError("standard output: cannot write the result (" + std::string(std::strerror(errno)) + ")");
   return g_interrupt.load() ? interrupted_exit_code() : 0;

@@ -116,6 +116,27 @@ INSTANTIATE_TEST_SUITE_P(
                  {"libreachgrasp_hand_no_factory.so", "reachgrasp_create_plugin"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// A hand and an object ten times apart in size or more run, with a warning naming the
+// file and the keys to look at, on standard error and in result.json: the SAH (about 250 mm
+// across) on a ball of radius 4 m, as a mesh in metres read as millimetres would be. The
+// same hand on a 40 mm ball gets none.
+TEST(Cli, AHandAndAnObjectTenTimesApartInSizeAreWarnedOf) {
+  const fs::path dir = scratch_directory("size_warning");
+  for (const double radius : {4000.0, 40.0}) {
+    std::ofstream(dir / "ball.ini") << "[object]\nshape = sphere\nradius = " << radius << "\n[hand]\nplugin = sah\n"
+                                    << "[search]\nmax_evaluations = 3\n";
+    const CommandResult r = run_command({"run", (dir / "ball.ini").string(), "--out", (dir / "out").string()});
+    EXPECT_NE(r.exit_code, 2) << r.err;
+    const auto result = nlohmann::json::parse(read_file(dir / "out" / "result.json"));
+    const bool warned = r.err.find("warning: " + (dir / "ball.ini").string() + ": the hand spans") != std::string::npos;
+    EXPECT_EQ(warned, radius > 1000.0) << r.err;
+    EXPECT_EQ(result.contains("warnings"), radius > 1000.0);
+    if (warned) EXPECT_NE(r.err.find("are [hand] scale and [object] unit and scale right?"), std::string::npos) << r.err;
+    fs::remove_all(dir / "out");
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Cli, MissingExperimentFileIsBadInput) {
   const CommandResult result = run_command({"run", "/nonexistent/nowhere.ini", "--out", "/tmp/reachgrasp_never"});
   EXPECT_EQ(result.exit_code, 2);

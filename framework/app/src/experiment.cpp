@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "reachgrasp/axis_text.hpp"
 #include "reachgrasp/error.hpp"
+#include "reachgrasp/format.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/wrench.hpp"
 #include "reachgrasp/plugin_call.hpp"
@@ -273,6 +275,37 @@ PluginPtr<Interface> configure_plugin(const std::string& section, const char* de
   return plugin;
 }
 
+// The hand's span (the largest distance between its bodies' reference points, at the
+// origin of its variables held in their bounds) against the object's size (its bounding
+// box's diagonal): ten times apart or more, a unit is likely wrong, which nothing else can
+// tell ([hand] scale, [object] unit or scale). A hand without bodies has no size.
+std::optional<std::string> size_mismatch(const Hand& hand, const GraspProblem& problem) {
+  if (hand.collision_bodies().empty()) return std::nullopt;
+  Eigen::VectorXd lower, upper;
+  hand.variable_bounds(lower, upper);
+  BodyPoses poses;
+  try {
+    hand.body_poses(Eigen::VectorXd::Zero(lower.size()).cwiseMax(lower).cwiseMin(upper), poses, false);
+  } catch (const PluginError&) {
+    return std::nullopt;  // the search names a hand that breaks its contract
+  }
+  double span = 0.0;
+  for (const BodyPose& a : poses.poses)
+    for (const BodyPose& b : poses.poses)
+      span = std::max({span, (a.a - b.a).norm(), (a.a - b.b).norm(), (a.b - b.b).norm()});
+  const Eigen::Matrix3Xd& points = problem.surface().points();
+  const double size = (points.rowwise().maxCoeff() - points.rowwise().minCoeff()).norm();
+  if (!(span > 0.0 && size > 0.0) || (span < 10.0 * size && size < 10.0 * span)) return std::nullopt;
+  const auto rounded = [](double value) {
+    std::ostringstream text;
+    text << std::setprecision(3) << value;
+    return text.str();
+  };
+  return "the hand spans " + rounded(span) + " object units and the object " + rounded(size) + " (" +
+         rounded(std::max(span, size) / std::min(span, size)) +
+         " times apart): are [hand] scale and [object] unit and scale right?";
+}
+
 void require(bool ok, const std::vector<ConfigEntry>& config, const std::string& file, const std::string& section,
              const std::string& key, const std::string& expected) {
   if (!ok) throw InputError(location_of(config, file, section, key) + ": expected " + expected);
@@ -509,6 +542,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     search.start = parse_contacts(start, where);
     check_contacts(*search.start, experiment.hand->finger_count(), experiment.problem->size(), where);
   }
+  if (std::optional<std::string> mismatch = size_mismatch(*experiment.hand, *experiment.problem))
+    experiment.warnings.push_back(name + ": " + *mismatch);
   const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
                                             [&] { return experiment.ik->supports(*experiment.hand); });
   if (!ik.supported)

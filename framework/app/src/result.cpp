@@ -186,6 +186,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
                                                                : "not_found";
   doc["message"] = result.message;
   doc["experiment"] = experiment.file.string();
+  if (!experiment.warnings.empty()) doc["warnings"] = experiment.warnings;
 
   json& obj = doc["object"];
   obj["description"] = problem.description();

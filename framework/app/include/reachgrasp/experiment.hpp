@@ -64,6 +64,10 @@ struct Experiment {
   // A decimated mesh file's: point k is the file's vertex object_file_vertices[k]
   // (result.json's object.file_vertices); empty where point k is vertex k.
   std::vector<std::uint32_t> object_file_vertices;
+  // What may be wrong though nothing refuses it (a hand and an object ten times apart in
+  // size), one sentence each naming the file: a warning of the command, result.json's
+  // warnings.
+  std::vector<std::string> warnings;
   SearchOptions search;
   OutputOptions output;
   PluginPtr<Hand> hand;

@@ -23,7 +23,8 @@ namespace reachgrasp {
 // 5: environment.plane (normal, offset, clearance, excluded_contacts per finger) where the
 // object stands on a support plane; the reach reports' check "environment" and
 // hand.environment_clearance; object.file_vertices (each point's vertex number in the
-// file) where a mesh file was decimated.
+// file) where a mesh file was decimated; warnings (what may be wrong though nothing refused
+// it, one sentence each).
 inline constexpr int kResultSchemaVersion = 5;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
