@@ -255,105 +255,7 @@ Model::Model(const Spec& spec)
     fingers_.push_back(fingertip);
   }
 
-  // Variables: the wrist, then the independent joints in the order the chains meet
-  // them, then the contact angles. A coupled joint (the URDF's <mimic>, or the spec's
-  // couplings, which take precedence) follows its master, through chains of couplings.
-  wrist_count_ = fixed_wrist_ ? 0 : 6;
-  std::vector<Coupling> couplings;
-  {
-    std::vector<std::string> names;
-    std::vector<bool> fixed, angle;
-    for (const Joint& joint : joints_) {
-      names.push_back(joint.name);
-      fixed.push_back(joint.type == JointType::fixed);
-      angle.push_back(joint.type == JointType::revolute);
-    }
-    couplings = coupling_table(*model, spec.couplings, names, fixed, angle, where);
-  }
-  std::vector<double> lower, upper;
-  std::vector<bool> variable_is_angle;  // revolute or continuous (postures are in degrees)
-  const auto limits_of = [&](const Joint& joint, double& low, double& high) {
-    const urdf::JointConstSharedPtr& source = model->joints_.at(joint.name);
-    const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
-    low = bounded ? source->limits->lower : -std::numeric_limits<double>::infinity();
-    high = bounded ? source->limits->upper : std::numeric_limits<double>::infinity();
-  };
-  const auto variable_of = [&](int master) {
-    Joint& joint = joints_[static_cast<std::size_t>(master)];
-    if (joint.variable < 0) {
-      joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
-      variable_names_.push_back(joint.name);
-      variable_is_angle.push_back(joint.type == JointType::revolute);
-      lower.emplace_back();
-      upper.emplace_back();
-      limits_of(joint, lower.back(), upper.back());
-    }
-    return joint.variable;
-  };
-  // Joint j driven by its master's variable (value = multiplier · q + offset).
-  const auto drive = [&](std::size_t j) {
-    Joint& joint = joints_[j];
-    double multiplier = 1.0, offset = 0.0;
-    int current = static_cast<int>(j);
-    for (const Coupling* c = &couplings[j]; c->master >= 0; c = &couplings[static_cast<std::size_t>(current)]) {
-      offset += multiplier * c->offset;
-      multiplier *= c->multiplier;
-      current = c->master;
-    }
-    const int variable = variable_of(current);
-    if (current != static_cast<int>(j)) {
-      joint.variable = variable;
-      joint.multiplier = multiplier;
-      joint.offset = offset;
-      coupled_.push_back(j);
-    }
-  };
-  for (const Fingertip& finger : fingers_)
-    for (const int j : links_[static_cast<std::size_t>(finger.link)].movable)
-      if (joints_[static_cast<std::size_t>(j)].variable < 0) drive(static_cast<std::size_t>(j));
-  // Joints on no finger's chain: coupled to a variable, they follow it; else they are
-  // frozen at 0, or the limit nearest it, and become part of the link they hang from.
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
-    Joint& joint = joints_[j];
-    if (joint.type == JointType::fixed || joint.variable >= 0) continue;
-    int master = static_cast<int>(j);
-    while (couplings[static_cast<std::size_t>(master)].master >= 0) master = couplings[static_cast<std::size_t>(master)].master;
-    if (master != static_cast<int>(j) && joints_[static_cast<std::size_t>(master)].variable >= 0) {
-      drive(j);
-      continue;
-    }
-    double low = 0.0, high = 0.0;
-    limits_of(joint, low, high);
-    const double value = std::clamp(0.0, low, high);
-    joint.origin = joint.origin * (joint.type == JointType::revolute
-                                       ? Eigen::Isometry3d(Eigen::AngleAxisd(value, joint.axis))
-                                       : Eigen::Isometry3d(Eigen::Translation3d(scale * value * joint.axis)));
-    joint.type = JointType::fixed;
-  }
-  for (Link& link : links_)
-    std::erase_if(link.movable, [&](int j) { return joints_[static_cast<std::size_t>(j)].type == JointType::fixed; });
-  // A coupled joint's own limits bound its master's variable: every joint within its
-  // limits whatever the solver does within the variables' bounds.
-  for (const std::size_t j : coupled_) {
-    const Joint& joint = joints_[j];
-    double low = 0.0, high = 0.0;
-    limits_of(joint, low, high);
-    const auto v = static_cast<std::size_t>(joint.variable) - wrist_count_;
-    if (joint.multiplier != 0.0) {
-      double a = (low - joint.offset) / joint.multiplier, b = (high - joint.offset) / joint.multiplier;
-      if (a > b) std::swap(a, b);
-      lower[v] = std::max(lower[v], a);
-      upper[v] = std::min(upper[v], b);
-    }
-    if (!(lower[v] <= upper[v]) || (joint.multiplier == 0.0 && !(joint.offset >= low && joint.offset <= high)))
-      throw SpecError(couplings[j].from_spec ? "couple" : "urdf",
-                      where + "joint " + in_quotes(joint.name) + " follows " + in_quotes(variable_names_[v]) +
-                          ": no value of it keeps both within their limits");
-  }
-  joint_count_ = variable_names_.size();
-  joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
-  joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
-  variable_count_ = wrist_count_ + joint_count_ + (contact_angles_ ? 2 * fingers_.size() : 0);
+  const std::vector<bool> variable_is_angle = assign_variables(*model, spec, where);
 
   // Collision bodies. A link belongs to the finger whose chain alone holds it (else, as
   // its parent; the root and links shared by several chains are the palm). Per finger,
@@ -485,6 +387,112 @@ Model::Model(const Spec& spec)
     }
   }
   if (postures_.empty()) derive_postures();
+}
+
+// The variables (VARIABLE LAYOUT): the wrist, then the independent joints in the order the
+// chains meet them, then the contact angles; joints' couplings, frozen joints and bounds.
+// Whether each joint variable is an angle (postures give those in degrees).
+std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where) {
+  // Variables: the wrist, then the independent joints in the order the chains meet
+  // them, then the contact angles. A coupled joint (the URDF's <mimic>, or the spec's
+  // couplings, which take precedence) follows its master, through chains of couplings.
+  wrist_count_ = fixed_wrist_ ? 0 : 6;
+  std::vector<Coupling> couplings;
+  {
+    std::vector<std::string> names;
+    std::vector<bool> fixed, angle;
+    for (const Joint& joint : joints_) {
+      names.push_back(joint.name);
+      fixed.push_back(joint.type == JointType::fixed);
+      angle.push_back(joint.type == JointType::revolute);
+    }
+    couplings = coupling_table(model, spec.couplings, names, fixed, angle, where);
+  }
+  std::vector<double> lower, upper;
+  std::vector<bool> variable_is_angle;
+  const auto limits_of = [&](const Joint& joint, double& low, double& high) {
+    const urdf::JointConstSharedPtr& source = model.joints_.at(joint.name);
+    const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
+    low = bounded ? source->limits->lower : -std::numeric_limits<double>::infinity();
+    high = bounded ? source->limits->upper : std::numeric_limits<double>::infinity();
+  };
+  const auto variable_of = [&](int master) {
+    Joint& joint = joints_[static_cast<std::size_t>(master)];
+    if (joint.variable < 0) {
+      joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
+      variable_names_.push_back(joint.name);
+      variable_is_angle.push_back(joint.type == JointType::revolute);
+      lower.emplace_back();
+      upper.emplace_back();
+      limits_of(joint, lower.back(), upper.back());
+    }
+    return joint.variable;
+  };
+  // Joint j driven by its master's variable (value = multiplier · q + offset).
+  const auto drive = [&](std::size_t j) {
+    Joint& joint = joints_[j];
+    double multiplier = 1.0, offset = 0.0;
+    int current = static_cast<int>(j);
+    for (const Coupling* c = &couplings[j]; c->master >= 0; c = &couplings[static_cast<std::size_t>(current)]) {
+      offset += multiplier * c->offset;
+      multiplier *= c->multiplier;
+      current = c->master;
+    }
+    const int variable = variable_of(current);
+    if (current != static_cast<int>(j)) {
+      joint.variable = variable;
+      joint.multiplier = multiplier;
+      joint.offset = offset;
+      coupled_.push_back(j);
+    }
+  };
+  for (const Fingertip& finger : fingers_)
+    for (const int j : links_[static_cast<std::size_t>(finger.link)].movable)
+      if (joints_[static_cast<std::size_t>(j)].variable < 0) drive(static_cast<std::size_t>(j));
+  // Joints on no finger's chain: coupled to a variable, they follow it; else they are
+  // frozen at 0, or the limit nearest it, and become part of the link they hang from.
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    Joint& joint = joints_[j];
+    if (joint.type == JointType::fixed || joint.variable >= 0) continue;
+    int master = static_cast<int>(j);
+    while (couplings[static_cast<std::size_t>(master)].master >= 0) master = couplings[static_cast<std::size_t>(master)].master;
+    if (master != static_cast<int>(j) && joints_[static_cast<std::size_t>(master)].variable >= 0) {
+      drive(j);
+      continue;
+    }
+    double low = 0.0, high = 0.0;
+    limits_of(joint, low, high);
+    const double value = std::clamp(0.0, low, high);
+    joint.origin = joint.origin * (joint.type == JointType::revolute
+                                       ? Eigen::Isometry3d(Eigen::AngleAxisd(value, joint.axis))
+                                       : Eigen::Isometry3d(Eigen::Translation3d(spec.scale * value * joint.axis)));
+    joint.type = JointType::fixed;
+  }
+  for (Link& link : links_)
+    std::erase_if(link.movable, [&](int j) { return joints_[static_cast<std::size_t>(j)].type == JointType::fixed; });
+  // A coupled joint's own limits bound its master's variable: every joint within its
+  // limits whatever the solver does within the variables' bounds.
+  for (const std::size_t j : coupled_) {
+    const Joint& joint = joints_[j];
+    double low = 0.0, high = 0.0;
+    limits_of(joint, low, high);
+    const auto v = static_cast<std::size_t>(joint.variable) - wrist_count_;
+    if (joint.multiplier != 0.0) {
+      double a = (low - joint.offset) / joint.multiplier, b = (high - joint.offset) / joint.multiplier;
+      if (a > b) std::swap(a, b);
+      lower[v] = std::max(lower[v], a);
+      upper[v] = std::min(upper[v], b);
+    }
+    if (!(lower[v] <= upper[v]) || (joint.multiplier == 0.0 && !(joint.offset >= low && joint.offset <= high)))
+      throw SpecError(couplings[j].from_spec ? "couple" : "urdf",
+                      where + "joint " + in_quotes(joint.name) + " follows " + in_quotes(variable_names_[v]) +
+                          ": no value of it keeps both within their limits");
+  }
+  joint_count_ = variable_names_.size();
+  joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
+  joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
+  variable_count_ = wrist_count_ + joint_count_ + (contact_angles_ ? 2 * fingers_.size() : 0);
+  return variable_is_angle;
 }
 
 // Mid-range, then the 15 configurations farthest apart (each the farthest, in range-

@@ -33,6 +33,10 @@
 #include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/hand.hpp"
 
+namespace urdf {
+class ModelInterface;  // urdfdom's
+}
+
 namespace reachgrasp::urdf_hand {
 
 // What the experiment says about the hand beyond its URDF (the [hand] keys, parsed).
@@ -124,6 +128,7 @@ class Model {
     EulerAxes wrist_axes;  // d R / d q[3+k] = [w_k]x R
   };
 
+  std::vector<bool> assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where);
   void compute_frames(const Eigen::VectorXd& q, Frames& frames) const;
   // forward_kinematics and body_poses at frames computed already.
   void fingertips(const Eigen::VectorXd& q, const Frames& frames, FingertipKinematics& out, bool with_jacobian) const;
