@@ -140,10 +140,11 @@ ContactSurface on_sphere(const std::vector<Eigen::Vector3d>& directions) {
   return ContactSurface(points, -points, std::vector<std::vector<std::uint32_t>>(directions.size()));
 }
 
-// The contacts `chosen` of a surface as one plugin call sees them: 8 cone edges each,
-// torque scale ρ.
+// The contacts `chosen` of a surface as one plugin call sees them: 8 cone edges each (and
+// the two torsion wrenches of soft fingers), torque scale ρ.
 FcResult evaluate_on(const ForceClosureTest& test, const ContactSurface& surface, const std::vector<std::size_t>& chosen,
-                     double mu, double rho = 1.0) {
+                     double mu, double rho = 1.0, double torsion = 0.0) {
+  const FrictionModel friction{mu, 8, torsion};
   Eigen::MatrixXd wrenches(6, 0), w;
   GraspContacts contacts;
   contacts.points.resize(3, static_cast<Eigen::Index>(chosen.size()));
@@ -151,13 +152,13 @@ FcResult evaluate_on(const ForceClosureTest& test, const ContactSurface& surface
   contacts.friction = mu;
   contacts.torque_scale = rho;
   for (std::size_t i = 0; i < chosen.size(); ++i) {
-    primitive_wrenches(surface, chosen[i], FrictionModel{mu, 8}, rho, w);
+    primitive_wrenches(surface, chosen[i], friction, rho, w);
     wrenches.conservativeResize(6, wrenches.cols() + w.cols());
     wrenches.rightCols(w.cols()) = w;
     contacts.points.col(static_cast<Eigen::Index>(i)) = surface.point(chosen[i]);
     contacts.normals.col(static_cast<Eigen::Index>(i)) = surface.normal(chosen[i]);
   }
-  return test.evaluate(wrenches, 8, &contacts);
+  return test.evaluate(wrenches, friction.wrenches_per_contact(surface), &contacts);
 }
 
 TEST(FcSixDimensions, TheConeEdgesLieOnTheFrictionConeAndCarryTheirTorque) {
@@ -180,11 +181,31 @@ TEST(FcSixDimensions, TheConeEdgesLieOnTheFrictionConeAndCarryTheirTorque) {
   EXPECT_THROW(primitive_wrenches(surface, 0, FrictionModel{0.5, 2}, 1.0, w), std::invalid_argument);
 }
 
+// Soft fingers: after the 8 cone edges, the normal force with the torque p × n ± γ n.
+TEST(FcSixDimensions, SoftFingersAddTheNormalForceTurningEitherWayAboutTheNormal) {
+  const ContactSurface surface = on_sphere({{1, 2, 3}});
+  Eigen::MatrixXd point, soft;
+  primitive_wrenches(surface, 0, FrictionModel{0.5, 8}, 2.0, point);
+  primitive_wrenches(surface, 0, FrictionModel{0.5, 8, 0.3}, 2.0, soft);
+  ASSERT_EQ(soft.cols(), 10);
+  EXPECT_EQ(soft.leftCols(8), point);
+  const Eigen::Vector3d p = surface.point(0), n = surface.normal(0);
+  for (const Eigen::Index c : {8, 9}) {
+    EXPECT_LT((soft.col(c).head<3>() - n).norm(), 1e-15);
+    // About the contact point the torque is along the normal, ±γ: its part along n.
+    const Eigen::Vector3d about_contact = 2.0 * soft.col(c).tail<3>() - p.cross(n);
+    EXPECT_LT((about_contact - (c == 8 ? 0.3 : -0.3) * n).norm(), 1e-15);
+  }
+  EXPECT_THROW(primitive_wrenches(surface, 0, FrictionModel{0.5, 8, -1.0}, 1.0, soft), std::invalid_argument);
+  EXPECT_THROW(primitive_wrenches(surface, 0, FrictionModel{0.5, 8, std::nan("")}, 1.0, soft), std::invalid_argument);
+}
+
 struct SixDimensionalAnswer {
   const char* name;
   std::vector<Eigen::Vector3d> directions;
   double mu;
   FcStatus expected;
+  double torsion = 0.0;  // γ of soft fingers (0: point contacts)
 };
 
 // Point contacts on a sphere: every normal passes through the centre, so torques come
@@ -201,6 +222,11 @@ const std::vector<SixDimensionalAnswer> kSixDimensionalAnswers = {
     {"tetrahedron", {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, 0.5, FcStatus::force_closure},
     // Four contacts on the upper cap: nothing pushes the sphere up.
     {"upper_cap", {{1, 0, 1}, {-1, 0, 1}, {0, 1, 1}, {0, -1, 1}}, 0.5, FcStatus::not_force_closure},
+    // Soft fingers resist the torque about the axis: two antipodal ones close (a parallel
+    // gripper's grasp), unless frictionless (nothing pushes across the axis) or on one side.
+    {"two_antipodal_soft", {{0, 0, 1}, {0, 0, -1}}, 0.5, FcStatus::force_closure, 0.2},
+    {"two_antipodal_soft_frictionless", {{0, 0, 1}, {0, 0, -1}}, 0.0, FcStatus::degenerate, 0.2},
+    {"two_soft_on_one_cap", {{1, 0, 1}, {-1, 0, 1}}, 0.5, FcStatus::not_force_closure, 0.2},
 };
 
 class FcSixDimensionalAnswers : public ::testing::TestWithParam<std::tuple<std::string, SixDimensionalAnswer>> {};
@@ -208,11 +234,12 @@ class FcSixDimensionalAnswers : public ::testing::TestWithParam<std::tuple<std::
 TEST_P(FcSixDimensionalAnswers, MatchTheExpectedStatus) {
   const auto& [plugin_name, c] = GetParam();
   const PluginPtr<ForceClosureTest> test = load(plugin_name);
-  if (!test->supports(c.directions.size(), 8, 6).supported) GTEST_SKIP() << plugin_name << " does not decide R^6";
+  const std::size_t per_contact = FrictionModel{c.mu, 8, c.torsion}.wrenches_per_contact(on_sphere({{0, 0, 1}}));
+  if (!test->supports(c.directions.size(), per_contact, 6).supported) GTEST_SKIP() << plugin_name << " does not decide R^6";
   const ContactSurface surface = on_sphere(c.directions);
   std::vector<std::size_t> every(surface.size());
   std::iota(every.begin(), every.end(), std::size_t{0});
-  const FcResult result = evaluate_on(*test, surface, every, c.mu);
+  const FcResult result = evaluate_on(*test, surface, every, c.mu, 1.0, c.torsion);
   EXPECT_EQ(result.status, c.expected) << plugin_name << " on " << c.name << ": " << to_string(result.status) << " "
                                        << result.message;
 }

@@ -52,6 +52,7 @@ const HandCase kHands[] = {
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "shadow"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "leap"},
     {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "dclaw"},
+    {"urdf", REACHGRASP_PLUGIN_DIR, {100.0, 100.0, 100.0, M_PI}, "gripper"},
 };
 
 constexpr int kConfigurations = 20;

@@ -82,6 +82,7 @@ const HandCase kHands[] = {
     {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "shadow", {}, "", {{"ceres", 0.98}}},
     {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "leap"},
     {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "dclaw"},
+    {"urdf", {100.0, 100.0, 100.0, std::numbers::pi}, 1e-2, "gripper"},
 };
 
 std::string case_name(const HandCase& c) {

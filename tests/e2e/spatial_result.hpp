@@ -158,19 +158,26 @@ inline ObjectModel object_model(const nlohmann::json& r) {
 
 
 // Edge j of contact k along n + μ (cos θ_j t + sin θ_j (n × t)), normalised, θ_j = 2πj/m,
-// its torque p × f over ρ (result.json's object.tangents, contact.cone_edges).
+// its torque p × f over ρ (result.json's object.tangents, contact.cone_edges); soft
+// fingers (contact.torsion γ > 0) add the normal force with torques p × n ± γ n, over ρ.
 inline Eigen::Matrix<double, 6, Eigen::Dynamic> wrenches_of(const nlohmann::json& r, const nlohmann::json& contacts) {
   const double mu = r["contact"]["friction"], rho = r["object"]["torque_scale"];
-  const int m = r["contact"]["cone_edges"];
-  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, m * static_cast<int>(contacts.size()));
+  const double gamma = r["contact"].value("torsion", 0.0);
+  const int m = r["contact"]["cone_edges"], per_contact = m + (gamma > 0 ? 2 : 0);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, per_contact * static_cast<int>(contacts.size()));
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const std::size_t k = contacts[i];
     const Eigen::Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k),
                           t = vector_at(r["object"]["tangents"], k), b = n.cross(t);
+    const int first = per_contact * static_cast<int>(i);
     for (int j = 0; j < m; ++j) {
       const double theta = 2 * M_PI * j / m;
       const Eigen::Vector3d f = (n + mu * (std::cos(theta) * t + std::sin(theta) * b)).normalized();
-      w.col(m * static_cast<int>(i) + j) << f, p.cross(f) / rho;
+      w.col(first + j) << f, p.cross(f) / rho;
+    }
+    if (gamma > 0) {
+      w.col(first + m) << n, (p.cross(n) + gamma * n) / rho;
+      w.col(first + m + 1) << n, (p.cross(n) - gamma * n) / rho;
     }
   }
   return w;

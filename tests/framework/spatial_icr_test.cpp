@@ -23,25 +23,27 @@ namespace {
 
 constexpr FrictionModel kFriction{0.7, 4};
 
-Eigen::Matrix<double, 6, Eigen::Dynamic> grasp_wrenches(const ContactSurface& surface, const Grasp& grasp, double rho) {
-  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, 4 * static_cast<Eigen::Index>(grasp.size()));
+Eigen::Matrix<double, 6, Eigen::Dynamic> grasp_wrenches(const ContactSurface& surface, const Grasp& grasp, double rho,
+                                                        const FrictionModel& friction = kFriction) {
+  const auto m = static_cast<Eigen::Index>(friction.wrenches_per_contact(surface));
+  Eigen::Matrix<double, 6, Eigen::Dynamic> w(6, m * static_cast<Eigen::Index>(grasp.size()));
   Eigen::MatrixXd one;
   for (std::size_t i = 0; i < grasp.size(); ++i) {
-    primitive_wrenches(surface, grasp[i], kFriction, rho, one);
-    w.middleCols(4 * static_cast<Eigen::Index>(i), 4) = one;
+    primitive_wrenches(surface, grasp[i], friction, rho, one);
+    w.middleCols(m * static_cast<Eigen::Index>(i), m) = one;
   }
   return w;
 }
 
 // Random FC seeds of `fingers` contacts, until `count` of them.
 std::vector<Grasp> fc_seeds(const ContactSurface& surface, double rho, std::size_t fingers, int count,
-                            std::mt19937_64& random) {
+                            std::mt19937_64& random, const FrictionModel& friction = kFriction) {
   std::uniform_int_distribution<std::size_t> contact(0, surface.size() - 1);
   std::vector<Grasp> seeds;
   for (int trial = 0; trial < 100000 && static_cast<int>(seeds.size()) < count; ++trial) {
     Grasp g;
     for (std::size_t i = 0; i < fingers; ++i) g.push_back(contact(random));
-    if (testing::brute_force_epsilon_6d(grasp_wrenches(surface, g, rho)) > 1e-3) seeds.push_back(g);
+    if (testing::brute_force_epsilon_6d(grasp_wrenches(surface, g, rho, friction)) > 1e-3) seeds.push_back(g);
   }
   return seeds;
 }
@@ -131,6 +133,33 @@ TEST(SpatialIcr, SampledGraspsOfTheRegionsOfLargerMeshesAreForceClosureWithTheGu
   EXPECT_GT(members / regions, 3.0) << "the regions barely grew";
   std::cout << "[ spatial ICR ] " << grasps << " sampled grasps checked; regions of " << members / regions
             << " contacts on average\n";
+}
+
+// Soft fingers (torsion γ = 0.3, a quarter of ρ): a parallel gripper's two contacts.
+// Point contacts of two fingers are never FC; soft ones are, on opposite faces, and every
+// grasp of their regions keeps the guaranteed quality.
+TEST(SpatialIcr, EveryGraspOfTheRegionsOfTwoSoftFingersIsForceClosureWithTheGuaranteedQuality) {
+  const ContactSurface surface = mesh_surface(box_mesh(Eigen::Vector3d(2.0, 1.5, 1.0), 16));
+  const double rho = surface.points().colwise().norm().maxCoeff();
+  const FrictionModel soft{0.7, 4, 0.3};
+  std::mt19937_64 random(4);
+  EXPECT_TRUE(fc_seeds(surface, rho, 2, 1, random).empty()) << "two point contacts closed a box";
+  long grasps = 0;
+  std::size_t grown = 0;
+  const std::vector<Grasp> seeds = fc_seeds(surface, rho, 2, 12, random, soft);
+  ASSERT_EQ(seeds.size(), 12u);
+  for (const Grasp& seed : seeds) {
+    const IndependentContactRegions icrs = compute_spatial_independent_contact_regions(surface, soft, rho, seed, 0.5);
+    ASSERT_EQ(icrs.status, FcStatus::force_closure) << icrs.message;
+    for (std::size_t i = 0; i < seed.size(); ++i) grown += icrs.box.region(i).size() > 1;
+    for (std::size_t index = 0; index < static_cast<std::size_t>(icrs.box.grasp_count()); ++index, ++grasps) {
+      const Grasp g = grasp_at(icrs.box, index);
+      ASSERT_GE(testing::brute_force_epsilon_6d(grasp_wrenches(surface, g, rho, soft)), icrs.guaranteed_quality - 1e-9)
+          << "seed " << seed.to_string() << ", grasp " << g.to_string();
+    }
+  }
+  EXPECT_GT(grown, 12u) << "too few regions grew beyond their seed";
+  std::cout << "[ spatial ICR ] soft fingers: " << grasps << " grasps of 12 two-finger region sets checked\n";
 }
 
 TEST(SpatialIcr, RefusesContoursAndBadArgumentsAndReportsASeedThatIsNotForceClosure) {

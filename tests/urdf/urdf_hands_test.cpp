@@ -351,6 +351,11 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
   // Force closure, by the oracle.
   if (spatial) {
     EXPECT_GT(brute_force_epsilon_6d(wrenches_of(r, grasp["contacts"])), 0.0) << "the contacts are not force closure";
+    if (r["contact"]["torsion"].get<double>() > 0 && tips.size() == 2) {  // and the torsion is what closes them
+      json point = r;
+      point["contact"]["torsion"] = 0.0;
+      EXPECT_LE(brute_force_epsilon_6d(wrenches_of(point, grasp["contacts"])), 1e-12) << "two point contacts closed";
+    }
     return;
   }
   const double mu = r["contact"]["friction"];
@@ -422,7 +427,9 @@ INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                                            HandCase{"leap", "mustard", true, false, 1},
                                            HandCase{"dclaw", "mustard", true, false, 1},
                                            // Three of the Shadow's five fingers.
-                                           HandCase{"shadow_three", "sphere", true}),
+                                           HandCase{"shadow_three", "sphere", true},
+                                           // A parallel gripper (mirrored jaws, soft fingers).
+                                           HandCase{"gripper", "box", true}, HandCase{"gripper", "mustard", true, false, 1}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
 
 // A hand with mimic joints whose coupled joints have tighter limits than their masters:
@@ -554,7 +561,7 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
 INSTANTIATE_TEST_SUITE_P(Hands, UrdfKinematics,
                          ::testing::Values(std::tuple{"allegro", ""}, std::tuple{"allegro", "three"},
                                            std::tuple{"barrett", ""}, std::tuple{"barrett", "bh8"},
-                                           std::tuple{"shadow", ""}, std::tuple{"leap", ""}, std::tuple{"dclaw", ""}),
+                                           std::tuple{"shadow", ""}, std::tuple{"leap", ""}, std::tuple{"dclaw", ""}, std::tuple{"gripper", ""}),
                          [](const auto& info) {
                            return std::get<0>(info.param) + (std::get<1>(info.param).empty() ? "" : "_") +
                                   std::get<1>(info.param);

@@ -426,7 +426,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     po::options_description options("[contact]");
     options.add_options()
         ("friction", option(&friction.mu), "Coulomb friction coefficient mu (>= 0; 0 is frictionless)")
-        ("edges", option(&friction.edges), "3-D objects: edges m of the linearised friction cone (>= 3)");
+        ("edges", option(&friction.edges), "3-D objects: edges m of the linearised friction cone (>= 3)")
+        ("torsion", option(&friction.torsion), "3-D objects: soft-finger contacts, |torque about the normal| <= torsion * normal force (object units, >= 0; 0: point contacts)");
     const std::set<std::string> given = store_section("contact", options, entries, config);
     require(std::isfinite(friction.mu) && friction.mu >= 0.0, config, name, "contact", "friction",
             "a finite friction coefficient >= 0");
@@ -434,6 +435,10 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
             "no edges key for a planar object (its friction cone has two edges)");
     require(friction.edges >= 3 && friction.edges <= 64, config, name, "contact", "edges",
             "a number of cone edges in 3..64");
+    require(!given.count("torsion") || spatial, config, name, "contact", "torsion",
+            "no torsion key for a planar object (its contacts turn it about no normal)");
+    require(std::isfinite(friction.torsion) && friction.torsion >= 0.0, config, name, "contact", "torsion",
+            "a finite torsional friction length >= 0");
   }
   // [environment]
   std::string plane = "none";
@@ -456,6 +461,10 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // planar hull's facets; in R^6 the simplex method's LP), and the hand's own closed-form
   // IK where it has one, else the fast generic solver.
   experiment.hand = configure_plugin<Hand>("hand", nullptr, entries, name, includes, loader, config);
+  // Two point contacts never resist a torque about the line through them.
+  require(!spatial || friction.soft() || experiment.hand->finger_count() > 2, config, name, "contact", "torsion",
+          "torsion > 0 (soft fingers) for a hand of " + std::to_string(experiment.hand->finger_count()) +
+              " fingers on a 3-D object: point contacts of fewer than 3 fingers are never force closure in 3-D");
   experiment.fc_test = configure_plugin<ForceClosureTest>("fc_test", spatial ? "simplex" : "facet_enumeration", entries,
                                                           name, includes, loader, config);
   experiment.sampler = configure_plugin<BoxSampler>("sampler", "grid", entries, name, includes, loader, config);

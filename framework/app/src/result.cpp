@@ -214,7 +214,10 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     for (std::size_t k = 0; k < surface.size(); ++k) tangents.push_back(vector_json(surface.tangent(k)));
   }
   doc["contact"]["friction"] = problem.friction().mu;
-  if (!problem.planar()) doc["contact"]["cone_edges"] = problem.friction().edges;
+  if (!problem.planar()) {
+    doc["contact"]["cone_edges"] = problem.friction().edges;
+    doc["contact"]["torsion"] = problem.friction().torsion;
+  }
   if (const SupportPlane* plane = problem.support()) {
     // The plane {x : normal·x + offset = 0} in the object frame, and how many contact
     // candidates each finger's fingertip cannot touch above it.

@@ -26,10 +26,18 @@ void primitive_wrenches(const ContactSurface& surface, std::size_t k, const Fric
                         double torque_scale, Eigen::MatrixXd& out) {
   if (!std::isfinite(friction.mu) || friction.mu < 0.0 || (!surface.is_contour() && friction.edges < 3))
     throw std::invalid_argument("primitive_wrenches: need a finite μ >= 0 and, in 3-D, at least 3 cone edges");
+  if (!std::isfinite(friction.torsion) || friction.torsion < 0.0 || (surface.is_contour() && friction.soft()))
+    throw std::invalid_argument("primitive_wrenches: need a finite torsion >= 0, and 0 on a contour");
   const double mu = std::min(friction.mu, FrictionModel::kMaxFriction);
   const Eigen::Vector3d p = surface.point(k), n = surface.normal(k), t = surface.tangent(k);
-  const std::size_t m = friction.wrenches_per_contact(surface);
-  out.resize(static_cast<Eigen::Index>(friction.dimension(surface)), static_cast<Eigen::Index>(m));
+  const std::size_t m = surface.is_contour() ? 2 : friction.edges;
+  out.resize(static_cast<Eigen::Index>(friction.dimension(surface)),
+             static_cast<Eigen::Index>(friction.wrenches_per_contact(surface)));
+  if (friction.soft()) {
+    const auto c = static_cast<Eigen::Index>(m);
+    out.col(c) << n, (p.cross(n) + friction.torsion * n) / torque_scale;
+    out.col(c + 1) << n, (p.cross(n) - friction.torsion * n) / torque_scale;
+  }
   for (std::size_t j = 0; j < m; ++j) {
     const auto c = static_cast<Eigen::Index>(j);
     if (surface.is_contour()) {

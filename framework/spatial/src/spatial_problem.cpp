@@ -59,11 +59,12 @@ SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::s
     if (!convex_mesh(mesh_))
       description_ += "; not convex: its solid is its convex hull, and contacts in its hollows are out of reach";
   }
-  if (!(std::isfinite(friction.mu) && friction.mu >= 0.0 && friction.edges >= 3))
-    throw std::invalid_argument("SpatialProblem: friction needs a finite mu >= 0 and at least 3 cone edges");
+  if (!(std::isfinite(friction.mu) && friction.mu >= 0.0 && friction.edges >= 3 && std::isfinite(friction.torsion) &&
+        friction.torsion >= 0.0))
+    throw std::invalid_argument("SpatialProblem: friction needs a finite mu >= 0, at least 3 cone edges and a finite torsion >= 0");
   torque_scale_ = surface_.points().colwise().norm().maxCoeff();
   if (!(torque_scale_ > 0.0)) throw std::invalid_argument("SpatialProblem: every vertex is at the origin");
-  const auto m = static_cast<Eigen::Index>(friction_.edges);
+  const auto m = static_cast<Eigen::Index>(wrenches_per_contact());
   wrenches_.resize(6, m * static_cast<Eigen::Index>(surface_.size()));
   Eigen::MatrixXd one;
   for (std::size_t k = 0; k < surface_.size(); ++k) {
@@ -73,7 +74,7 @@ SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::s
 }
 
 void SpatialProblem::grasp_wrenches(const Grasp& grasp, Eigen::MatrixXd& out) const {
-  const auto m = static_cast<Eigen::Index>(friction_.edges);
+  const auto m = static_cast<Eigen::Index>(wrenches_per_contact());
   out.resize(6, m * static_cast<Eigen::Index>(grasp.size()));
   for (std::size_t i = 0; i < grasp.size(); ++i)
     out.middleCols(m * static_cast<Eigen::Index>(i), m) = wrenches_.middleCols(m * static_cast<Eigen::Index>(grasp[i]), m);

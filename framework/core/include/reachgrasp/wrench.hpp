@@ -25,6 +25,12 @@ using GraspWrenches = Eigen::Matrix<double, kPlanarWrenchDimension, Eigen::Dynam
 // Coulomb friction at point contacts, its cone linearised into edges (DESIGN §1.2): on a
 // contour the 2 edges of the planar cone, in the wrench space (f_x, f_y, τ/ρ) of R³; on
 // any other surface `edges` edges equally spaced round the cone, in (f, τ/ρ) of R⁶.
+//
+// With torsion γ > 0 (3-D only) the contacts are soft fingers: they also resist a torque
+// about their normal, |τ_n| <= γ f_n (γ a length: (2/3) μ a for a disc contact of radius a
+// under even pressure). Two more primitive wrenches per contact, (n, (p × n ± γ n)/ρ),
+// linearise it; the hull of the cone's edges and these two lies inside the soft finger's
+// set |f_t|²/μ² + τ_n²/γ² <= f_n², so a grasp FC under the linearisation is FC.
 struct FrictionModel {
   // Beyond this the cone is within 0.006° of a half-plane (its edges' normal parts,
   // 1 / sqrt(1 + μ²), would fall below what the FC tests can tell from zero): a larger
@@ -33,16 +39,21 @@ struct FrictionModel {
 
   double mu = 0.5;         // Coulomb coefficient, finite, >= 0
   std::size_t edges = 8;   // m on a 3-D surface, >= 3 (a contour's cone has 2 whatever this says)
+  double torsion = 0.0;    // γ on a 3-D surface, finite, >= 0 (0: point contacts)
 
+  bool soft() const { return torsion > 0.0; }
   std::size_t dimension(const ContactSurface& surface) const { return surface.is_contour() ? 3 : 6; }
-  std::size_t wrenches_per_contact(const ContactSurface& surface) const { return surface.is_contour() ? 2 : edges; }
+  std::size_t wrenches_per_contact(const ContactSurface& surface) const {
+    return surface.is_contour() ? 2 : edges + (soft() ? 2 : 0);
+  }
 };
 
 // The primitive wrenches of contact k of `surface` into `out` (dimension x m, resized):
 // edge j's force f_j = (n + μ (cos θ_j t + sin θ_j b)) / ‖·‖, θ_j = 2πj/m (the tangent
-// frame of the surface), and its wrench (f, (p × f)/ρ). On a contour (m = 2, θ = 0, π)
-// that is f± = (n ± μ t)/‖·‖ and (f_x, f_y, (p_x f_y − p_y f_x)/ρ). ρ: torque_scale > 0.
-// std::invalid_argument for a μ or an m out of range.
+// frame of the surface), and its wrench (f, (p × f)/ρ); soft fingers add (n, (p × n + γ n)/ρ)
+// and (n, (p × n − γ n)/ρ) as columns m and m + 1. On a contour (m = 2, θ = 0, π) that is
+// f± = (n ± μ t)/‖·‖ and (f_x, f_y, (p_x f_y − p_y f_x)/ρ). ρ: torque_scale > 0.
+// std::invalid_argument for a μ, an m or a γ out of range (γ > 0 on a contour).
 void primitive_wrenches(const ContactSurface& surface, std::size_t k, const FrictionModel& friction,
                         double torque_scale, Eigen::MatrixXd& out);
 
