@@ -112,6 +112,7 @@ StopToken interrupt_token() { return StopToken(&g_interrupt, StopToken::Clock::t
 const char* kUsage =
     "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
+    "       reachgrasp hand HAND.ini|EXPERIMENT [--set hand.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp plugins [--plugin-path DIR]...\n"
     "       reachgrasp bench BENCH.ini [--out DIR] [--shard K/N] [--jobs J] [--plugin-path DIR]...\n"
     "       reachgrasp bench merge [--allow-missing] OUT.db IN.db...\n"
@@ -138,8 +139,10 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
       "directory searched for plugins before REACHGRASP_PLUGIN_PATH and the installed ones (repeatable)");
   if (command != "plugins")
     options.add_options()("experiment", po::value(&line.experiment),
-                          command == "bench" ? "the benchmark file" : "the experiment file (INI)");
-  if (command == "run" || command == "check")
+                          command == "bench"  ? "the benchmark file"
+                          : command == "hand" ? "a hand file (hands/*/hand.ini) or an experiment file"
+                                              : "the experiment file (INI)");
+  if (command == "run" || command == "check" || command == "hand")
     options.add_options()("set", po::value(&line.overrides)->composing(),
                           "override a key: --set section.key=value (repeatable)");
   if (command == "run") options.add_options()("out", po::value(&line.out), "output directory (default out/<experiment name>)");
@@ -147,6 +150,8 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
     options.add_options()("out", po::value(&line.out), "output directory (default bench/<benchmark name>)")(
         "shard", po::value(&line.shard), "run every N-th cell, the K-th of them: K/N")(
         "jobs", po::value(&line.jobs), "cells run in parallel threads");
+  if (command == "hand")
+    options.add_options()("out", po::value(&line.out), "write hand.json and hand.html (the hand at rest and its postures) here");
   if (command == "check") options.add_options()("contacts", po::value(&line.contacts), "contact indices i,j,... in finger order");
   po::positional_options_description positional;
   if (command != "plugins") positional.add("experiment", 1);
@@ -160,7 +165,8 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
   help = values.count("help") > 0;
   if (help) std::cout << kUsage << "\n" << options << "\n";
   else if (command != "plugins" && line.experiment.empty())
-    throw InputError("reachgrasp " + command + ": missing " + (command == "bench" ? "BENCH" : "EXPERIMENT") +
+    throw InputError("reachgrasp " + command + ": missing " +
+                     (command == "bench" ? "BENCH" : command == "hand" ? "HAND.ini or EXPERIMENT" : "EXPERIMENT") +
                      " file\n" + kUsage);
   else if (command == "check" && line.contacts.empty())
     throw InputError("reachgrasp check: missing --contacts i,j,...\n" + std::string(kUsage));
@@ -283,6 +289,27 @@ int check(const CommandLine& line) {
   return g_interrupt.load() ? interrupted_exit_code() : 0;
 }
 
+int hand(const CommandLine& line) {
+  const PluginLoader loader(plugin_path(line));
+  const LoadedHand loaded = load_hand(line.experiment, line.overrides, loader);
+  for (const std::string& warning : loaded.hand->warnings()) std::cerr << "warning: " << line.experiment << ": [hand]: " << warning << "\n";
+  const HandReport report = hand_report(loaded);
+  std::string written;
+  if (!line.out.empty()) {
+    OutputDirectory output(line.out, {"hand.json", "hand.html"});
+    std::vector<std::pair<std::string, std::string>> files = {{"hand.json", report.json}};
+    std::string why;
+    if (const std::optional<ThreeJs> three = find_three_js(&why))
+      files.emplace_back("hand.html", render_viewer_html(report.json, *three, fs::path(line.experiment).string()));
+    output.commit(files);
+    written = "Wrote " + (output.path() / "hand.json").string() +
+              (files.size() == 2 ? " and hand.html" : " (no hand.html: " + why + ")") + ".\n";
+  }
+  std::cout << report.text << written << std::flush;
+  if (!std::cout) throw InputError("standard output: cannot write the report (" + std::string(std::strerror(errno)) + ")");
+  return 0;
+}
+
 int bench(const CommandLine& line, const std::string& command_line) {
   BenchOptions options;
   options.out = line.out.empty() ? default_output_directory("bench", line.experiment) : fs::path(line.out);
@@ -388,7 +415,7 @@ int main(int argc, char** argv) {
       std::cout << "\n";
       return 0;
     }
-    if (command != "run" && command != "check" && command != "plugins" && command != "bench")
+    if (command != "run" && command != "check" && command != "hand" && command != "plugins" && command != "bench")
       throw InputError("reachgrasp: unknown command '" + command + "'\n" + kUsage);
     args.erase(args.begin());
     bool help = false;
@@ -396,6 +423,7 @@ int main(int argc, char** argv) {
     if (help) return 0;
     if (command == "run") return run(line);
     if (command == "check") return check(line);
+    if (command == "hand") return hand(line);
     if (command == "bench") {
       std::string command_line = "reachgrasp";
       for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];

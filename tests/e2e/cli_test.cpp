@@ -143,6 +143,32 @@ TEST(Cli, AHandAndAnObjectTenTimesApartInSizeAreWarnedOf) {
   fs::remove_all(dir);
 }
 
+// A URDF hand without contact angles touches at one point of each fingertip sphere: a
+// warning says so and names the key, from `run` (and in result.json) and from `hand`;
+// with them (the shipped file's), none.
+TEST(Cli, AUrdfHandWithoutContactAnglesIsWarnedOf) {
+  const fs::path dir = scratch_directory("angle_warning");
+  const std::string experiment = std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/box_gripper.ini";
+  for (const bool angles : {false, true}) {
+    std::vector<std::string> set = {"--set", "search.max_evaluations=1"};
+    if (!angles) set.insert(set.end(), {"--set", "hand.contact_angles="});
+    std::vector<std::string> run = {"run", experiment, "--out", (dir / "out").string()};
+    run.insert(run.end(), set.begin(), set.end());
+    const CommandResult r = run_command(run);
+    EXPECT_NE(r.exit_code, 2) << r.err;
+    const bool warned = r.err.find("[hand]: no contact_angles: each fingertip touches only at the point") != std::string::npos;
+    EXPECT_EQ(warned, !angles) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(read_file(dir / "out" / "result.json")).contains("warnings"), !angles);
+    std::vector<std::string> hand = {"hand", experiment};
+    if (!angles) hand.insert(hand.end(), {"--set", "hand.contact_angles="});
+    const CommandResult h = run_command(hand);
+    EXPECT_EQ(h.exit_code, 0) << h.err;
+    EXPECT_EQ(h.err.find("no contact_angles") != std::string::npos, !angles) << h.err;
+    fs::remove_all(dir / "out");
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Cli, MissingExperimentFileIsBadInput) {
   const CommandResult result = run_command({"run", "/nonexistent/nowhere.ini", "--out", "/tmp/reachgrasp_never"});
   EXPECT_EQ(result.exit_code, 2);

@@ -76,6 +76,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{"missing_tip_link", gripper(), "left_tip thumb_tip",
              {"grip.ini:", "[hand] tip_links", "tip link 'thumb_tip'", kFile, "has no such link"}},
+        Case{"misspelt_tip_link", gripper(), "left_tip rihgt_tip",
+             {"tip link 'rihgt_tip'", "has no such link (did you mean 'right_tip'?)"}},
+        Case{"misspelt_coupling_master", gripper(), "left_tip right_tip",
+             {"[hand] couple", "no such joint 'lfet' (did you mean 'left'?)"}, "right = lfet"},
         Case{"mimic_to_a_missing_joint", gripper("<mimic joint=\"ghost\" multiplier=\"1\"/>"), "left_tip right_tip",
              {"[hand] urdf", kFile, "joint 'left'", "<mimic joint=\"ghost\">", "no such joint"}},
         Case{"lower_above_upper", gripper("", "lower=\"1\" upper=\"-1\""), "left_tip right_tip",
@@ -108,6 +112,25 @@ INSTANTIATE_TEST_SUITE_P(
              {"[hand] couple", "joint 'right' follows 'left'", "no value of it keeps both within their limits"},
              "right = 1 * left + 180"}),
     [](const auto& info) { return info.param.name; });
+
+// `reachgrasp hand` on a hand file (no section headers) refuses it as `run` would, naming
+// the file's line and key, and writes nothing.
+TEST(UrdfFiles, TheHandCommandRefusesABadHandFileNamingItsLine) {
+  const fs::path dir = scratch_directory("urdf_hand_command");
+  std::ofstream(dir / "hand.urdf") << gripper();
+  std::ofstream(dir / "palm.obj") << kPalmMesh;
+  std::ofstream(dir / "hand.ini") << "urdf = hand.urdf\nscale = 1000\nfingers = left right\ntip_links = left_tip nope\n";
+  const CommandResult r = run_command({"hand", (dir / "hand.ini").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("hand.ini:4: [hand] tip_links = left_tip nope"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  // The same file, the tip link overridden, is reported.
+  const CommandResult fixed = run_command({"hand", (dir / "hand.ini").string(), "--set", "hand.tip_links=left_tip right_tip"});
+  EXPECT_EQ(fixed.exit_code, 0) << fixed.err;
+  EXPECT_NE(fixed.out.find("hand: urdf, 2 fingers: left right"), std::string::npos) << fixed.out;
+  fs::remove_all(dir);
+}
 
 // A device or a pipe named as the URDF is refused at once, not read for ever.
 TEST(UrdfFiles, ADeviceIsNotAUrdf) {

@@ -154,6 +154,37 @@ TEST_P(Viewer, LoadsInChromiumWithoutErrorDrawsTheObjectAndEmbedsTheResult) {
   fs::remove_all(dir);
 }
 
+// `reachgrasp hand --out`'s page: the hand alone, at rest, each fingertip's normal an
+// arrow, and a slider through its starting postures; not blank.
+TEST(HandViewer, LoadsInChromiumWithoutErrorAndDrawsTheHandItsNormalsAndItsPostures) {
+  if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_SKIP() << "chromium is not installed";
+  const fs::path dir = scratch_directory("hand_viewer");
+  const CommandResult run =
+      run_command({"hand", std::string(REACHGRASP_SOURCE_DIR) + "/hands/gripper/hand.ini", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const json report = json::parse(read_file(dir / "hand.json"));
+  const fs::path page = dir / "hand.html";
+  const std::string dom = chromium({"--dump-dom"}, page);
+  EXPECT_NE(dom.find("data-status=\"drawn\""), std::string::npos) << between(dom, "<body", ">");
+  EXPECT_EQ(between(dom, "<ul id=\"errors\">", "</ul>"), "");
+  EXPECT_NE(dom.find("id=\"posture\""), std::string::npos) << "no posture slider";
+  const json digest = json::parse(between(dom, "<pre id=\"digest\">", "</pre>"));
+  EXPECT_EQ(digest["status"], "hand");
+  EXPECT_EQ(digest["bodies"], report["rest"]["hand"]["bodies"].size());
+  EXPECT_EQ(digest["normals"], report["fingers"].size());
+  EXPECT_EQ(digest["postures"], report["postures"].size());
+  chromium({"--screenshot=" + (dir / "shot.png").string()}, page);
+  int channels = 0;
+  const auto rows = png_pixels(read_file(dir / "shot.png"), channels);
+  ASSERT_EQ(rows.size(), 600u);
+  std::size_t drawn = 0, total = 0;
+  for (const auto& row : rows)
+    for (std::size_t x = 0; x + channels <= row.size(); x += channels, ++total)
+      if (row[x] < 250 || row[x + 1] < 250 || row[x + 2] < 250) ++drawn;
+  EXPECT_GT(drawn, total / 10) << "the screenshot is blank";
+  fs::remove_all(dir);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Spatial, Viewer,
     ::testing::Values(ViewCase{"sphere_free_fingertips", {}},

@@ -60,6 +60,25 @@ Eigen::Isometry3d to_eigen(const KDL::Frame& f, double scale) {
   return t;
 }
 
+// The object-from-link frame of `link` at `joints` (by name; a joint not given at 0, or its
+// limit nearest 0: frozen), by KDL from the URDF's root, lengths times `scale`.
+Eigen::Isometry3d kdl_link_frame(const KDL::Tree& tree, const urdf::ModelInterface& model, const std::string& link,
+                                 const std::map<std::string, double>& joints, double scale) {
+  KDL::Chain chain;
+  EXPECT_TRUE(tree.getChain(tree.getRootSegment()->first, link, chain)) << link;
+  KDL::JntArray values(chain.getNrOfJoints());
+  for (unsigned s = 0, k = 0; s < chain.getNrOfSegments(); ++s)
+    if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) {
+      const std::string joint = chain.getSegment(s).getJoint().getName();
+      const auto found = joints.find(joint);
+      const auto& limits = model.getJoint(joint)->limits;
+      values(k++) = found != joints.end() ? found->second : std::clamp(0.0, limits->lower, limits->upper);
+    }
+  KDL::Frame frame;
+  KDL::ChainFkSolverPos_recursive(chain).JntToCart(values, frame);
+  return to_eigen(frame, scale);
+}
+
 Vector3d words_to_vector(const std::string& text) {
   std::istringstream in(text);
   Vector3d v = Vector3d::Zero();
@@ -540,22 +559,66 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
       if (key == "sphere_centres") centres = values;
     ASSERT_EQ(centres.size(), 3 * tips.size());
     for (std::size_t f = 0; f < tips.size(); ++f) {
-      KDL::Chain chain;
-      ASSERT_TRUE(tree.getChain(tree.getRootSegment()->first, tips[f], chain));
-      KDL::JntArray values(chain.getNrOfJoints());
-      for (unsigned s = 0, k = 0; s < chain.getNrOfSegments(); ++s)
-        if (chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) {
-          const std::string joint = chain.getSegment(s).getJoint().getName();
-          const auto& limits = model->getJoint(joint)->limits;
-          values(k++) = joints.count(joint) ? joints[joint] : std::clamp(0.0, limits->lower, limits->upper);  // frozen
-        }
-      KDL::Frame frame;
-      KDL::ChainFkSolverPos_recursive(chain).JntToCart(values, frame);
-      const Vector3d expected = wrist * to_eigen(frame, scale) * (scale * offsets[offsets.size() == 1 ? 0 : f]);
+      const Vector3d expected =
+          wrist * kdl_link_frame(tree, *model, tips[f], joints, scale) * (scale * offsets[offsets.size() == 1 ? 0 : f]);
       const Vector3d got(centres[3 * f], centres[3 * f + 1], centres[3 * f + 2]);
       ASSERT_LT((got - expected).norm(), 1e-9) << tips[f] << " at trial " << trial;
     }
   }
+}
+
+// `reachgrasp hand` on the gripper's hand file: its fingers, its variables with the URDF's
+// limits, its <mimic> stated, and the hand at rest and at each starting posture as the
+// test's own KDL places it: every jaw joint within its limits and the right following the
+// left, each fingertip sphere's centre the tip link's frame times the offset, the contact
+// on the sphere along the reported outward normal, at rest the hand file's tip normal.
+TEST(UrdfHandCommand, ReportsTheGrippersFingersVariablesMimicAndPosturesAsItsUrdfStates) {
+  const std::filesystem::path dir = scratch_directory("hand_command");
+  const CommandResult run = run_command({"hand", hand_directory("gripper") + "/hand.ini", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("hand: urdf, 2 fingers: left right"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("coupled: right_jaw_joint = 1 * left_jaw_joint + 0"), std::string::npos) << run.out;
+  const json report = json::parse(read_file(dir / "hand.json"));
+  EXPECT_EQ(report["fingers"], json({"left", "right"}));
+  const std::map<std::string, std::string> keys = urdf_hand_keys("gripper", {});
+  const std::string urdf_file = hand_directory("gripper") + "/" + keys.at("urdf");
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
+  KDL::Tree tree;
+  ASSERT_TRUE(model && kdl_parser::treeFromFile(urdf_file, tree));
+  const auto& limits = model->getJoint("left_jaw_joint")->limits;
+  ASSERT_EQ(report["variables"].size(), 6u + 1u + 4u);  // wrist, one jaw variable, two contact angles a jaw
+  EXPECT_EQ(report["variables"][6]["name"], "left_jaw_joint (URDF units)");
+  EXPECT_EQ(report["variables"][6]["lower"], limits->lower);
+  EXPECT_EQ(report["variables"][6]["upper"], limits->upper);
+  const double scale = std::stod(keys.at("scale")), radius = scale * std::stod(keys.at("tip_radius"));
+  const std::vector<std::string> tips = {"left_jaw", "right_jaw"};
+  const std::vector<Vector3d> offsets = {Vector3d(0, 0.005, 0.05), Vector3d(0, -0.005, 0.05)},
+                              rest_normals = {-Vector3d::UnitY(), Vector3d::UnitY()};
+  std::vector<json> configurations = {report["rest"]};
+  for (const json& posture : report["postures"]) configurations.push_back(posture);
+  EXPECT_GE(configurations.size(), 2u);
+  for (std::size_t c = 0; c < configurations.size(); ++c) {
+    const json& hand = configurations[c]["hand"];
+    const double left = hand["joints"][0], right = hand["coupled_joints"][0];
+    EXPECT_EQ(hand["coupled_joint_names"], json({"right_jaw_joint"}));
+    EXPECT_NEAR(right, left, 1e-12) << "the mimic";
+    EXPECT_TRUE(left >= limits->lower && left <= limits->upper) << left;
+    Eigen::Isometry3d wrist;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) wrist.matrix()(i, j) = hand["wrist"][i][j];
+    const std::map<std::string, double> joints = {{"left_jaw_joint", left}, {"right_jaw_joint", right}};
+    for (std::size_t f = 0; f < 2; ++f) {
+      const Eigen::Isometry3d link = wrist * kdl_link_frame(tree, *model, tips[f], joints, scale);
+      const Vector3d centre = link * (scale * offsets[f]);
+      const Vector3d tip = vector_at(hand["fingertips"], f), normal = vector_at(hand["fingertip_normals"], f);
+      const json& centres = hand["sphere_centres"];
+      EXPECT_LT((centre - Vector3d(centres[3 * f], centres[3 * f + 1], centres[3 * f + 2])).norm(), 1e-9)
+          << tips[f] << ", configuration " << c;
+      EXPECT_LT((tip - (centre + radius * normal)).norm(), 1e-9) << tips[f] << ", configuration " << c;
+      if (c == 0) EXPECT_LT((normal - link.linear() * rest_normals[f]).norm(), 1e-12) << tips[f] << " at rest";
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Hands, UrdfKinematics,

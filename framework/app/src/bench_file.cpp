@@ -1,6 +1,7 @@
 // Benchmark files (bench.hpp): their keys, and the cells of their Cartesian product.
 
 #include "reachgrasp/bench.hpp"
+#include "reachgrasp/did_you_mean.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -132,7 +133,7 @@ BenchSpec read_bench_file(const fs::path& file) {
       spec.axes.emplace_back(key, std::move(values));
     } else {
       throw InputError(at + ": unknown key '" + key + "'" +
-                       text::did_you_mean(key, {"experiment", "seeds", "runs", "warmup", "reference"}) +
+                       did_you_mean(key, {"experiment", "seeds", "runs", "warmup", "reference"}) +
                        " (expected experiment, seeds, runs, warmup, reference or an experiment key section.key)");
     }
   }

@@ -1,4 +1,5 @@
 #include "reachgrasp/experiment.hpp"
+#include "reachgrasp/did_you_mean.hpp"
 
 #include <algorithm>
 #include <array>
@@ -44,7 +45,7 @@ bool is_section(const std::string& name) {
 std::string known_sections(const std::string& unknown) {
   std::string list;
   for (const char* s : kSections) list += (list.empty() ? "" : ", ") + std::string(s);
-  return text::did_you_mean(unknown, {std::begin(kSections), std::end(kSections)}) + " (sections: " + list + ")";
+  return did_you_mean(unknown, {std::begin(kSections), std::end(kSections)}) + " (sections: " + list + ")";
 }
 
 // One key of the file or of a --set (origin "FILE:LINE" or "--set ...").
@@ -163,7 +164,7 @@ std::string known_keys(const std::string& unknown, const po::options_description
     keys.push_back(option->long_name());
     list += (list.empty() ? "" : ", ") + keys.back();
   }
-  return text::did_you_mean(unknown, keys) + " (known keys: " + list + ")";
+  return did_you_mean(unknown, keys) + " (known keys: " + list + ")";
 }
 
 // Why `value` cannot be stored for `key` (an unknown key, a value of the wrong type), or
@@ -312,6 +313,29 @@ void require(bool ok, const std::vector<ConfigEntry>& config, const std::string&
 }
 
 }  // namespace
+
+LoadedHand load_hand(const fs::path& file, const std::vector<std::string>& overrides, const PluginLoader& loader) {
+  const std::string name = file.string();
+  bool sections = false;
+  const std::vector<RawEntry> lines =
+      text::read_key_values(text::read_text_file(file, "hand or experiment file", 1 << 20), name,
+                            [&](const std::string&, const std::string&) { sections = true; });
+  std::vector<RawEntry> entries;
+  if (sections) {
+    entries = read_entries(file);
+  } else {  // a hand file: what an experiment's [hand] include = FILE gives
+    const std::string origin = name + " (a hand file)";
+    entries.push_back({"hand", "include", file.filename().string(), origin});
+    if (std::none_of(lines.begin(), lines.end(), [](const RawEntry& line) { return line.key == "plugin"; }))
+      entries.push_back({"hand", "plugin", "urdf", origin});
+  }
+  for (const std::string& text : overrides) apply_override(text, entries);
+  LoadedHand loaded;
+  IncludeDirectories includes;
+  expand_includes(entries, file, includes, loaded.config);
+  loaded.hand = configure_plugin<Hand>("hand", nullptr, entries, name, includes, loader, loaded.config);
+  return loaded;
+}
 
 std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std::map<std::string, std::string>& values,
                                                       const PluginContext& context) {
@@ -553,6 +577,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
   if (std::optional<std::string> mismatch = size_mismatch(*experiment.hand, *experiment.problem))
     experiment.warnings.push_back(name + ": " + *mismatch);
+  for (const std::string& warning : experiment.hand->warnings()) experiment.warnings.push_back(name + ": [hand]: " + warning);
   const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
                                             [&] { return experiment.ik->supports(*experiment.hand); });
   if (!ik.supported)

@@ -1,4 +1,5 @@
 #include "reachgrasp/plugin_loader.hpp"
+#include "reachgrasp/did_you_mean.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -180,7 +181,7 @@ PluginPtr<Plugin> PluginLoader::load_plugin(const std::string& kind, const std::
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   std::string dirs;
   for (const fs::path& dir : search_path_) dirs += (dirs.empty() ? "" : ", ") + dir.string();
-  throw InputError("unknown " + kind + " plugin '" + name + "'" + text::did_you_mean(name, names) +
+  throw InputError("unknown " + kind + " plugin '" + name + "'" + did_you_mean(name, names) +
                    " (available: " + (known.empty() ? "none" : known) + "; searched " + dirs + ")");
 }
 

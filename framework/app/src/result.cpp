@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/fc_test.hpp"
+#include "reachgrasp/format.hpp"
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/reachability.hpp"
 
@@ -294,6 +297,81 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   check.ik = experiment.ik->solve(*experiment.hand, {targets, nullptr, &reachability, &stop});
   if (check.ik.status != IkStatus::failed) check.hand = describe_configuration(*experiment.hand, check.ik.variables);
   return check;
+}
+
+HandReport hand_report(const LoadedHand& loaded) {
+  const Hand& hand = *loaded.hand;
+  Eigen::VectorXd lower, upper;
+  hand.variable_bounds(lower, upper);
+  json doc;
+  doc["plugin"] = hand.name();
+  doc["fingers"] = hand.finger_names();
+  doc["notes"] = hand.model_notes();
+  json& variables = doc["variables"] = json::array();
+  const std::vector<std::string> names = hand.variable_names();
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const auto k = static_cast<Eigen::Index>(j);
+    variables.push_back({{"name", names[j]}, {"lower", number(lower[k])}, {"upper", number(upper[k])}});
+  }
+  json config = json::object();
+  for (const ConfigEntry& entry : loaded.config) config[entry.key] = typed_value(entry.value, entry.type);
+  doc["config"] = config;
+  FingertipKinematics kinematics;
+  const auto described = [&](const Eigen::VectorXd& q) {
+    json out = {{"q", vector_json(q)}, {"hand", hand_json(hand.describe(q))}};
+    if (hand.has_fingertip_normals()) {
+      hand.forward_kinematics(q, kinematics, false);
+      json& normals = out["hand"]["fingertip_normals"] = json::array();
+      for (Eigen::Index i = 0; i < kinematics.normals.cols(); ++i) normals.push_back(vector_json(kinematics.normals.col(i)));
+    }
+    return out;
+  };
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(lower.size()).cwiseMax(lower).cwiseMin(upper);
+  doc["rest"] = described(rest);
+  hand.forward_kinematics(rest, kinematics, false);
+  ContactTargets targets{kinematics.positions, hand.has_fingertip_normals() ? FingerPoints(-kinematics.normals)
+                                                                            : FingerPoints::Zero(3, kinematics.positions.cols())};
+  json& postures = doc["postures"] = json::array();
+  for (const Eigen::VectorXd& q : hand.starting_postures(targets)) postures.push_back(described(q));
+
+  std::ostringstream text;
+  const auto point = [](const json& v) {
+    std::ostringstream out;
+    const auto coordinate = [&](int k) { return format_number(v[k].get<double>() + 0.0); };  // + 0: no "-0"
+    out << "(" << coordinate(0) << ", " << coordinate(1) << ", " << coordinate(2) << ")";
+    return out.str();
+  };
+  const auto bound = [](const json& v) { return v.is_null() ? std::string("inf") : format_number(v.get<double>()); };
+  text << "hand: " << hand.name() << ", " << hand.finger_count() << " fingers:";
+  for (const std::string& finger : hand.finger_names()) text << " " << finger;
+  text << "\n";
+  for (const std::string& note : hand.model_notes()) text << "  " << note << "\n";
+  text << "variables (" << names.size() << "):\n";
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const json& v = variables[j];
+    text << "  " << std::setw(3) << j << "  " << std::left << std::setw(36) << names[j] << std::right << " "
+         << (v["lower"].is_null() ? "-inf" : bound(v["lower"])) << " .. " << bound(v["upper"]) << "\n";
+  }
+  const json& at_rest = doc["rest"]["hand"];
+  const std::vector<std::string> fingers = hand.finger_names();
+  text << "at rest (variables at 0 within their bounds), object frame:\n";
+  for (std::size_t i = 0; i < fingers.size(); ++i) {
+    text << "  fingertip " << fingers[i] << " at " << point(at_rest["fingertips"][i]);
+    if (at_rest.contains("fingertip_normals")) text << ", outward normal " << point(at_rest["fingertip_normals"][i]);
+    text << "\n";
+  }
+  for (const json& body : at_rest.value("bodies", json::array())) {
+    const int finger = body["finger"];
+    text << "  body " << body["name"].get<std::string>() << ": " << body["shape"].get<std::string>() << " of "
+         << (finger < 0 ? std::string("the palm") : fingers[static_cast<std::size_t>(finger)])
+         << (body["fingertip"].get<bool>() ? " (its fingertip)" : "") << " at " << point(body["a"]);
+    if (body.contains("radius")) text << ", radius " << format_number(body["radius"].get<double>());
+    if (body.contains("half_extents")) text << ", half extents " << point(body["half_extents"]);
+    if (body.contains("vertices")) text << ", " << body["vertices"].size() << " hull vertices";
+    text << "\n";
+  }
+  text << postures.size() << " starting postures (in hand.json and hand.html with --out)\n";
+  return {dump_json(doc, 2), text.str()};
 }
 
 std::string check_json(const Experiment& experiment, const GraspCheck& check) {

@@ -41,12 +41,6 @@ struct KeyValue {
 std::vector<KeyValue> read_key_values(const std::string& content, const std::string& name,
                                       const std::function<void(const std::string&, const std::string&)>& on_section = {});
 
-// For a name that is not one of `candidates`: " (did you mean 'x'?)" with the closest
-// candidate by edit distance (insertions, deletions, substitutions and swaps of two
-// neighbours, case aside) when it is within a third of the name's length (at least 1),
-// else "".
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
-
 // `text` without leading and trailing blanks (spaces, tabs, carriage returns).
 inline std::string trim(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\r");

@@ -58,29 +58,94 @@ constexpr const char* kViewer = R"JS(
     scene.background = new THREE.Color(0xffffff);
     const vector = (p) => new THREE.Vector3(p[0], p[1], p[2]);
 
-    // The object: its mesh, each vertex grey or its finger's colour in the last ICRS.
-    const n = object.points.length;
-    const positions = new Float32Array(3 * n), shades = new Float32Array(3 * n).fill(0.75);
-    object.points.forEach((p, k) => positions.set(p, 3 * k));
-    const icrs = data.search.icrs;
+    // The object (a hand's page has none): its mesh, each vertex grey or its finger's
+    // colour in the last ICRS.
+    const n = object ? object.points.length : 0;
+    const icrs = data.search ? data.search.icrs : [];
     const regions = icrs.length ? icrs[icrs.length - 1].regions.map((r) => r.members || []) : [];
-    regions.forEach((members, finger) => {
-      const c = new THREE.Color(colours[finger % colours.length]);
-      members.forEach((k) => shades.set([c.r, c.g, c.b], 3 * k));
-    });
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    geometry.setAttribute('color', new THREE.BufferAttribute(shades, 3));
-    geometry.setIndex([].concat(...object.faces));
-    geometry.computeVertexNormals();
-    geometry.computeBoundingSphere();
-    scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({vertexColors: THREE.VertexColors})));
-    const size = geometry.boundingSphere.radius;
+    let geometry = null;
+    if (object) {
+      const positions = new Float32Array(3 * n), shades = new Float32Array(3 * n).fill(0.75);
+      object.points.forEach((p, k) => positions.set(p, 3 * k));
+      regions.forEach((members, finger) => {
+        const c = new THREE.Color(colours[finger % colours.length]);
+        members.forEach((k) => shades.set([c.r, c.g, c.b], 3 * k));
+      });
+      geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+      geometry.setAttribute('color', new THREE.BufferAttribute(shades, 3));
+      geometry.setIndex([].concat(...object.faces));
+      geometry.computeVertexNormals();
+      geometry.computeBoundingSphere();
+      scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({vertexColors: THREE.VertexColors})));
+    }
+
+    // The hand: its fingertips, their outward normals where given, and its collision bodies.
+    const handMaterial = new THREE.MeshLambertMaterial({color: 0x777777, transparent: true, opacity: 0.55});
+    let drawnBodies = 0, drawnNormals = 0;
+    const drawHand = (hand, size) => {
+      const group = new THREE.Group();
+      drawnBodies = 0;
+      drawnNormals = 0;
+      (hand.fingertips || []).forEach((tip, finger) => {
+        const dot = new THREE.Mesh(new THREE.SphereGeometry(0.015 * size, 8, 6), new THREE.MeshBasicMaterial({color: 0x000000}));
+        dot.position.copy(vector(tip));
+        group.add(dot);
+        if (hand.fingertip_normals) {
+          group.add(new THREE.ArrowHelper(vector(hand.fingertip_normals[finger]), vector(tip), 0.35 * size,
+                                          colours[finger % colours.length]));
+          ++drawnNormals;
+        }
+      });
+      (hand.bodies || []).forEach((body) => {
+        ++drawnBodies;
+        const a = vector(body.a);
+        if (body.shape === 'sphere' || body.shape === 'capsule') {
+          const ends = body.shape === 'capsule' ? [a, vector(body.b)] : [a];
+          ends.forEach((e) => {
+            const s = new THREE.Mesh(new THREE.SphereGeometry(body.radius, 12, 8), handMaterial);
+            s.position.copy(e);
+            group.add(s);
+          });
+          if (ends.length === 2) {
+            const axis = ends[1].clone().sub(ends[0]);
+            const tube = new THREE.Mesh(new THREE.CylinderGeometry(body.radius, body.radius, axis.length(), 12), handMaterial);
+            tube.position.copy(ends[0].clone().add(ends[1]).multiplyScalar(0.5));
+            tube.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis.clone().normalize());
+            group.add(tube);
+          }
+          return;
+        }
+        const r = body.rotation;
+        const frame = new THREE.Matrix4().set(r[0][0], r[0][1], r[0][2], a.x, r[1][0], r[1][1], r[1][2], a.y,
+                                              r[2][0], r[2][1], r[2][2], a.z, 0, 0, 0, 1);
+        if (body.shape === 'box') {
+          const h = body.half_extents;
+          const box = new THREE.Mesh(new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), handMaterial);
+          frame.decompose(box.position, box.quaternion, box.scale);
+          group.add(box);
+        } else if (body.shape === 'convex') {
+          const points = [];
+          body.edges.forEach(([i, j]) => points.push(vector(body.vertices[i]), vector(body.vertices[j])));
+          const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({color: 0x555555}));
+          frame.decompose(lines.position, lines.quaternion, lines.scale);
+          group.add(lines);
+        }
+      });
+      return group;
+    };
+    // A result's grasp, or a hand's page (hand.json): the hand at rest.
+    const grasp = data.grasp || (data.rest ? {hand: data.rest.hand} : null);
+    let handGroup = drawHand(grasp && grasp.hand ? grasp.hand : {}, geometry ? geometry.boundingSphere.radius : 1);
+    // Without an object, the scene's scale is the hand's: drawn again at its own size.
+    const sphere = geometry ? geometry.boundingSphere : new THREE.Box3().setFromObject(handGroup).getBoundingSphere(new THREE.Sphere());
+    const size = Math.max(sphere.radius, 1e-9);
+    if (!geometry) handGroup = drawHand(grasp && grasp.hand ? grasp.hand : {}, size);
+    scene.add(handGroup);
 
     // The final contacts and their friction cones, outside the object (where the finger comes from).
-    const grasp = data.grasp;
-    const contacts = grasp ? grasp.contacts : [];
-    const mu = Math.min(data.contact.friction, 1e4), m = data.contact.cone_edges || 8;
+    const contacts = grasp && grasp.contacts ? grasp.contacts : [];
+    const mu = data.contact ? Math.min(data.contact.friction, 1e4) : 0, m = (data.contact && data.contact.cone_edges) || 8;
     contacts.forEach((k, finger) => {
       const colour = colours[finger % colours.length];
       const p = vector(object.points[k]), normal = vector(object.normals[k]), t = vector(object.tangents[k]);
@@ -97,57 +162,12 @@ constexpr const char* kViewer = R"JS(
       scene.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(edges), new THREE.LineBasicMaterial({color: colour})));
     });
 
-    // The hand: its fingertips and its collision bodies.
-    const hand = grasp && grasp.hand ? grasp.hand : {};
-    const handMaterial = new THREE.MeshLambertMaterial({color: 0x777777, transparent: true, opacity: 0.55});
-    (hand.fingertips || []).forEach((tip) => {
-      const dot = new THREE.Mesh(new THREE.SphereGeometry(0.015 * size, 8, 6), new THREE.MeshBasicMaterial({color: 0x000000}));
-      dot.position.copy(vector(tip));
-      scene.add(dot);
-    });
-    let drawnBodies = 0;
-    (hand.bodies || []).forEach((body) => {
-      ++drawnBodies;
-      const a = vector(body.a);
-      if (body.shape === 'sphere' || body.shape === 'capsule') {
-        const ends = body.shape === 'capsule' ? [a, vector(body.b)] : [a];
-        ends.forEach((e) => {
-          const s = new THREE.Mesh(new THREE.SphereGeometry(body.radius, 12, 8), handMaterial);
-          s.position.copy(e);
-          scene.add(s);
-        });
-        if (ends.length === 2) {
-          const axis = ends[1].clone().sub(ends[0]);
-          const tube = new THREE.Mesh(new THREE.CylinderGeometry(body.radius, body.radius, axis.length(), 12), handMaterial);
-          tube.position.copy(ends[0].clone().add(ends[1]).multiplyScalar(0.5));
-          tube.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis.clone().normalize());
-          scene.add(tube);
-        }
-        return;
-      }
-      const r = body.rotation;
-      const frame = new THREE.Matrix4().set(r[0][0], r[0][1], r[0][2], a.x, r[1][0], r[1][1], r[1][2], a.y,
-                                            r[2][0], r[2][1], r[2][2], a.z, 0, 0, 0, 1);
-      if (body.shape === 'box') {
-        const h = body.half_extents;
-        const box = new THREE.Mesh(new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), handMaterial);
-        frame.decompose(box.position, box.quaternion, box.scale);
-        scene.add(box);
-      } else if (body.shape === 'convex') {
-        const points = [];
-        body.edges.forEach(([i, j]) => points.push(vector(body.vertices[i]), vector(body.vertices[j])));
-        const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({color: 0x555555}));
-        frame.decompose(lines.position, lines.quaternion, lines.scale);
-        scene.add(lines);
-      }
-    });
-
     // The support plane, a square under the object twice its size (environment.plane:
     // normal·x + offset = 0).
     const plane = data.environment && data.environment.plane;
     if (plane) {
       const up = vector(plane.normal);
-      const foot = geometry.boundingSphere.center.clone().sub(up.clone().multiplyScalar(up.dot(geometry.boundingSphere.center) + plane.offset));
+      const foot = sphere.center.clone().sub(up.clone().multiplyScalar(up.dot(sphere.center) + plane.offset));
       const table = new THREE.Mesh(new THREE.PlaneGeometry(4 * size, 4 * size),
                                    new THREE.MeshLambertMaterial({color: 0xc8b89a, side: THREE.DoubleSide, transparent: true, opacity: 0.6}));
       table.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), up);
@@ -162,7 +182,7 @@ constexpr const char* kViewer = R"JS(
     renderer.setSize(window.innerWidth, window.innerHeight);
     document.body.appendChild(renderer.domElement);
     const camera = new THREE.PerspectiveCamera(40, window.innerWidth / window.innerHeight, 0.01 * size, 100 * size);
-    const centre = geometry.boundingSphere.center;
+    const centre = sphere.center;
     camera.up.set(0, 0, 1);
     camera.position.set(centre.x + 2.4 * size, centre.y + 1.7 * size, centre.z + 1.4 * size);
     const controls = new THREE.OrbitControls(camera, renderer.domElement);
@@ -176,9 +196,33 @@ constexpr const char* kViewer = R"JS(
       renderer.setSize(window.innerWidth, window.innerHeight);
       draw();
     });
+    // A hand's page: a slider through its rest configuration and starting postures.
+    const postures = data.postures || [];
+    if (postures.length) {
+      const label = document.createElement('label'), slider = document.createElement('input');
+      label.style.cssText = 'position:absolute;left:1em;bottom:1em;font:14px sans-serif';
+      slider.type = 'range';
+      slider.id = 'posture';
+      slider.min = 0;
+      slider.max = postures.length;
+      slider.value = 0;
+      const caption = document.createElement('span');
+      caption.textContent = 'at rest';
+      slider.addEventListener('input', () => {
+        const k = Number(slider.value);
+        scene.remove(handGroup);
+        handGroup = drawHand(k === 0 ? grasp.hand : postures[k - 1].hand, size);
+        scene.add(handGroup);
+        caption.textContent = k === 0 ? 'at rest' : 'starting posture ' + k + ' of ' + postures.length;
+        draw();
+      });
+      label.append(slider, ' ', caption);
+      document.body.appendChild(label);
+    }
     draw();
-    document.getElementById('digest').textContent = JSON.stringify({status: data.status, points: n,
-        faces: object.faces.length, contacts: contacts, regions: regions, bodies: drawnBodies, plane: !!plane});
+    document.getElementById('digest').textContent = JSON.stringify({status: data.status || 'hand', points: n,
+        faces: object ? object.faces.length : 0, contacts: contacts, regions: regions, bodies: drawnBodies,
+        normals: drawnNormals, postures: postures.length, plane: !!plane});
     if (document.body.dataset.status !== 'error') document.body.dataset.status = 'drawn';
   } catch (e) {
     fail(e && e.stack ? e.stack : e);

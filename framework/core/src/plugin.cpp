@@ -121,6 +121,28 @@ void Hand::variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const
     if (!(lower[j] <= upper[j])) broken(*this, "variable_bounds", "variable " + count(j) + " has lower > upper or NaN");
 }
 
+std::vector<std::string> Hand::variable_names() const {
+  std::vector<std::string> names = guarded(*this, "variable_names", [&] { return do_variable_names(); });
+  if (names.size() != variable_count())
+    broken(*this, "variable_names",
+           std::to_string(names.size()) + " names for " + std::to_string(variable_count()) + " variables");
+  return names;
+}
+
+std::vector<std::string> Hand::do_variable_names() const {
+  std::vector<std::string> names;
+  for (std::size_t j = 0; j < variable_count(); ++j) names.push_back("q[" + std::to_string(j) + "]");
+  return names;
+}
+
+std::vector<std::string> Hand::model_notes() const {
+  return guarded(*this, "model_notes", [&] { return do_model_notes(); });
+}
+
+std::vector<std::string> Hand::warnings() const {
+  return guarded(*this, "warnings", [&] { return do_warnings(); });
+}
+
 std::vector<Eigen::VectorXd> Hand::starting_postures(const ContactTargets& targets) const {
   std::vector<Eigen::VectorXd> postures =
       guarded(*this, "starting_postures", [&] { return do_starting_postures(targets); });

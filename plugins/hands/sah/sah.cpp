@@ -279,6 +279,15 @@ class SahHand final : public reachgrasp::Hand {
     }
   }
 
+  std::vector<std::string> do_variable_names() const override {
+    std::vector<std::string> names(std::begin(reachgrasp::kFreeWristVariableNames),
+                                   std::end(reachgrasp::kFreeWristVariableNames));
+    for (const char* joint : kJointNames) names.push_back(std::string(joint) + " (rad)");
+    for (const char* finger : kFingerNames)
+      for (const char* k : {"tip1", "tip2"}) names.push_back(std::string(finger) + " " + k + " (rad)");
+    return names;
+  }
+
   bool do_has_fingertip_normals() const override { return true; }
 
   // Each fixed joint posture (kPostures, tip angles 0) with the wrist that best maps its

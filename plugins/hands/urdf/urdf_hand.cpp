@@ -189,6 +189,14 @@ class UrdfHand final : public reachgrasp::Hand {
     model().forward_kinematics(q, out, with_jacobian);
   }
   reachgrasp::HandConfiguration do_describe(const Eigen::VectorXd& q) const override { return model().describe(q); }
+  std::vector<std::string> do_variable_names() const override { return model().variable_names(); }
+  std::vector<std::string> do_model_notes() const override { return model().notes(); }
+  std::vector<std::string> do_warnings() const override {
+    if (!words(contact_angles_).empty()) return {};
+    return {"no contact_angles: each fingertip touches only at the point of its sphere along tip_normal, so a "
+            "contact's surface normal must meet that link direction within normal_tolerance; give contact_angles "
+            "('AXIS lower upper, AXIS lower upper', degrees) to let the contact slide over the sphere"};
+  }
   std::vector<reachgrasp::CollisionBody> do_collision_bodies() const override { return model().collision_bodies(); }
   void do_body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
     model().body_poses(q, out, with_jacobian);

@@ -20,7 +20,9 @@
 
 #include "reachgrasp/free_wrist.hpp"
 #include "reachgrasp/mesh_file.hpp"
+#include "reachgrasp/did_you_mean.hpp"
 #include "reachgrasp/fcl_convex.hpp"
+#include "reachgrasp/format.hpp"
 #include "spec_error.hpp"
 
 namespace reachgrasp::urdf_hand {
@@ -103,7 +105,7 @@ std::vector<Coupling> coupling_table(const urdf::ModelInterface& model, const st
   for (std::size_t j = 0; j < names.size(); ++j) index[names[j]] = static_cast<int>(j);
   const auto joint_named = [&](const std::string& name, const std::string& key, const std::string& element) {
     const auto found = index.find(name);
-    if (found == index.end()) throw SpecError(key, element + "no such joint " + in_quotes(name));
+    if (found == index.end()) throw SpecError(key, element + "no such joint " + in_quotes(name) + did_you_mean(name, names));
     if (fixed[static_cast<std::size_t>(found->second)])
       throw SpecError(key, element + "joint " + in_quotes(name) + " is fixed");
     return found->second;
@@ -208,6 +210,8 @@ Model::Model(const Spec& spec)
     for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child) stack.push_back(*child);
   }
 
+  std::vector<std::string> link_names;  // for suggestions
+  for (const Link& link : links_) link_names.push_back(link.name);
   // Fingers: their tip links and spheres.
   if (spec.fingers.empty() || spec.fingers.size() != spec.tip_links.size())
     throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(spec.fingers.size()) +
@@ -218,7 +222,7 @@ Model::Model(const Spec& spec)
     const auto found = link_index.find(tip);
     if (found == link_index.end())
       throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) + ": " + file_ +
-                                       " has no such link");
+                                       " has no such link" + did_you_mean(tip, link_names));
     if (!tips.insert(found->second).second)
       throw SpecError("tip_links", "finger " + in_quotes(spec.fingers[f]) + ": tip link " + in_quotes(tip) +
                                        " is another finger's tip too");
@@ -255,7 +259,7 @@ Model::Model(const Spec& spec)
     fingers_.push_back(fingertip);
   }
 
-  const std::vector<bool> variable_is_angle = assign_variables(*model, spec, where);
+  assign_variables(*model, spec, where);
 
   // Collision bodies. A link belongs to the finger whose chain alone holds it (else, as
   // its parent; the root and links shared by several chains are the palm). Per finger,
@@ -283,7 +287,8 @@ Model::Model(const Spec& spec)
     const std::string link_name = name.substr(0, name.find(':'));
     const auto found = link_index.find(link_name);
     if (found == link_index.end())
-      throw SpecError("ignore_collision", "link " + in_quotes(link_name) + ": " + file_ + " has no such link");
+      throw SpecError("ignore_collision", "link " + in_quotes(link_name) + ": " + file_ + " has no such link" +
+                                              did_you_mean(link_name, link_names));
     if (link_name != name) {
       const std::string number = name.substr(link_name.size() + 1);
       const std::size_t count = urdf_links[static_cast<std::size_t>(found->second)]->collision_array.size();
@@ -380,7 +385,7 @@ Model::Model(const Spec& spec)
       throw SpecError("postures", which + ": expected " + std::to_string(joint_count_) + " joint values, got " +
                                       std::to_string(postures_[p].size()));
     for (Index j = 0; j < postures_[p].size(); ++j) {
-      if (variable_is_angle[static_cast<std::size_t>(j)]) postures_[p][j] *= std::numbers::pi / 180.0;
+      if (variable_is_angle_[static_cast<std::size_t>(j)]) postures_[p][j] *= std::numbers::pi / 180.0;
       if (!(postures_[p][j] >= joint_lower_[j] && postures_[p][j] <= joint_upper_[j]))
         throw SpecError("postures", which + ": joint " + in_quotes(variable_names_[static_cast<std::size_t>(j)]) +
                                         " outside its limits");
@@ -392,7 +397,7 @@ Model::Model(const Spec& spec)
 // The variables (VARIABLE LAYOUT): the wrist, then the independent joints in the order the
 // chains meet them, then the contact angles; joints' couplings, frozen joints and bounds.
 // Whether each joint variable is an angle (postures give those in degrees).
-std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where) {
+void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where) {
   // Variables: the wrist, then the independent joints in the order the chains meet
   // them, then the contact angles. A coupled joint (the URDF's <mimic>, or the spec's
   // couplings, which take precedence) follows its master, through chains of couplings.
@@ -409,7 +414,6 @@ std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, con
     couplings = coupling_table(model, spec.couplings, names, fixed, angle, where);
   }
   std::vector<double> lower, upper;
-  std::vector<bool> variable_is_angle;
   const auto limits_of = [&](const Joint& joint, double& low, double& high) {
     const urdf::JointConstSharedPtr& source = model.joints_.at(joint.name);
     const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
@@ -421,7 +425,7 @@ std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, con
     if (joint.variable < 0) {
       joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
       variable_names_.push_back(joint.name);
-      variable_is_angle.push_back(joint.type == JointType::revolute);
+      variable_is_angle_.push_back(joint.type == JointType::revolute);
       lower.emplace_back();
       upper.emplace_back();
       limits_of(joint, lower.back(), upper.back());
@@ -463,6 +467,7 @@ std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, con
     double low = 0.0, high = 0.0;
     limits_of(joint, low, high);
     const double value = std::clamp(0.0, low, high);
+    frozen_.emplace_back(joint.name, value);
     joint.origin = joint.origin * (joint.type == JointType::revolute
                                        ? Eigen::Isometry3d(Eigen::AngleAxisd(value, joint.axis))
                                        : Eigen::Isometry3d(Eigen::Translation3d(spec.scale * value * joint.axis)));
@@ -492,7 +497,52 @@ std::vector<bool> Model::assign_variables(const urdf::ModelInterface& model, con
   joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
   joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
   variable_count_ = wrist_count_ + joint_count_ + (contact_angles_ ? 2 * fingers_.size() : 0);
-  return variable_is_angle;
+}
+
+std::vector<std::string> Model::variable_names() const {
+  std::vector<std::string> names;
+  if (wrist_count_) names.assign(std::begin(kFreeWristVariableNames), std::end(kFreeWristVariableNames));
+  for (std::size_t v = 0; v < joint_count_; ++v)
+    names.push_back(variable_names_[v] + (variable_is_angle_[v] ? " (rad)" : " (URDF units)"));
+  if (contact_angles_)
+    for (const std::string& finger : finger_names_)
+      for (const char* k : {" 1", " 2"}) names.push_back(finger + " contact angle" + k + " (rad)");
+  return names;
+}
+
+std::vector<std::string> Model::notes() const {
+  const auto vector_text = [](const Vector3d& v) {
+    std::ostringstream out;
+    out << "(" << v.x() + 0.0 << " " << v.y() + 0.0 << " " << v.z() + 0.0 << ")";  // + 0: no "-0"
+    return out.str();
+  };
+  const auto degrees = [](double rad) { return std::to_string(static_cast<long>(std::lround(rad * 180.0 / std::numbers::pi))); };
+  std::vector<std::string> notes;
+  notes.push_back(file_ + ": " + std::to_string(links_.size()) + " links, " + std::to_string(joint_count_) +
+                  " joint variables" + (wrist_count_ ? ", a free wrist" : ", the wrist fixed") + "; lengths below in object units (" +
+                  format_number(scale_) + " per URDF unit)");
+  for (std::size_t f = 0; f < fingers_.size(); ++f) {
+    const Fingertip& tip = fingers_[f];
+    std::string note = "finger " + finger_names_[f] + ": tip link " + in_quotes(links_[static_cast<std::size_t>(tip.link)].name) +
+                       ", its fingertip a sphere of radius " + format_number(tip.radius) + " centred at " +
+                       vector_text(tip.centre) + " in the link's frame, the contact along " + vector_text(tip.tip.normal);
+    if (tip.tip.contact_angles)
+      for (int k = 0; k < 2; ++k)
+        note += std::string(k ? " and" : ", turned") + " about " + vector_text(tip.tip.angle_axes[k]) + " by [" +
+                degrees(tip.tip.angle_limits[k][0]) + ", " + degrees(tip.tip.angle_limits[k][1]) + "] degrees";
+    else
+      note += ", no contact angles";
+    notes.push_back(note);
+  }
+  for (const std::size_t j : coupled_) {
+    const Joint& joint = joints_[j];
+    const std::string& master = variable_names_[static_cast<std::size_t>(joint.variable) - wrist_count_];
+    notes.push_back("coupled: " + joint.name + " = " + format_number(joint.multiplier) + " * " + master + " + " +
+                    format_number(joint.offset) + (joint.type == JointType::revolute ? " rad" : " URDF units"));
+  }
+  for (const auto& [name, value] : frozen_)
+    notes.push_back("frozen: " + name + " at " + format_number(value) + " (on no used finger's chain)");
+  return notes;
 }
 
 // Mid-range, then the 15 configurations farthest apart (each the farthest, in range-

@@ -82,6 +82,10 @@ class Model {
   std::size_t variable_count() const { return variable_count_; }
   void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   const std::vector<std::string>& joint_names() const { return variable_names_; }
+  // q's entries by name and unit (the VARIABLE LAYOUT), and what the spec set about the
+  // model in sentences (Hand::variable_names, Hand::model_notes).
+  std::vector<std::string> variable_names() const;
+  std::vector<std::string> notes() const;
 
   void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const;
   const std::vector<CollisionBody>& collision_bodies() const { return body_specs_; }
@@ -128,7 +132,7 @@ class Model {
     EulerAxes wrist_axes;  // d R / d q[3+k] = [w_k]x R
   };
 
-  std::vector<bool> assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where);
+  void assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where);
   void compute_frames(const Eigen::VectorXd& q, Frames& frames) const;
   // forward_kinematics and body_poses at frames computed already.
   void fingertips(const Eigen::VectorXd& q, const Frames& frames, FingertipKinematics& out, bool with_jacobian) const;
@@ -155,6 +159,8 @@ class Model {
   std::vector<Fingertip> fingers_;
   std::vector<std::string> finger_names_;
   std::vector<std::string> variable_names_;  // the joint variables
+  std::vector<bool> variable_is_angle_;      // ... each an angle (rad), or a length (URDF units)
+  std::vector<std::pair<std::string, double>> frozen_;  // joints on no used chain, at their values
   std::vector<std::size_t> coupled_;         // joints that follow a variable they are not (by joints_ index)
   Eigen::VectorXd joint_lower_, joint_upper_;
   std::vector<Body> bodies_;

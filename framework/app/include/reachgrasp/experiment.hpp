@@ -89,6 +89,17 @@ struct Experiment {
 Experiment load_experiment(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                            const PluginLoader& loader, const StopToken& stop = {});
 
+// A hand alone, as `reachgrasp hand` shows it: the [hand] section of an experiment file
+// (its other sections unread), or a hand file (hands/*/hand.ini: a [hand] section's keys
+// without a header, included as an experiment's `[hand] include` would, its plugin urdf
+// unless it names one), with `overrides` ("hand.key=value"). InputError as load_experiment.
+struct LoadedHand {
+  PluginPtr<Hand> hand;
+  std::vector<ConfigEntry> config;  // the [hand] keys in effect
+};
+LoadedHand load_hand(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                     const PluginLoader& loader);
+
 // Sets a plugin's options from `values` (key -> text) as the experiment reader sets a
 // section's (the defaults of the keys not given, then validate(), then configure() with
 // `context`): for plugins made outside an experiment (tests, programs). The problem of an

@@ -39,6 +39,17 @@ std::string effective_configuration_json(const Experiment& experiment);
 // and booleans typed, an infinite number and everything else as a string.
 std::string config_value_json(const std::string& value, ConfigEntry::Type type);
 
+// What `reachgrasp hand` reports. `json` (hand.json): the plugin, fingers, variables (name
+// with unit, lower, upper), the plugin's model notes, the [hand] keys in effect, and the
+// hand described (grasp.hand's layout, plus each fingertip's outward normal where it has
+// one, `fingertip_normals`) at rest, its variables at 0 held in their bounds, and at each
+// starting posture for targets at the fingertips at rest ("rest", "postures": {"q",
+// "hand"}); pretty-printed. `text`: the same for a terminal, postures counted.
+struct HandReport {
+  std::string json, text;
+};
+HandReport hand_report(const LoadedHand& loaded);
+
 // What `reachgrasp check` reports about one grasp (finger order): a one-line JSON
 // object with force_closure, epsilon, cost and the IK status.
 struct GraspCheck {

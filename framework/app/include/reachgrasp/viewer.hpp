@@ -24,7 +24,12 @@ std::optional<ThreeJs> find_three_js(std::string* why = nullptr);
 // collision bodies. Drag to turn, scroll to zoom. Once drawn it sets
 // document.body.dataset.status to "drawn" (or "error"), lists any error or console.error in
 // the element #errors, and writes in #digest what it drew, as JSON: status, points, faces,
-// contacts, regions (members per finger), bodies (how many).
+// contacts, regions (members per finger), bodies (how many), normals (fingertip normals
+// drawn), postures.
+//
+// Given the hand.json of `reachgrasp hand` (hand_report) instead, it draws the hand alone
+// at rest, each fingertip's outward normal an arrow, with a slider through its starting
+// postures; status "hand".
 std::string render_viewer_html(const std::string& result_json, const ThreeJs& three, const std::string& title);
 
 }  // namespace reachgrasp

@@ -10,6 +10,11 @@
 
 namespace reachgrasp {
 
+// The six variables' names with their units (Hand::variable_names).
+inline constexpr const char* kFreeWristVariableNames[6] = {
+    "wrist x (object units)",  "wrist y (object units)",    "wrist z (object units)",
+    "wrist yaw about z (rad)", "wrist pitch about y (rad)", "wrist roll about x (rad)"};
+
 inline Eigen::Matrix3d euler_zyx(double a, double b, double c) {
   return (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitX()))

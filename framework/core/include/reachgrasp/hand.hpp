@@ -112,6 +112,14 @@ class Hand : public Plugin {
   // Lower and upper bounds of q (may be ±infinity, never NaN, lower <= upper), each of
   // size variable_count().
   void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  // variable_count() names of q's entries, each with its unit (e.g. "wrist x (mm)").
+  std::vector<std::string> variable_names() const;
+  // What a user configures about the model and should see, one sentence each (`reachgrasp
+  // hand`): where the fingertips are in their links, couplings, joints left frozen.
+  std::vector<std::string> model_notes() const;
+  // What may be wrong with the configuration though it loads, one sentence each (an
+  // experiment's warnings, `reachgrasp hand`'s): a fingertip that can touch at one point only.
+  std::vector<std::string> warnings() const;
   // Configurations to start a multi-start IK from: at least one, each of size
   // variable_count() and finite.
   std::vector<Eigen::VectorXd> starting_postures(const ContactTargets& targets) const;
@@ -144,6 +152,12 @@ class Hand : public Plugin {
   virtual std::vector<std::vector<std::size_t>> do_distinct_assignments() const;
   virtual std::size_t do_variable_count() const = 0;
   virtual void do_variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  // Default: "q[0]", "q[1]", ...
+  virtual std::vector<std::string> do_variable_names() const;
+  // Default: none.
+  virtual std::vector<std::string> do_model_notes() const { return {}; }
+  // Default: none.
+  virtual std::vector<std::string> do_warnings() const { return {}; }
   virtual std::vector<Eigen::VectorXd> do_starting_postures(const ContactTargets& targets) const = 0;
   virtual bool do_has_fingertip_normals() const { return false; }
   virtual void do_forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out,
