@@ -6,6 +6,8 @@
 // test builds from the reported points, normals and cone frames; the figure draws the
 // mesh and the contacts.
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -23,6 +25,7 @@
 namespace reachgrasp::testing {
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 using Eigen::Vector3d;
 
@@ -106,6 +109,57 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
 INSTANTIATE_TEST_SUITE_P(Spatial, SpatialExample,
                          ::testing::Values("sphere_free_fingertips", "box_free_fingertips", "cylinder_free_fingertips",
                                            "torus_free_fingertips", "l_block_free_fingertips"));
+
+// A five-fingered hand has 120 finger assignments; with max_assignments = m it tries the m
+// whose starting posture fits the start best. Five free fingertips, each within 6 mm of
+// its own anchor on a ball: one assignment of a start at the anchors reaches it (finger i
+// on the contact at anchor i), and the start given lists the contacts rotated by one
+// finger. Trying the one best-fitting assignment finds it at the start; the first one in
+// the hand's order (the start as given) does not reach it.
+TEST(Assignments, AFiveFingeredHandTriesThoseThatFitTheStartBest) {
+  const fs::path dir = scratch_directory("assignments");
+  const std::vector<Eigen::Vector3d> anchors = {{30, 0, 0}, {-30, 0, 0}, {0, 30, 0}, {0, -30, 0}, {0, 0, 30}};
+  std::ostringstream experiment;
+  experiment << "[object]\nshape = sphere\nradius = 30\npoints = 400\n[hand]\nplugin = free_fingertips\nfingers = 5\n"
+             << "reach = 6\nanchors = ";
+  for (std::size_t i = 0; i < anchors.size(); ++i)
+    experiment << (i ? ", " : "") << anchors[i].x() << " " << anchors[i].y() << " " << anchors[i].z();
+  experiment << "\n[search]\nmax_iterations = 1\n";
+  std::ofstream(dir / "five.ini") << experiment.str();
+  // The ball's points, from a first run, give the contacts nearest the anchors.
+  const CommandResult first = run_command({"run", (dir / "five.ini").string(), "--out", (dir / "first").string()});
+  ASSERT_NE(first.exit_code, 2) << first.err;
+  const json points = json::parse(read_file(dir / "first" / "result.json"))["object"]["points"];
+  std::vector<std::size_t> at_anchor;
+  for (const Eigen::Vector3d& anchor : anchors) {
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if ((vector_at(points, k) - anchor).norm() < (vector_at(points, best) - anchor).norm()) best = k;
+    ASSERT_LT((vector_at(points, best) - anchor).norm(), 6.0);
+    at_anchor.push_back(best);
+  }
+  std::string rotated;
+  for (std::size_t i = 0; i < 5; ++i) rotated += (i ? "," : "") + std::to_string(at_anchor[(i + 1) % 5]);
+  for (const int tried : {1, 24}) {
+    const fs::path out = dir / ("tried" + std::to_string(tried));
+    const CommandResult r = run_command({"run", (dir / "five.ini").string(), "--out", out.string(), "--set",
+                                         "search.start=" + rotated, "--set", "search.max_assignments=" + std::to_string(tried)});
+    ASSERT_NE(r.exit_code, 2) << r.err;
+    const json result = json::parse(read_file(out / "result.json"));
+    EXPECT_EQ(result["search"]["assignments"]["distinct"], 120);
+    EXPECT_EQ(result["search"]["assignments"]["tried"], tried);
+    ASSERT_EQ(result["status"], "found") << r.out;
+    EXPECT_EQ(result["search"]["icrs"].size(), 0u) << "found at the start";
+    EXPECT_EQ(result["grasp"]["contacts"], json(at_anchor)) << "finger i on the contact at anchor i";
+  }
+  // Without the fit, the single assignment tried is the start as given: not reachable there.
+  const CommandResult plain = run_command({"run", (dir / "five.ini").string(), "--out", (dir / "plain").string(), "--set",
+                                           "search.start=" + rotated, "--set", "search.max_assignments=120",
+                                           "--set", "search.max_evaluations=1"});
+  ASSERT_NE(plain.exit_code, 2) << plain.err;
+  EXPECT_NE(json::parse(read_file(dir / "plain" / "result.json"))["status"], "found");
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace reachgrasp::testing

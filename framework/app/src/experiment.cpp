@@ -527,6 +527,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         ("start_candidates", option(&search.start_candidates), "random FC grasps to pick each start from")
         ("restart_after", option(&search.restart_after), "restart once a start's walk has computed this many ICRS without a lower merit (0: never)")
         ("hand_starts", option(&search.hand_starts), "start = hand: best-margin candidates the hand is closed onto")
+        ("max_assignments", option(&search.max_assignments), "finger assignments tried at each start: beyond this many, those whose best starting posture fits the contacts best (>= 1)")
         ("start", po::value(&start)->default_value(spatial ? "hand" : "random"),
          "first start 'i,j,...' in finger order, 'random' (the best-margin random FC grasp) or 'hand' (the candidate the "
          "hand reaches best once closed onto the surface; 3-D objects, the default there)");

@@ -261,6 +261,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   search["ik_solves"] = result.ik_solves;
   search["fc_calls"] = result.fc_calls;
   search["incompatible"] = result.incompatible;
+  search["assignments"] = {{"distinct", result.assignments}, {"tried", result.assignments_tried}};
   search["starts"] = json::array();
   for (const Grasp& start : result.starts) search["starts"].push_back(start.to_vector());
   search["icrs"] = json::array();

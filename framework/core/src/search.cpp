@@ -43,6 +43,7 @@ std::optional<OptionProblem> SearchOptions::problem() const {
   if (max_starts == 0) return OptionProblem{"max_starts", "expected an integer >= 1"};
   if (start_candidates == 0) return OptionProblem{"start_candidates", "expected an integer >= 1"};
   if (hand_starts == 0) return OptionProblem{"hand_starts", "expected an integer >= 1"};
+  if (max_assignments == 0) return OptionProblem{"max_assignments", "expected an integer >= 1"};
   return std::nullopt;
 }
 
@@ -174,6 +175,7 @@ class Search {
                                               std::chrono::duration<double>(std::min(options.max_seconds, 1e9)))),
         boxes_(hand.finger_count(), problem.size()) {
     reachability_.check_kinematics();  // a hand of broken kinematics: plugin_error, before any IK
+    result_.assignments = assignments_.size();
     std::vector<std::size_t> permutation(hand.finger_count());
     std::iota(permutation.begin(), permutation.end(), std::size_t{0});
     do all_permutations_.push_back(permutation);
@@ -434,10 +436,10 @@ class Search {
     start_best_merit_ = std::numeric_limits<double>::infinity();
     icrs_without_progress_ = 0;
 
-    // DESIGN §1.6 step 2: every distinct finger assignment, cheapest first. An assignment
-    // that reaches the start ends the search at once (the rest need no IK).
+    // DESIGN §1.6 step 2: every distinct finger assignment tried, cheapest first. An
+    // assignment that reaches the start ends the search at once (the rest need no IK).
     std::vector<std::pair<double, std::size_t>> order;
-    for (std::size_t a = 0; a < assignments_.size(); ++a) {
+    for (const std::size_t a : assignments_to_try(*g0)) {
       current_assignment_ = a;
       const Grasp assigned = g0->permuted(assignments_[a]);
       const IkResult& ik = cost(assigned, nullptr);
@@ -455,6 +457,28 @@ class Search {
         return;
       }
     }
+  }
+
+  // The assignments of `start` to try (indices into assignments_): all of them, or, beyond
+  // max_assignments, the max_assignments whose best starting posture leaves the fingertips
+  // nearest the assigned contacts (the sum of squared distances; ties in the hand's order).
+  std::vector<std::size_t> assignments_to_try(const Grasp& start) {
+    std::vector<std::size_t> tried(assignments_.size());
+    std::iota(tried.begin(), tried.end(), std::size_t{0});
+    if (assignments_.size() > options_.max_assignments) {
+      std::vector<double> misfit(assignments_.size());
+      FingertipKinematics kinematics;
+      ContactTargets targets;
+      for (std::size_t a = 0; a < assignments_.size(); ++a) {
+        fill_contact_targets(surface_, start.permuted(assignments_[a]), targets);
+        hand_.forward_kinematics(hand_.starting_postures(targets).front(), kinematics, false);
+        misfit[a] = (kinematics.positions - targets.points).squaredNorm();
+      }
+      std::stable_sort(tried.begin(), tried.end(), [&](std::size_t x, std::size_t y) { return misfit[x] < misfit[y]; });
+      tried.resize(options_.max_assignments);
+    }
+    result_.assignments_tried = tried.size();
+    return tried;
   }
 
   // DESIGN §1.6 steps 2-3 from one grasp in finger order. False when the walk stagnated

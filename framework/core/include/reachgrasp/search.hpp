@@ -45,6 +45,11 @@ struct SearchOptions {
   enum class StartChoice { random, hand };
   StartChoice start_choice = StartChoice::random;
   std::size_t hand_starts = 8;          // start_choice hand: candidates the hand is closed onto, >= 1
+  // Finger assignments tried at each start (DESIGN §1.6 step 2), >= 1: a hand with more
+  // distinct assignments than this (five fingers: 120) tries those whose best starting
+  // posture, fitted to the assigned contacts by the hand (Hand::starting_postures, no IK),
+  // leaves its fingertips nearest them; 24 (4!): every assignment of up to four fingers.
+  std::size_t max_assignments = 24;
   // A start whose walk has computed this many ICRS in a row without evaluating a grasp of
   // lower merit than its best so far is abandoned, and the search restarts (DESIGN §1.6
   // step 4, on stagnation instead of exhaustion); 0: never (the paper's walk).
@@ -108,6 +113,8 @@ struct SearchResult {
   std::size_t ik_solves = 0;    // local IK solves run by those calls (IkResult::starts summed)
   std::size_t fc_calls = 0;     // FC tests of start selection: the framework's of each candidate, the fc_test's of each start
   std::size_t incompatible = 0; // grasps skipped: fingertips cannot touch those contacts at once
+  std::size_t assignments = 0;  // the hand's distinct finger assignments ...
+  std::size_t assignments_tried = 0;  // ... and how many each start tried (max_assignments at most)
   std::vector<PhaseTiming> timing;  // seconds per phase, "search" is the whole call
 };
 
