@@ -240,8 +240,13 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
   const std::map<std::string, std::string> keys = hand_keys(r);
   const std::string urdf_file = keys.at("urdf").front() == '/' ? keys.at("urdf") : directory + "/" + keys.at("urdf");
   const double scale = std::stod(keys.at("scale"));
-  const double radius = scale * std::stod(keys.at("tip_radius"));
-  // tip_offset: one for every finger, or one per finger ('|'-separated).
+  // tip_radius and tip_offset: one for every finger, or one per finger ('|'-separated).
+  std::vector<double> radii;
+  {
+    std::stringstream list(keys.at("tip_radius"));
+    for (std::string item; std::getline(list, item, '|');) radii.push_back(scale * std::stod(item));
+  }
+  const auto radius_of = [&](std::size_t finger) { return radii[radii.size() == 1 ? 0 : finger]; };
   std::vector<Vector3d> offsets;
   {
     std::stringstream list(keys.at("tip_offset"));
@@ -323,13 +328,14 @@ void expect_executable_grasp(const json& r, const std::string& directory, bool s
     const std::size_t k = grasp["contacts"][i];
     const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k);
     const Vector3d centre = frame_of(tips[i]) * (scale * offset_of(i));
-    EXPECT_LE((centre - (p - radius * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
-    EXPECT_GE(object.signed_distance(centre), radius - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
+    EXPECT_LE((centre - (p - radius_of(i) * n)).norm(), finger_tolerance + 1e-6) << tips[i] << ": not touching its contact";
+    EXPECT_GE(object.signed_distance(centre), radius_of(i) - penetration_tolerance - 1e-6) << tips[i] << ": too deep";
     centres.push_back(centre);
   }
   for (std::size_t i = 0; i < centres.size(); ++i)
     for (std::size_t j = i + 1; j < centres.size(); ++j)
-      EXPECT_GE((centres[i] - centres[j]).norm(), 2 * radius - 1e-9) << tips[i] << " and " << tips[j] << " intersect";
+      EXPECT_GE((centres[i] - centres[j]).norm(), radius_of(i) + radius_of(j) - 1e-9)
+          << tips[i] << " and " << tips[j] << " intersect";
 
   // Links: which finger each belongs to (the one tip chain that holds it; else the palm).
   std::map<std::string, std::set<std::size_t>> holders;
@@ -572,9 +578,14 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
 // test's own KDL places it: every jaw joint within its limits and the right following the
 // left, each fingertip sphere's centre the tip link's frame times the offset, the contact
 // on the sphere along the reported outward normal, at rest the hand file's tip normal.
-TEST(UrdfHandCommand, ReportsTheGrippersFingersVariablesMimicAndPosturesAsItsUrdfStates) {
+class UrdfHandCommand : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(UrdfHandCommand, ReportsTheGrippersFingersVariablesMimicAndPosturesAsItsUrdfStates) {
   const std::filesystem::path dir = scratch_directory("hand_command");
-  const CommandResult run = run_command({"hand", hand_directory("gripper") + "/hand.ini", "--out", dir.string()});
+  // The hand file's tip_radius, or one per finger.
+  const std::string radii = GetParam().empty() ? urdf_hand_keys("gripper", {}).at("tip_radius") : GetParam();
+  const CommandResult run = run_command({"hand", hand_directory("gripper") + "/hand.ini", "--out", dir.string(), "--set",
+                                         "hand.tip_radius=" + radii});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("hand: urdf, 2 fingers: left right"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("coupled: right_jaw_joint = 1 * left_jaw_joint + 0"), std::string::npos) << run.out;
@@ -590,7 +601,13 @@ TEST(UrdfHandCommand, ReportsTheGrippersFingersVariablesMimicAndPosturesAsItsUrd
   EXPECT_EQ(report["variables"][6]["name"], "left_jaw_joint (URDF units)");
   EXPECT_EQ(report["variables"][6]["lower"], limits->lower);
   EXPECT_EQ(report["variables"][6]["upper"], limits->upper);
-  const double scale = std::stod(keys.at("scale")), radius = scale * std::stod(keys.at("tip_radius"));
+  const double scale = std::stod(keys.at("scale"));
+  std::vector<double> radius;
+  {
+    std::stringstream list(radii);
+    for (std::string item; std::getline(list, item, '|');) radius.push_back(scale * std::stod(item));
+    if (radius.size() == 1) radius.push_back(radius[0]);
+  }
   const std::vector<std::string> tips = {"left_jaw", "right_jaw"};
   const std::vector<Vector3d> offsets = {Vector3d(0, 0.005, 0.05), Vector3d(0, -0.005, 0.05)},
                               rest_normals = {-Vector3d::UnitY(), Vector3d::UnitY()};
@@ -614,12 +631,15 @@ TEST(UrdfHandCommand, ReportsTheGrippersFingersVariablesMimicAndPosturesAsItsUrd
       const json& centres = hand["sphere_centres"];
       EXPECT_LT((centre - Vector3d(centres[3 * f], centres[3 * f + 1], centres[3 * f + 2])).norm(), 1e-9)
           << tips[f] << ", configuration " << c;
-      EXPECT_LT((tip - (centre + radius * normal)).norm(), 1e-9) << tips[f] << ", configuration " << c;
+      EXPECT_LT((tip - (centre + radius[f] * normal)).norm(), 1e-9) << tips[f] << ", configuration " << c;
       if (c == 0) EXPECT_LT((normal - link.linear() * rest_normals[f]).norm(), 1e-12) << tips[f] << " at rest";
     }
   }
   std::filesystem::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(Gripper, UrdfHandCommand, ::testing::Values("", "0.01 | 0.007"),
+                         [](const auto& info) { return info.param.empty() ? "its_hand_file" : "a_radius_per_finger"; });
 
 INSTANTIATE_TEST_SUITE_P(Hands, UrdfKinematics,
                          ::testing::Values(std::tuple{"allegro", ""}, std::tuple{"allegro", "three"},

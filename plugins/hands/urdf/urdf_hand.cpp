@@ -12,8 +12,8 @@
 //   tip_offset      the sphere centre in the tip link ("x y z")
 //   tip_normal      the contact direction at zero contact angles in the tip link: an axis
 //                   (x, -y, ...) or "x y z"
-//                   (tip_offset, tip_normal, contact_angles: one value for every finger,
-//                   or one per finger, '|'-separated: a thumb's tip frame is its own)
+//                   (tip_radius, tip_offset, tip_normal, contact_angles: one value for
+//                   every finger, or one per finger, '|'-separated: a thumb's tip is its own)
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
@@ -137,7 +137,8 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("fingers", &fingers_, "finger names, space-separated, in finger order (required)")
         .add("tip_links", &tip_links_, "per finger, the link its fingertip sphere is fixed to (required)")
         .add("tip_radius", &tip_radius_,
-             "fingertip sphere radius (URDF units); 0: the tip link's own collision sphere", reachgrasp::at_least(0.0))
+             "fingertip sphere radius (URDF units, >= 0; or one per finger, '|'-separated); 0: the tip link's own "
+             "collision sphere")
         .add("tip_offset", &tip_offset_, "fingertip sphere centre in the tip link, 'x y z' (URDF units)")
         .add("tip_normal", &tip_normal_,
              "contact direction at zero contact angles, tip link frame: x, -y, ... or 'x y z' (or one per finger, "
@@ -221,10 +222,10 @@ class UrdfHand final : public reachgrasp::Hand {
     if (s.tip_links.size() != s.fingers.size())
       throw SpecError("tip_links", "expected one tip link per finger (" + std::to_string(s.fingers.size()) +
                                        " fingers), got " + std::to_string(s.tip_links.size()));
-    s.tip_radius = tip_radius_;
-    // tip_offset, tip_normal and contact_angles: one value for every finger, or one per
-    // finger, '|'-separated ('#' and ';' start comments in an experiment file).
-    const std::vector<std::string> offsets = split(tip_offset_, '|'), normals = split(tip_normal_, '|');
+    // tip_radius, tip_offset, tip_normal and contact_angles: one value for every finger, or
+    // one per finger, '|'-separated ('#' and ';' start comments in an experiment file).
+    const std::vector<std::string> radii = split(tip_radius_, '|'), offsets = split(tip_offset_, '|'),
+                                   normals = split(tip_normal_, '|');
     const std::vector<std::string> angles = words(contact_angles_).empty() ? std::vector<std::string>{""}
                                                                            : split(contact_angles_, '|');
     const std::size_t n = s.fingers.size();
@@ -233,14 +234,19 @@ class UrdfHand final : public reachgrasp::Hand {
         throw SpecError(key, "expected one value for every finger or one per finger (" + std::to_string(n) +
                                  "), '|'-separated, got " + std::to_string(values.size()));
     };
+    per_finger("tip_radius", radii);
     per_finger("tip_offset", offsets);
     per_finger("tip_normal", normals);
     per_finger("contact_angles", angles);
-    const std::size_t tips = std::max({offsets.size(), normals.size(), angles.size()});
+    const std::size_t tips = std::max({radii.size(), offsets.size(), normals.size(), angles.size()});
     s.tips.assign(tips, {});
     for (std::size_t f = 0; f < tips; ++f) {
       reachgrasp::urdf_hand::Spec::Tip& tip = s.tips[f];
       const auto of = [&](const std::vector<std::string>& values) { return values[values.size() == 1 ? 0 : f]; };
+      const std::vector<double> radius = numbers("tip_radius", of(radii));
+      if (radius.size() != 1 || radius[0] < 0.0)
+        throw SpecError("tip_radius", "expected a radius >= 0, got '" + of(radii) + "'");
+      tip.radius = radius[0];
       const std::vector<double> offset = numbers("tip_offset", of(offsets));
       if (offset.size() != 3) throw SpecError("tip_offset", "expected 'x y z', got '" + of(offsets) + "'");
       tip.offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
@@ -285,9 +291,9 @@ class UrdfHand final : public reachgrasp::Hand {
     return s;
   }
 
-  std::string urdf_, fingers_, tip_links_, tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
+  std::string urdf_, fingers_, tip_links_, tip_radius_ = "0", tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
       ignore_collision_, wrist_ = "free", postures_, couple_;
-  double scale_ = 1.0, tip_radius_ = 0.0;
+  double scale_ = 1.0;
   std::optional<reachgrasp::urdf_hand::Model> model_;
 };
 

@@ -236,10 +236,10 @@ Model::Model(const Spec& spec)
     Fingertip fingertip;
     fingertip.link = found->second;
     fingertip.tip = spec.tips[spec.tips.size() == 1 ? 0 : f];
-    if (spec.tip_radius <= 0.0) tip_sphere_link.insert(found->second);
-    if (spec.tip_radius > 0.0) {
+    if (fingertip.tip.radius <= 0.0) tip_sphere_link.insert(found->second);
+    if (fingertip.tip.radius > 0.0) {
       fingertip.centre = scale * fingertip.tip.offset;
-      fingertip.radius = scale * spec.tip_radius;
+      fingertip.radius = scale * fingertip.tip.radius;
     } else {
       const urdf::LinkConstSharedPtr& link = urdf_links[static_cast<std::size_t>(found->second)];
       int spheres = 0;

@@ -45,12 +45,11 @@ struct Spec {
   double scale = 1.0;                   // object units per URDF length unit
   std::vector<std::string> fingers;     // names, finger order
   std::vector<std::string> tip_links;   // one per finger
-  // The fingertip sphere's radius, URDF units; 0: each tip link's own collision sphere
-  // (centre and radius).
-  double tip_radius = 0.0;
-  // A fingertip in its tip link: the sphere's centre (URDF units), the contact direction
-  // at zero contact angles, and the contact angles' axes and ranges.
+  // A fingertip in its tip link: the sphere's radius (URDF units; 0: the tip link's own
+  // collision sphere, centre and radius) and centre, the contact direction at zero contact
+  // angles, and the contact angles' axes and ranges.
   struct Tip {
+    double radius = 0.0;
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit
     bool contact_angles = false;
