@@ -6,6 +6,7 @@
 // less than the depth reported.
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <vector>
@@ -343,6 +344,47 @@ TEST_F(BoxHulls, AsAnObjectSolidAnswerAsTheClosedFormBox) {
     if (exact_box.distance > 1e-3)
       EXPECT_NEAR(hull.box(query.centre, query.rotation, query.half_extents).distance, exact_box.distance, 1e-5);
   }
+}
+
+}  // namespace
+}  // namespace reachgrasp::urdf_hand
+
+namespace reachgrasp::urdf_hand {
+namespace {
+
+// A dense rounded mesh (5000 points on an ellipsoid of semi-axes 10, 6, 4, and its hull of
+// as many vertices) held by a polytope of at most 256 (64) vertices: by the support
+// function in 4000 random directions u, the polytope reaches at least as far as every
+// point (so it holds them: a convex body holds a point set iff its support function is at
+// least theirs in every direction) and at most 5 % (15 %) of the largest semi-axis further.
+TEST(HoldingPolytopes, HoldTheirMeshWithFewVerticesAndLittleMore) {
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> gauss;
+  Eigen::Matrix3Xd points(3, 5000);
+  for (Eigen::Index k = 0; k < points.cols(); ++k)
+    points.col(k) = Vector3d(gauss(random), gauss(random), gauss(random)).normalized().cwiseProduct(Vector3d(10, 6, 4)) +
+                    Vector3d(3, -2, 1);
+  std::size_t hull_vertices = 0;
+  EXPECT_EQ(FclConvexBody::holding_polytope_of(points, 8000, &hull_vertices)->vertices().size(), hull_vertices);
+  EXPECT_GT(hull_vertices, 4000u);
+  for (const std::size_t max_vertices : {256u, 64u}) {
+    const auto body = FclConvexBody::holding_polytope_of(points, max_vertices);
+    EXPECT_LE(body->vertices().size(), max_vertices);
+    double worst_inside = 0.0, worst_outside = 0.0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      const Vector3d u = Vector3d(gauss(random), gauss(random), gauss(random)).normalized();
+      double body_reach = -std::numeric_limits<double>::infinity();
+      for (const Vector3d& v : body->vertices()) body_reach = std::max(body_reach, v.dot(u));
+      const double mesh_reach = (u.transpose() * points).maxCoeff();
+      worst_inside = std::max(worst_inside, mesh_reach - body_reach);
+      worst_outside = std::max(worst_outside, body_reach - mesh_reach);
+    }
+    EXPECT_LT(worst_inside, 1e-9) << max_vertices << ": a point of the mesh outside the polytope";
+    EXPECT_LT(worst_outside, (max_vertices == 256 ? 0.05 : 0.15) * 10.0) << max_vertices << ": far beyond the mesh";
+    std::cout << "[ holding polytope ] " << body->vertices().size() << " vertices for a hull of " << hull_vertices
+              << ": at most " << worst_outside << " beyond it (semi-axes 10, 6, 4)\n";
+  }
+  EXPECT_THROW(FclConvexBody::holding_polytope_of(points, 7), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -346,6 +347,41 @@ BoxPair FclConvexBody::convex(const BodyPose& pose, const ConvexBody& other, con
                                                   [&](const Polytope& other_hull) { return penetration(hull, other_hull); });
                            });
                          }));
+}
+
+std::shared_ptr<const FclConvexBody> FclConvexBody::holding_polytope_of(const Eigen::Matrix3Xd& points,
+                                                                       std::size_t max_vertices,
+                                                                       std::size_t* hull_vertices) {
+  if (max_vertices < 8) throw std::invalid_argument("a holding polytope needs at least 8 vertices");
+  std::shared_ptr<const FclConvexBody> hull = hull_of(points);
+  if (hull_vertices) *hull_vertices = hull->vertices().size();
+  if (hull->vertices().size() <= max_vertices) return hull;
+  // K planes {x : (x − c) · d_k <= h_k} through the hull's support points in K directions
+  // (a Fibonacci lattice), c inside it. Their polytope's vertices are, by polar duality
+  // about c, the facets of the hull of the points d_k / h_k: a facet u · z + b = 0 (b < 0)
+  // is the vertex c + u / (−b). A simple polytope of K facets has at most 2K − 4 vertices.
+  Vector3d c = Vector3d::Zero();
+  for (const Vector3d& v : hull->vertices()) c += v;
+  c /= static_cast<double>(hull->vertices().size());
+  const std::size_t k_planes = max_vertices / 2 + 2;
+  Eigen::Matrix3Xd dual(3, static_cast<Eigen::Index>(k_planes));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (std::size_t k = 0; k < k_planes; ++k) {
+    const double z = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(k_planes);
+    const double r = std::sqrt(1.0 - z * z), phi = golden * static_cast<double>(k);
+    const Vector3d d(r * std::cos(phi), r * std::sin(phi), z);
+    double h = 0.0;
+    for (const Vector3d& v : hull->vertices()) h = std::max(h, (v - c).dot(d));
+    dual.col(static_cast<Eigen::Index>(k)) = d / h;
+  }
+  const ConvexHull polar{dual};
+  if (!polar.full_dimensional()) return hull;
+  Eigen::Matrix3Xd corners(3, static_cast<Eigen::Index>(polar.facets().size()));
+  for (std::size_t f = 0; f < polar.facets().size(); ++f) {
+    const HullFacet& facet = polar.facets()[f];
+    corners.col(static_cast<Eigen::Index>(f)) = c + facet.normal.head<3>() / -facet.offset;
+  }
+  return hull_of(corners);
 }
 
 FclSolid::FclSolid(const Eigen::Matrix3Xd& points) : hull_(FclConvexBody::hull_of(points)) {

@@ -17,6 +17,8 @@
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
+//   hull_vertices   a collision mesh is its convex hull; one of more vertices than this is
+//                   a polytope of at most this many holding it (0: the hull whatever its size)
 //   ignore_collision  links whose collision geometry is left out, or "LINK:k" its k-th
 //                   <collision> element alone, from 1 (the fingertip sphere
 //                   stands for a tip link's own, say)
@@ -149,6 +151,9 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("ignore_collision", &ignore_collision_,
              "links whose collision geometry is left out (space-separated; LINK:k: its k-th <collision> alone, from "
              "1), e.g. a tip link's mesh the fingertip sphere stands for")
+        .add("hull_vertices", &hull_vertices_,
+             "a collision mesh whose convex hull has more vertices is a polytope of at most this many holding it "
+             "(0: the hull whatever its size; else >= 8)")
         .add("wrist", &wrist_, "'free', or the fixed object-from-root pose 'x y z yaw pitch roll' (object units, degrees)")
         .add("postures", &postures_,
              "'' (derived from the joint ranges), or starting joint values: ','-separated postures of space-separated "
@@ -273,6 +278,9 @@ class UrdfHand final : public reachgrasp::Hand {
       }
     }
     s.ignore_collision = words(ignore_collision_);
+    if (hull_vertices_ != 0 && hull_vertices_ < 8)
+      throw SpecError("hull_vertices", "expected 0 (a mesh's hull whatever its size) or at least 8");
+    s.hull_vertices = hull_vertices_;
     if (wrist_ != "free") {
       const std::vector<double> pose = numbers("wrist", wrist_);
       if (pose.size() != 6) throw SpecError("wrist", "expected 'free' or 'x y z yaw pitch roll', got '" + wrist_ + "'");
@@ -291,6 +299,7 @@ class UrdfHand final : public reachgrasp::Hand {
     return s;
   }
 
+  std::size_t hull_vertices_ = 256;
   std::string urdf_, fingers_, tip_links_, tip_radius_ = "0", tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
       ignore_collision_, wrist_ = "free", postures_, couple_;
   double scale_ = 1.0;

@@ -348,7 +348,13 @@ Model::Model(const Spec& spec)
               (scale * Eigen::Array3d(mesh.scale.x, mesh.scale.y, mesh.scale.z));
           spec_body.shape = BodyShape::convex;
           try {
-            spec_body.convex = FclConvexBody::hull_of(vertices);
+            std::size_t hull_vertices = 0;
+            spec_body.convex = spec.hull_vertices ? FclConvexBody::holding_polytope_of(vertices, spec.hull_vertices, &hull_vertices)
+                                                  : FclConvexBody::hull_of(vertices);
+            if (spec.hull_vertices && hull_vertices > spec.hull_vertices)
+              held_.push_back("link " + in_quotes(link->name) + ", <collision> " + std::to_string(number) + ": its mesh's hull of " +
+                              std::to_string(hull_vertices) + " vertices is held by a polytope of " +
+                              std::to_string(spec_body.convex->vertices().size()) + " (hull_vertices)");
           } catch (const std::invalid_argument& error) {
             throw SpecError("urdf", element + ": collision mesh '" + mesh.filename + "' bounds no solid (" +
                                         error.what() + ")");
@@ -540,6 +546,7 @@ std::vector<std::string> Model::notes() const {
     notes.push_back("coupled: " + joint.name + " = " + format_number(joint.multiplier) + " * " + master + " + " +
                     format_number(joint.offset) + (joint.type == JointType::revolute ? " rad" : " URDF units"));
   }
+  notes.insert(notes.end(), held_.begin(), held_.end());
   for (const auto& [name, value] : frozen_)
     notes.push_back("frozen: " + name + " at " + format_number(value) + " (on no used finger's chain)");
   return notes;

@@ -58,6 +58,9 @@ struct Spec {
   };
   std::vector<Tip> tips = {Tip{}};  // one shared by every finger, or one per finger
   std::vector<std::string> ignore_collision;            // links whose collision geometry is left out
+  // A mesh whose hull has more vertices is a polytope of at most this many holding it
+  // (FclConvexBody::holding_polytope_of); 0: the hull whatever its size.
+  std::size_t hull_vertices = 256;
   std::optional<Eigen::Isometry3d> wrist;               // fixed object-from-root (object units)
   // Couplings a URDF does not state, or in place of its <mimic>: joint = multiplier ·
   // master + offset (offset in degrees for a revolute joint, URDF units for a prismatic one).
@@ -160,6 +163,7 @@ class Model {
   std::vector<std::string> variable_names_;  // the joint variables
   std::vector<bool> variable_is_angle_;      // ... each an angle (rad), or a length (URDF units)
   std::vector<std::pair<std::string, double>> frozen_;  // joints on no used chain, at their values
+  std::vector<std::string> held_;  // mesh elements whose hull a smaller polytope holds, as notes say them
   std::vector<std::size_t> coupled_;         // joints that follow a variable they are not (by joints_ index)
   Eigen::VectorXd joint_lower_, joint_upper_;
   std::vector<Body> bodies_;

@@ -27,6 +27,16 @@ class FclConvexBody final : public ConvexBody {
   // The convex hull of `points` (3 x m, body frame). Throws std::invalid_argument when
   // they span no solid (fewer than 4 points, or all on one plane), with qhull's reason.
   static std::shared_ptr<const FclConvexBody> hull_of(const Eigen::Matrix3Xd& points);
+  // The convex hull of `points` when it has at most `max_vertices` vertices; else the
+  // polytope that holds it bounded by its supporting planes of max_vertices / 2 + 2
+  // directions spread evenly over the sphere, which has at most max_vertices vertices
+  // (a dense, rounded mesh: a few hundred vertices where its hull has thousands; it lies
+  // outside the hull by a few percent of its size: with 256, 3.6 % of the largest
+  // semi-axis of an ellipsoid 10 x 6 x 4, HoldingPolytopes in tests/urdf/fcl_convex_test.cpp).
+  // max_vertices >= 8; throws as hull_of. `hull_vertices`, if given: how many the hull had.
+  static std::shared_ptr<const FclConvexBody> holding_polytope_of(const Eigen::Matrix3Xd& points,
+                                                                  std::size_t max_vertices,
+                                                                  std::size_t* hull_vertices = nullptr);
 
   BoxPair box(const BodyPose& pose, const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation,
               const Eigen::Vector3d& half_extents) const override;
