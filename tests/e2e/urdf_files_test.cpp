@@ -1,12 +1,14 @@
 // Bad URDFs and hand specs (issue 13): each refused with exit 2, nothing written, and a
 // message that names the file and the element at fault. A small two-finger gripper is
 // the valid base; each case breaks one thing of it.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "command.hpp"
 
@@ -129,6 +131,42 @@ TEST(UrdfFiles, TheHandCommandRefusesABadHandFileNamingItsLine) {
   const CommandResult fixed = run_command({"hand", (dir / "hand.ini").string(), "--set", "hand.tip_links=left_tip right_tip"});
   EXPECT_EQ(fixed.exit_code, 0) << fixed.err;
   EXPECT_NE(fixed.out.find("hand: urdf, 2 fingers: left right"), std::string::npos) << fixed.out;
+  fs::remove_all(dir);
+}
+
+// A disc palm (a <cylinder> of radius 45 mm, 5 mm thick) stays a disc: the 32-sided prism
+// that holds it, every vertex within 0.5 % beyond its radius and on its two faces, where
+// the capsule over its axis (cylinders = capsule) would be a ball 90 mm across.
+TEST(UrdfFiles, ACylinderStaysACylinder) {
+  const fs::path dir = scratch_directory("urdf_disc");
+  std::string urdf = gripper();
+  const std::string palm_box = "<collision><geometry><box size=\"0.02 0.06 0.02\"/></geometry></collision>";
+  urdf.replace(urdf.find(palm_box), palm_box.size(),
+               "<collision><geometry><cylinder radius=\"0.045\" length=\"0.005\"/></geometry></collision>");
+  std::ofstream(dir / "hand.urdf") << urdf;
+  std::ofstream(dir / "palm.obj") << kPalmMesh;
+  std::ofstream(dir / "hand.ini") << "urdf = hand.urdf\nscale = 1000\nfingers = left right\ntip_links = left_tip right_tip\n";
+  for (const std::string cylinders : {"exact", "capsule"}) {
+    const CommandResult r = run_command({"hand", (dir / "hand.ini").string(), "--out", (dir / cylinders).string(), "--set",
+                                         "hand.cylinders=" + cylinders});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json report = nlohmann::json::parse(read_file(dir / cylinders / "hand.json"));
+    const nlohmann::json& palm = report["rest"]["hand"]["bodies"].at(report["rest"]["hand"]["bodies"].size() - 2);
+    ASSERT_EQ(palm["name"], "palm#1");
+    if (cylinders == "capsule") {
+      EXPECT_EQ(palm["shape"], "capsule");
+      EXPECT_EQ(palm["radius"], 45.0);
+      continue;
+    }
+    ASSERT_EQ(palm["shape"], "convex");
+    EXPECT_EQ(palm["vertices"].size(), 64u);
+    for (const auto& v : palm["vertices"]) {
+      EXPECT_NEAR(std::abs(v[2].get<double>()), 2.5, 1e-9);
+      const double radial = std::hypot(v[0].get<double>(), v[1].get<double>());
+      EXPECT_GE(radial, 45.0);
+      EXPECT_LE(radial, 45.0 * 1.005);
+    }
+  }
   fs::remove_all(dir);
 }
 

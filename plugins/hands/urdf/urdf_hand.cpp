@@ -17,6 +17,8 @@
 //   contact_angles  "" (none: the contact is the sphere point along tip_normal), or two
 //                   virtual angles per finger placing the contact on the sphere:
 //                   "AXIS lower upper, AXIS lower upper" (the SAH: "y -35 35, z -15 80")
+//   cylinders       exact (a <cylinder> as the 32-sided prism that holds it) or capsule
+//                   (the capsule over its axis)
 //   hull_vertices   a collision mesh is its convex hull; one of more vertices than this is
 //                   a polytope of at most this many holding it (0: the hull whatever its size)
 //   ignore_collision  links whose collision geometry is left out, or "LINK:k" its k-th
@@ -151,6 +153,9 @@ class UrdfHand final : public reachgrasp::Hand {
         .add("ignore_collision", &ignore_collision_,
              "links whose collision geometry is left out (space-separated; LINK:k: its k-th <collision> alone, from "
              "1), e.g. a tip link's mesh the fingertip sphere stands for")
+        .add("cylinders", &cylinders_,
+             "a <cylinder>: exact (the prism of 32 sides that holds it, 0.5 % of its radius beyond it) or capsule "
+             "(the capsule over its axis)")
         .add("hull_vertices", &hull_vertices_,
              "a collision mesh whose convex hull has more vertices is a polytope of at most this many holding it "
              "(0: the hull whatever its size; else >= 8)")
@@ -281,6 +286,9 @@ class UrdfHand final : public reachgrasp::Hand {
     if (hull_vertices_ != 0 && hull_vertices_ < 8)
       throw SpecError("hull_vertices", "expected 0 (a mesh's hull whatever its size) or at least 8");
     s.hull_vertices = hull_vertices_;
+    if (cylinders_ != "exact" && cylinders_ != "capsule")
+      throw SpecError("cylinders", "expected exact or capsule, got '" + cylinders_ + "'");
+    s.exact_cylinders = cylinders_ == "exact";
     if (wrist_ != "free") {
       const std::vector<double> pose = numbers("wrist", wrist_);
       if (pose.size() != 6) throw SpecError("wrist", "expected 'free' or 'x y z yaw pitch roll', got '" + wrist_ + "'");
@@ -300,6 +308,7 @@ class UrdfHand final : public reachgrasp::Hand {
   }
 
   std::size_t hull_vertices_ = 256;
+  std::string cylinders_ = "exact";
   std::string urdf_, fingers_, tip_links_, tip_radius_ = "0", tip_offset_ = "0 0 0", tip_normal_ = "z", contact_angles_,
       ignore_collision_, wrist_ = "free", postures_, couple_;
   double scale_ = 1.0;

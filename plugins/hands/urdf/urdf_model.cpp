@@ -49,6 +49,9 @@ class CapturedLog final : public console_bridge::OutputHandler {
 
 // The files a hand reads: regular files (not a device or a pipe) of bounded size.
 constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+// The sides of the prism an exact <cylinder> is (Spec::exact_cylinders): 0.5 % of its
+// radius beyond it at most.
+constexpr int kCylinderSides = 32;
 void check_file(const fs::path& file, std::uintmax_t limit, const std::string& what) {
   std::error_code error;
   if (!fs::is_regular_file(file, error)) throw SpecError("urdf", what + ": no such file, or not a regular file");
@@ -323,13 +326,31 @@ Model::Model(const Spec& spec)
           body.a = body.b = origin.translation();
           break;
         case urdf::Geometry::CYLINDER: {
-          // The capsule over the cylinder's axis: it holds the cylinder (and a half-sphere
-          // beyond each end).
           const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision->geometry);
-          spec_body.shape = BodyShape::capsule;
-          spec_body.radius = scale * cylinder.radius;
-          body.a = origin * Vector3d(0.0, 0.0, -0.5 * scale * cylinder.length);
-          body.b = origin * Vector3d(0.0, 0.0, 0.5 * scale * cylinder.length);
+          const double radius = scale * cylinder.radius, half = 0.5 * scale * cylinder.length;
+          if (!spec.exact_cylinders) {  // the capsule over its axis: it holds the cylinder, and half-spheres beyond
+            spec_body.shape = BodyShape::capsule;
+            spec_body.radius = radius;
+            body.a = origin * Vector3d(0.0, 0.0, -half);
+            body.b = origin * Vector3d(0.0, 0.0, half);
+            break;
+          }
+          // The prism round its axis (z) whose sides touch the cylinder: it holds it, and
+          // reaches 1 / cos(π / sides) - 1 of its radius beyond it between the sides.
+          Eigen::Matrix3Xd corners(3, 2 * kCylinderSides);
+          const double outer = radius / std::cos(std::numbers::pi / kCylinderSides);
+          for (int k = 0; k < kCylinderSides; ++k) {
+            const double phi = 2.0 * std::numbers::pi * k / kCylinderSides;
+            corners.col(2 * k) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), -half);
+            corners.col(2 * k + 1) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), half);
+          }
+          spec_body.shape = BodyShape::convex;
+          try {
+            spec_body.convex = FclConvexBody::hull_of(corners);
+          } catch (const std::invalid_argument& error) {
+            throw SpecError("urdf", element + ": a cylinder that bounds no solid (" + error.what() + ")");
+          }
+          body.a = body.b = origin.translation();
           break;
         }
         case urdf::Geometry::BOX: {

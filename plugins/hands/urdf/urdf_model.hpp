@@ -61,6 +61,9 @@ struct Spec {
   // A mesh whose hull has more vertices is a polytope of at most this many holding it
   // (FclConvexBody::holding_polytope_of); 0: the hull whatever its size.
   std::size_t hull_vertices = 256;
+  // A <cylinder> as the prism of 32 sides that holds it (a disc stays a disc),
+  // or as the capsule over its axis (half-spheres beyond its ends: hands/sah's phalanges).
+  bool exact_cylinders = true;
   std::optional<Eigen::Isometry3d> wrist;               // fixed object-from-root (object units)
   // Couplings a URDF does not state, or in place of its <mimic>: joint = multiplier ·
   // master + offset (offset in degrees for a revolute joint, URDF units for a prismatic one).
