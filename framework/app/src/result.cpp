@@ -300,7 +300,10 @@ GraspCheck check_grasp(const Experiment& experiment, const Grasp& grasp) {
   return check;
 }
 
-HandReport hand_report(const LoadedHand& loaded) {
+namespace {
+
+// hand.json's document (hand_report).
+json hand_document(const LoadedHand& loaded) {
   const Hand& hand = *loaded.hand;
   Eigen::VectorXd lower, upper;
   hand.variable_bounds(lower, upper);
@@ -314,9 +317,8 @@ HandReport hand_report(const LoadedHand& loaded) {
     const auto k = static_cast<Eigen::Index>(j);
     variables.push_back({{"name", names[j]}, {"lower", number(lower[k])}, {"upper", number(upper[k])}});
   }
-  json config = json::object();
+  json& config = doc["config"] = json::object();
   for (const ConfigEntry& entry : loaded.config) config[entry.key] = typed_value(entry.value, entry.type);
-  doc["config"] = config;
   FingertipKinematics kinematics;
   const auto described = [&](const Eigen::VectorXd& q) {
     json out = {{"q", vector_json(q)}, {"hand", hand_json(hand.describe(q))}};
@@ -330,38 +332,45 @@ HandReport hand_report(const LoadedHand& loaded) {
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(lower.size()).cwiseMax(lower).cwiseMin(upper);
   doc["rest"] = described(rest);
   hand.forward_kinematics(rest, kinematics, false);
-  ContactTargets targets{kinematics.positions, hand.has_fingertip_normals() ? FingerPoints(-kinematics.normals)
-                                                                            : FingerPoints::Zero(3, kinematics.positions.cols())};
+  const ContactTargets targets{kinematics.positions, hand.has_fingertip_normals()
+                                                         ? FingerPoints(-kinematics.normals)
+                                                         : FingerPoints::Zero(3, kinematics.positions.cols())};
   json& postures = doc["postures"] = json::array();
   for (const Eigen::VectorXd& q : hand.starting_postures(targets)) postures.push_back(described(q));
+  return doc;
+}
 
-  std::ostringstream text;
+// The terminal's account of hand.json's document (hand_report).
+std::string hand_text(const json& doc) {
   const auto point = [](const json& v) {
     std::ostringstream out;
     const auto coordinate = [&](int k) { return format_number(v[k].get<double>() + 0.0); };  // + 0: no "-0"
     out << "(" << coordinate(0) << ", " << coordinate(1) << ", " << coordinate(2) << ")";
     return out.str();
   };
-  const auto bound = [](const json& v) { return v.is_null() ? std::string("inf") : format_number(v.get<double>()); };
-  text << "hand: " << hand.name() << ", " << hand.finger_count() << " fingers:";
-  for (const std::string& finger : hand.finger_names()) text << " " << finger;
+  const auto bound = [](const json& v, const char* infinite) {
+    return v.is_null() ? std::string(infinite) : format_number(v.get<double>());
+  };
+  const std::vector<std::string> fingers = doc["fingers"];
+  std::ostringstream text;
+  text << "hand: " << doc["plugin"].get<std::string>() << ", " << fingers.size() << " fingers:";
+  for (const std::string& finger : fingers) text << " " << finger;
   text << "\n";
-  for (const std::string& note : hand.model_notes()) text << "  " << note << "\n";
-  text << "variables (" << names.size() << "):\n";
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    const json& v = variables[j];
-    text << "  " << std::setw(3) << j << "  " << std::left << std::setw(36) << names[j] << std::right << " "
-         << (v["lower"].is_null() ? "-inf" : bound(v["lower"])) << " .. " << bound(v["upper"]) << "\n";
-  }
-  const json& at_rest = doc["rest"]["hand"];
-  const std::vector<std::string> fingers = hand.finger_names();
+  for (const json& note : doc["notes"]) text << "  " << note.get<std::string>() << "\n";
+  const json& variables = doc["variables"];
+  text << "variables (" << variables.size() << "):\n";
+  for (std::size_t j = 0; j < variables.size(); ++j)
+    text << "  " << std::setw(3) << j << "  " << std::left << std::setw(36) << variables[j]["name"].get<std::string>()
+         << std::right << " " << bound(variables[j]["lower"], "-inf") << " .. " << bound(variables[j]["upper"], "inf")
+         << "\n";
+  const json& rest = doc["rest"]["hand"];
   text << "at rest (variables at 0 within their bounds), object frame:\n";
   for (std::size_t i = 0; i < fingers.size(); ++i) {
-    text << "  fingertip " << fingers[i] << " at " << point(at_rest["fingertips"][i]);
-    if (at_rest.contains("fingertip_normals")) text << ", outward normal " << point(at_rest["fingertip_normals"][i]);
+    text << "  fingertip " << fingers[i] << " at " << point(rest["fingertips"][i]);
+    if (rest.contains("fingertip_normals")) text << ", outward normal " << point(rest["fingertip_normals"][i]);
     text << "\n";
   }
-  for (const json& body : at_rest.value("bodies", json::array())) {
+  for (const json& body : rest.value("bodies", json::array())) {
     const int finger = body["finger"];
     text << "  body " << body["name"].get<std::string>() << ": " << body["shape"].get<std::string>() << " of "
          << (finger < 0 ? std::string("the palm") : fingers[static_cast<std::size_t>(finger)])
@@ -371,8 +380,15 @@ HandReport hand_report(const LoadedHand& loaded) {
     if (body.contains("vertices")) text << ", " << body["vertices"].size() << " hull vertices";
     text << "\n";
   }
-  text << postures.size() << " starting postures (in hand.json and hand.html with --out)\n";
-  return {dump_json(doc, 2), text.str()};
+  text << doc["postures"].size() << " starting postures (in hand.json and hand.html with --out)\n";
+  return text.str();
+}
+
+}  // namespace
+
+HandReport hand_report(const LoadedHand& loaded) {
+  const json doc = hand_document(loaded);
+  return {dump_json(doc, 2), hand_text(doc)};
 }
 
 std::string check_json(const Experiment& experiment, const GraspCheck& check) {
