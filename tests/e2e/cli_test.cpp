@@ -92,6 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"support_plane_negative_gap", {"--set", "environment.gap=-1"},
                  {"[environment] gap = -1", "finite distance >= 0"},
                  "[object]\nshape = sphere\n[hand]\nplugin = free_fingertips\n[environment]\nplane = z\n"},
+        BadInput{"negative_mass", {"--set", "task.mass=-1"}, {"[task] mass = -1", "finite mass >= 0"}},
         BadInput{"torsion_on_a_contour", {"--set", "contact.torsion=1"},
                  {"[contact] torsion = 1", "no torsion key for a planar object"}},
         BadInput{"negative_torsion", {"--set", "contact.torsion=-1"}, {"[contact] torsion = -1", ">= 0"},

@@ -457,6 +457,54 @@ INSTANTIATE_TEST_SUITE_P(Hands, UrdfHand,
                                            HandCase{"gripper", "box", true}, HandCase{"gripper", "mustard", true, false, 1}),
                          [](const auto& info) { return info.param.hand + "_" + info.param.shape; });
 
+// A found grasp's least grip against the task's weight (result.json grasp.grip), checked by
+// this test's own sums: in each of ±x, ±y, ±z the reported contact forces and torsions
+// balance the weight (forces, and torques p × f + τ n about the origin, the object's
+// centre), each force lies in its exact friction cone and each torsion within γ f_n, their
+// normal parts sum to the grip, and lifting needs at least W / μ (friction carries it all).
+// The parallel gripper on the box, 100 g and 250 g: the grip scales with the weight.
+TEST(UrdfGrip, TheGrippersContactForcesHoldTheWeightInEveryDirectionInsideTheirCones) {
+  std::map<double, double> grips;
+  for (const double mass : {0.1, 0.25}) {
+    const RunOutcome run = run_experiment(std::string(REACHGRASP_SOURCE_DIR) + "/experiments/3d/box_gripper.ini",
+                                          {"--set", "task.mass=" + std::to_string(mass)}, "grip");
+    ASSERT_EQ(run.command.exit_code, 0) << run.command.err;
+    const json& r = run.result;
+    const json& grip = r["grasp"]["grip"];
+    const double mu = r["contact"]["friction"], gamma = r["contact"]["torsion"], weight = mass * 9.81;
+    EXPECT_NEAR(grip["weight"].get<double>(), weight, 1e-12);
+    ASSERT_EQ(grip["directions"].size(), 6u);
+    double worst = 0.0;
+    for (const json& d : grip["directions"]) {
+      ASSERT_TRUE(d["feasible"].get<bool>()) << d.dump();
+      const Vector3d load = vector_at(json::array({d["load"]}), 0);
+      Vector3d force = load, torque = Vector3d::Zero();
+      double normals = 0.0, tangential = 0.0;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::size_t k = r["grasp"]["contacts"][i];
+        const Vector3d p = vector_at(r["object"]["points"], k), n = vector_at(r["object"]["normals"], k);
+        const Vector3d f = vector_at(d["forces"], i);
+        const double tau = d["torsion"][i], fn = f.dot(n);
+        force += f;
+        torque += p.cross(f) + tau * n;
+        normals += fn;
+        tangential += (f - fn * n).norm();
+        EXPECT_LE((f - fn * n).norm(), mu * fn + 1e-9) << "outside its cone";
+        EXPECT_LE(std::abs(tau), gamma * fn + 1e-9) << "twists beyond its torsion";
+      }
+      EXPECT_LT(force.norm(), 1e-8) << d.dump();
+      EXPECT_LT(torque.norm(), 1e-6) << d.dump();
+      EXPECT_NEAR(normals, d["grip"].get<double>(), 1e-8);
+      if (std::abs(load.z()) > 0) EXPECT_GE(d["grip"].get<double>(), weight / mu - 1e-9) << "lifted by less than W / mu";
+      EXPECT_GE(tangential + 1e-9, std::abs(load.z()) > 0 ? weight : 0.0);
+      worst = std::max(worst, d["grip"].get<double>());
+    }
+    EXPECT_NEAR(grip["grip"].get<double>(), worst, 1e-12);
+    grips[mass] = worst;
+  }
+  EXPECT_NEAR(grips[0.25], 2.5 * grips[0.1], 1e-6 * grips[0.25]) << "the least grip is linear in the weight";
+}
+
 // A hand with mimic joints whose coupled joints have tighter limits than their masters:
 // the Barrett's URDF with each distal joint a <mimic> of its medial joint at a third of
 // its rate (its limits -0.785..0 rad, the medial's -2.44..0). The plugin bounds each medial

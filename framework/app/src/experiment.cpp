@@ -34,8 +34,8 @@ namespace {
 
 using text::trim;
 
-const std::array<const char*, 9> kSections = {"object", "contact", "environment", "hand", "fc_test",
-                                              "sampler", "ik",     "search",      "output"};
+const std::array<const char*, 10> kSections = {"object", "contact", "environment", "hand",   "fc_test",
+                                               "sampler", "ik",     "search",      "task",   "output"};
 
 bool is_section(const std::string& name) {
   return std::find(kSections.begin(), kSections.end(), name) != kSections.end();
@@ -534,6 +534,18 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     search_given = store_section("search", options, entries, config);
     if (const std::optional<OptionProblem> problem = search.problem())
       throw InputError(location_of(config, name, "search", problem->key) + ": " + problem->message);
+  }
+  // [task]
+  {
+    po::options_description options("[task]");
+    options.add_options()
+        ("mass", option(&experiment.task.mass), "the object's mass (kg, >= 0): a found grasp's least grip against its weight in each of +-x, +-y, +-z")
+        ("gravity", option(&experiment.task.gravity), "gravity's acceleration (m/s^2, >= 0)");
+    store_section("task", options, entries, config);
+    require(std::isfinite(experiment.task.mass) && experiment.task.mass >= 0.0, config, name, "task", "mass",
+            "a finite mass >= 0 (kg)");
+    require(std::isfinite(experiment.task.gravity) && experiment.task.gravity >= 0.0, config, name, "task", "gravity",
+            "a finite acceleration >= 0 (m/s^2)");
   }
   // [output]
   {

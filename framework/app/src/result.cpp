@@ -13,6 +13,7 @@
 #include "reachgrasp/convex_body.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/format.hpp"
+#include "reachgrasp/grip.hpp"
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/reachability.hpp"
 
@@ -73,6 +74,34 @@ json hand_json(const HandConfiguration& hand) {
       bodies.push_back(std::move(entry));
     }
   }
+  return out;
+}
+
+// A found 3-D grasp's least grip against the task's weight in each of ±x, ±y, ±z
+// (least_grip: forces in N on the object, torsion in N·mm about each inward normal).
+json grip_json(const GraspProblem& problem, const Grasp& grasp, const TaskOptions& task) {
+  const double weight = task.mass * task.gravity;
+  json out = {{"mass", task.mass}, {"weight", weight}};
+  json& directions = out["directions"] = json::array();
+  double worst = 0.0;
+  bool all = true;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double sign : {1.0, -1.0}) {
+      TaskWrench load = TaskWrench::Zero();
+      load[axis] = sign * weight;
+      const GripForces g = least_grip(problem.surface(), grasp, problem.friction(), load);
+      json entry = {{"load", vector_json(load.head<3>())}, {"feasible", g.feasible}};
+      if (g.feasible) {
+        entry["grip"] = g.grip;
+        json& forces = entry["forces"] = json::array();
+        for (Eigen::Index i = 0; i < g.forces.cols(); ++i) forces.push_back(vector_json(g.forces.col(i)));
+        entry["torsion"] = vector_json(g.torsion);
+        worst = std::max(worst, g.grip);
+      }
+      all = all && g.feasible;
+      directions.push_back(std::move(entry));
+    }
+  out["grip"] = all ? json(worst) : json(nullptr);  // the least grip that holds every direction
   return out;
 }
 
@@ -250,6 +279,7 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     grasp["force_closure"] = result.quality.status == FcStatus::force_closure;
     grasp["ik"] = ik_json(result.ik);
     grasp["hand"] = hand_json(result.hand);
+    if (!problem.planar()) grasp["grip"] = grip_json(problem, result.grasp, experiment.task);
   } else {
     doc["grasp"] = nullptr;
   }

@@ -23,6 +23,13 @@
 namespace reachgrasp {
 
 // The [output] section.
+// The [task] section: what a found grasp must hold (issue 32): the object's weight, at its
+// centre (the object frame's origin), in each of ±x, ±y, ±z.
+struct TaskOptions {
+  double mass = 0.1;      // kg, >= 0
+  double gravity = 9.81;  // m/s², >= 0: the weight m g is in N, its torques in N·mm
+};
+
 struct OutputOptions {
   bool figure = true;  // write figure.svg beside result.json
   bool view = true;    // a 3-D object: write view.html (viewer.hpp) too, where three.js is installed
@@ -69,6 +76,7 @@ struct Experiment {
   // warnings.
   std::vector<std::string> warnings;
   SearchOptions search;
+  TaskOptions task;
   OutputOptions output;
   PluginPtr<Hand> hand;
   PluginPtr<ForceClosureTest> fc_test;

@@ -24,8 +24,10 @@ namespace reachgrasp {
 // object stands on a support plane; the reach reports' check "environment" and
 // hand.environment_clearance; object.file_vertices (each point's vertex number in the
 // file) where a mesh file was decimated; warnings (what may be wrong though nothing refused
-// it, one sentence each).
-inline constexpr int kResultSchemaVersion = 5;
+// it, one sentence each). 6: contact.torsion (soft fingers' γ, 3-D objects), a found 3-D
+// grasp's grip (the least grip against the [task] weight in ±x, ±y, ±z), and
+// search.assignments (distinct, tried).
+inline constexpr int kResultSchemaVersion = 6;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.
