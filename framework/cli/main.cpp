@@ -151,7 +151,8 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
         "shard", po::value(&line.shard), "run every N-th cell, the K-th of them: K/N")(
         "jobs", po::value(&line.jobs), "cells run in parallel threads");
   if (command == "hand")
-    options.add_options()("out", po::value(&line.out), "write hand.json and hand.html (the hand at rest and its postures) here");
+    options.add_options()("out", po::value(&line.out),
+                          "write hand.json and hand.html (the hand at rest and its postures) here");
   if (command == "check") options.add_options()("contacts", po::value(&line.contacts), "contact indices i,j,... in finger order");
   po::positional_options_description positional;
   if (command != "plugins") positional.add("experiment", 1);
@@ -292,7 +293,8 @@ int check(const CommandLine& line) {
 int hand(const CommandLine& line) {
   const PluginLoader loader(plugin_path(line));
   const LoadedHand loaded = load_hand(line.experiment, line.overrides, loader);
-  for (const std::string& warning : loaded.hand->warnings()) std::cerr << "warning: " << line.experiment << ": [hand]: " << warning << "\n";
+  for (const std::string& warning : loaded.hand->warnings())
+    std::cerr << "warning: " << line.experiment << ": [hand]: " << warning << "\n";
   const HandReport report = hand_report(loaded);
   std::string written;
   if (!line.out.empty()) {
@@ -306,7 +308,8 @@ int hand(const CommandLine& line) {
               (files.size() == 2 ? " and hand.html" : " (no hand.html: " + why + ")") + ".\n";
   }
   std::cout << report.text << written << std::flush;
-  if (!std::cout) throw InputError("standard output: cannot write the report (" + std::string(std::strerror(errno)) + ")");
+  if (!std::cout)
+    throw InputError("standard output: cannot write the report (" + std::string(std::strerror(errno)) + ")");
   return 0;
 }
 

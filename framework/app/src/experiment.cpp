@@ -51,16 +51,15 @@ std::string known_sections(const std::string& unknown) {
 // One key of the file or of a --set (origin "FILE:LINE" or "--set ...").
 using RawEntry = text::KeyValue;
 
-// The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
-// as text; Boost.Program_options gives them their types per section below.
-std::vector<RawEntry> read_entries(const fs::path& file) {
-  const auto check_section = [](const std::string& section, const std::string& origin) {
-    if (!is_section(section))
-      throw InputError(origin + ": unknown section [" + section + "]" + known_sections(section));
-  };
+void check_section(const std::string& section, const std::string& origin) {
+  if (!is_section(section)) throw InputError(origin + ": unknown section [" + section + "]" + known_sections(section));
+}
+
+// An experiment file's lines (its sections checked as read) as entries: none outside a
+// section, none set twice.
+std::vector<RawEntry> checked_entries(std::vector<RawEntry> lines) {
   std::vector<RawEntry> entries;
-  for (RawEntry& line :
-       text::read_key_values(text::read_text_file(file, "experiment file", 1 << 20), file.string(), check_section)) {
+  for (RawEntry& line : lines) {
     if (line.section.empty())
       throw InputError(line.origin + ": key outside any section: '" + line.key + " = " + line.value + "'");
     for (const RawEntry& previous : entries)
@@ -70,6 +69,13 @@ std::vector<RawEntry> read_entries(const fs::path& file) {
     entries.push_back(std::move(line));
   }
   return entries;
+}
+
+// The INI layer: sections, `key = value` lines, `#` and `;` comments. Values are kept
+// as text; Boost.Program_options gives them their types per section below.
+std::vector<RawEntry> read_entries(const fs::path& file) {
+  return checked_entries(
+      text::read_key_values(text::read_text_file(file, "experiment file", 1 << 20), file.string(), check_section));
 }
 
 void apply_override(const std::string& text, std::vector<RawEntry>& entries) {
@@ -317,12 +323,15 @@ void require(bool ok, const std::vector<ConfigEntry>& config, const std::string&
 LoadedHand load_hand(const fs::path& file, const std::vector<std::string>& overrides, const PluginLoader& loader) {
   const std::string name = file.string();
   bool sections = false;
-  const std::vector<RawEntry> lines =
-      text::read_key_values(text::read_text_file(file, "hand or experiment file", 1 << 20), name,
-                            [&](const std::string&, const std::string&) { sections = true; });
+  std::vector<RawEntry> lines = text::read_key_values(
+      text::read_text_file(file, "hand or experiment file", 1 << 20), name,
+      [&](const std::string& section, const std::string& origin) {
+        check_section(section, origin);
+        sections = true;
+      });
   std::vector<RawEntry> entries;
   if (sections) {
-    entries = read_entries(file);
+    entries = checked_entries(std::move(lines));
   } else {  // a hand file: what an experiment's [hand] include = FILE gives
     const std::string origin = name + " (a hand file)";
     entries.push_back({"hand", "include", file.filename().string(), origin});
@@ -590,7 +599,8 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
   if (std::optional<std::string> mismatch = size_mismatch(*experiment.hand, *experiment.problem))
     experiment.warnings.push_back(name + ": " + *mismatch);
-  for (const std::string& warning : experiment.hand->warnings()) experiment.warnings.push_back(name + ": [hand]: " + warning);
+  for (const std::string& warning : experiment.hand->warnings())
+    experiment.warnings.push_back(name + ": [hand]: " + warning);
   const Capability ik = detail::call_plugin(IkSolver::kKind, *experiment.ik, "supports",
                                             [&] { return experiment.ik->supports(*experiment.hand); });
   if (!ik.supported)

@@ -355,7 +355,8 @@ json hand_document(const LoadedHand& loaded) {
     if (hand.has_fingertip_normals()) {
       hand.forward_kinematics(q, kinematics, false);
       json& normals = out["hand"]["fingertip_normals"] = json::array();
-      for (Eigen::Index i = 0; i < kinematics.normals.cols(); ++i) normals.push_back(vector_json(kinematics.normals.col(i)));
+      for (Eigen::Index i = 0; i < kinematics.normals.cols(); ++i)
+        normals.push_back(vector_json(kinematics.normals.col(i)));
     }
     return out;
   };

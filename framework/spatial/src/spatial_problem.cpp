@@ -61,7 +61,8 @@ SpatialProblem::SpatialProblem(TriangleMesh mesh, FrictionModel friction, std::s
   }
   if (!(std::isfinite(friction.mu) && friction.mu >= 0.0 && friction.edges >= 3 && std::isfinite(friction.torsion) &&
         friction.torsion >= 0.0))
-    throw std::invalid_argument("SpatialProblem: friction needs a finite mu >= 0, at least 3 cone edges and a finite torsion >= 0");
+    throw std::invalid_argument(
+        "SpatialProblem: friction needs a finite mu >= 0, at least 3 cone edges and a finite torsion >= 0");
   torque_scale_ = surface_.points().colwise().norm().maxCoeff();
   if (!(torque_scale_ > 0.0)) throw std::invalid_argument("SpatialProblem: every vertex is at the origin");
   const auto m = static_cast<Eigen::Index>(wrenches_per_contact());

@@ -18,11 +18,11 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "reachgrasp/free_wrist.hpp"
-#include "reachgrasp/mesh_file.hpp"
 #include "reachgrasp/did_you_mean.hpp"
 #include "reachgrasp/fcl_convex.hpp"
 #include "reachgrasp/format.hpp"
+#include "reachgrasp/free_wrist.hpp"
+#include "reachgrasp/mesh_file.hpp"
 #include "spec_error.hpp"
 
 namespace reachgrasp::urdf_hand {
@@ -49,14 +49,26 @@ class CapturedLog final : public console_bridge::OutputHandler {
 
 // The files a hand reads: regular files (not a device or a pipe) of bounded size.
 constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
-// The sides of the prism an exact <cylinder> is (Spec::exact_cylinders): 0.5 % of its
-// radius beyond it at most.
-constexpr int kCylinderSides = 32;
 void check_file(const fs::path& file, std::uintmax_t limit, const std::string& what) {
   std::error_code error;
   if (!fs::is_regular_file(file, error)) throw SpecError("urdf", what + ": no such file, or not a regular file");
   if (const std::uintmax_t size = fs::file_size(file, error); error || size > limit)
     throw SpecError("urdf", what + ": more than the " + std::to_string(limit) + " bytes allowed");
+}
+
+// The corners of the prism of 32 sides round the z axis whose sides touch a cylinder of
+// `radius` and half-length `half` (Spec::exact_cylinders): it holds the cylinder, and
+// reaches at most 1 / cos(π / 32) - 1, 0.5 %, of its radius beyond it, between its sides.
+Eigen::Matrix3Xd cylinder_prism(double radius, double half) {
+  constexpr int kSides = 32;
+  Eigen::Matrix3Xd corners(3, 2 * kSides);
+  const double outer = radius / std::cos(std::numbers::pi / kSides);
+  for (int k = 0; k < kSides; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / kSides;
+    corners.col(2 * k) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), -half);
+    corners.col(2 * k + 1) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), half);
+  }
+  return corners;
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& file) {
@@ -108,7 +120,8 @@ std::vector<Coupling> coupling_table(const urdf::ModelInterface& model, const st
   for (std::size_t j = 0; j < names.size(); ++j) index[names[j]] = static_cast<int>(j);
   const auto joint_named = [&](const std::string& name, const std::string& key, const std::string& element) {
     const auto found = index.find(name);
-    if (found == index.end()) throw SpecError(key, element + "no such joint " + in_quotes(name) + did_you_mean(name, names));
+    if (found == index.end())
+      throw SpecError(key, element + "no such joint " + in_quotes(name) + did_you_mean(name, names));
     if (fixed[static_cast<std::size_t>(found->second)])
       throw SpecError(key, element + "joint " + in_quotes(name) + " is fixed");
     return found->second;
@@ -335,18 +348,9 @@ Model::Model(const Spec& spec)
             body.b = origin * Vector3d(0.0, 0.0, half);
             break;
           }
-          // The prism round its axis (z) whose sides touch the cylinder: it holds it, and
-          // reaches 1 / cos(π / sides) - 1 of its radius beyond it between the sides.
-          Eigen::Matrix3Xd corners(3, 2 * kCylinderSides);
-          const double outer = radius / std::cos(std::numbers::pi / kCylinderSides);
-          for (int k = 0; k < kCylinderSides; ++k) {
-            const double phi = 2.0 * std::numbers::pi * k / kCylinderSides;
-            corners.col(2 * k) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), -half);
-            corners.col(2 * k + 1) = Vector3d(outer * std::cos(phi), outer * std::sin(phi), half);
-          }
           spec_body.shape = BodyShape::convex;
           try {
-            spec_body.convex = FclConvexBody::hull_of(corners);
+            spec_body.convex = FclConvexBody::hull_of(cylinder_prism(radius, half));
           } catch (const std::invalid_argument& error) {
             throw SpecError("urdf", element + ": a cylinder that bounds no solid (" + error.what() + ")");
           }
@@ -370,11 +374,13 @@ Model::Model(const Spec& spec)
           spec_body.shape = BodyShape::convex;
           try {
             std::size_t hull_vertices = 0;
-            spec_body.convex = spec.hull_vertices ? FclConvexBody::holding_polytope_of(vertices, spec.hull_vertices, &hull_vertices)
-                                                  : FclConvexBody::hull_of(vertices);
+            spec_body.convex = spec.hull_vertices
+                                   ? FclConvexBody::holding_polytope_of(vertices, spec.hull_vertices, &hull_vertices)
+                                   : FclConvexBody::hull_of(vertices);
             if (spec.hull_vertices && hull_vertices > spec.hull_vertices)
-              held_.push_back("link " + in_quotes(link->name) + ", <collision> " + std::to_string(number) + ": its mesh's hull of " +
-                              std::to_string(hull_vertices) + " vertices is held by a polytope of " +
+              held_.push_back("link " + in_quotes(link->name) + ", <collision> " + std::to_string(number) +
+                              ": its mesh's hull of " + std::to_string(hull_vertices) +
+                              " vertices is held by a polytope of " +
                               std::to_string(spec_body.convex->vertices().size()) + " (hull_vertices)");
           } catch (const std::invalid_argument& error) {
             throw SpecError("urdf", element + ": collision mesh '" + mesh.filename + "' bounds no solid (" +
@@ -422,8 +428,8 @@ Model::Model(const Spec& spec)
 }
 
 // The variables (VARIABLE LAYOUT): the wrist, then the independent joints in the order the
-// chains meet them, then the contact angles; joints' couplings, frozen joints and bounds.
-// Whether each joint variable is an angle (postures give those in degrees).
+// chains meet them, then the contact angles; joints' couplings, frozen joints and bounds,
+// and whether each joint variable is an angle (postures give those in degrees).
 void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec, const std::string& where) {
   // Variables: the wrist, then the independent joints in the order the chains meet
   // them, then the contact angles. A coupled joint (the URDF's <mimic>, or the spec's
@@ -543,16 +549,19 @@ std::vector<std::string> Model::notes() const {
     out << "(" << v.x() + 0.0 << " " << v.y() + 0.0 << " " << v.z() + 0.0 << ")";  // + 0: no "-0"
     return out.str();
   };
-  const auto degrees = [](double rad) { return std::to_string(static_cast<long>(std::lround(rad * 180.0 / std::numbers::pi))); };
+  const auto degrees = [](double rad) {
+    return std::to_string(static_cast<long>(std::lround(rad * 180.0 / std::numbers::pi)));
+  };
   std::vector<std::string> notes;
   notes.push_back(file_ + ": " + std::to_string(links_.size()) + " links, " + std::to_string(joint_count_) +
-                  " joint variables" + (wrist_count_ ? ", a free wrist" : ", the wrist fixed") + "; lengths below in object units (" +
-                  format_number(scale_) + " per URDF unit)");
+                  " joint variables" + (wrist_count_ ? ", a free wrist" : ", the wrist fixed") +
+                  "; lengths below in object units (" + format_number(scale_) + " per URDF unit)");
   for (std::size_t f = 0; f < fingers_.size(); ++f) {
     const Fingertip& tip = fingers_[f];
-    std::string note = "finger " + finger_names_[f] + ": tip link " + in_quotes(links_[static_cast<std::size_t>(tip.link)].name) +
-                       ", its fingertip a sphere of radius " + format_number(tip.radius) + " centred at " +
-                       vector_text(tip.centre) + " in the link's frame, the contact along " + vector_text(tip.tip.normal);
+    std::string note = "finger " + finger_names_[f] + ": tip link " +
+                       in_quotes(links_[static_cast<std::size_t>(tip.link)].name) + ", its fingertip a sphere of radius " +
+                       format_number(tip.radius) + " centred at " + vector_text(tip.centre) +
+                       " in the link's frame, the contact along " + vector_text(tip.tip.normal);
     if (tip.tip.contact_angles)
       for (int k = 0; k < 2; ++k)
         note += std::string(k ? " and" : ", turned") + " about " + vector_text(tip.tip.angle_axes[k]) + " by [" +
