@@ -2,7 +2,7 @@
 #
 # Builds one plugin: a MODULE library named reachgrasp_<kind>_<name>, with hidden
 # symbols (only the descriptor and the factory are exported), linked to the framework
-# only. <kind> is one of hand, fc_test, sampler, ik. The loader finds a plugin by this
+# only. <kind> is one of hand, fc_test, sampler, ik, validator. The loader finds a plugin by this
 # file name, so the name in an experiment file is <name>.
 function(reachgrasp_add_plugin kind name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})

@@ -1,5 +1,5 @@
 # Every folder here with a CMakeLists.txt is one plugin: adding a plugin is adding a folder.
-foreach(kind hands fc_tests samplers ik)
+foreach(kind hands fc_tests samplers ik validators)
   file(GLOB plugin_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*")
   list(SORT plugin_dirs)
   foreach(dir ${plugin_dirs})

@@ -11,7 +11,7 @@ scripts/install-packages.sh g++ cmake make ccache \
   libeigen3-dev libqhull-dev nlohmann-json3-dev libsqlite3-dev \
   libglpk-dev libceres-dev libnlopt-cxx-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libfcl-dev libcgal-dev \
-  liburdfdom-dev libassimp-dev libkdl-parser-dev zlib1g-dev \
+  liburdfdom-dev libassimp-dev libkdl-parser-dev zlib1g-dev libmujoco-dev \
   libjs-three chromium \
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
 

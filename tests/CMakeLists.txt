@@ -85,6 +85,16 @@ add_test(NAME hostile_inputs
 set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 900)
 
 
+# The mujoco validator on found grasps and its controls (libmujoco-dev).
+if(TARGET reachgrasp_validator_mujoco AND TARGET reachgrasp_hand_urdf)
+  add_executable(validator_tests validator/mujoco_validator_test.cpp)
+  target_include_directories(validator_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/e2e")
+  target_link_libraries(validator_tests PRIVATE reachgrasp_app nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(validator_tests PRIVATE ${REACHGRASP_TEST_DEFINITIONS})
+  add_dependencies(validator_tests reachgrasp_cli reachgrasp_hand_urdf reachgrasp_validator_mujoco)
+  gtest_discover_tests(validator_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # The URDF hands against geometry of the test's own: KDL (kdl_parser: Debian
 # libkdl-parser-dev) for their kinematics, urdfdom for their collision elements.
 find_library(KDL_PARSER_LIBRARY kdl_parser)

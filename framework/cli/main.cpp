@@ -12,9 +12,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -31,6 +34,7 @@
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/experiment.hpp"
 #include "reachgrasp/figure.hpp"
+#include "reachgrasp/hold.hpp"
 #include "reachgrasp/output_directory.hpp"
 #include "reachgrasp/plugin_catalog.hpp"
 #include "reachgrasp/result.hpp"
@@ -112,6 +116,7 @@ StopToken interrupt_token() { return StopToken(&g_interrupt, StopToken::Clock::t
 const char* kUsage =
     "usage: reachgrasp run EXPERIMENT [--set section.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp check EXPERIMENT --contacts i,j,... [--set section.key=value]... [--plugin-path DIR]...\n"
+    "       reachgrasp validate RESULT.json [--set section.key=value]... [--plugin-path DIR]...\n"
     "       reachgrasp hand HAND.ini|EXPERIMENT [--set hand.key=value]... [--out DIR] [--plugin-path DIR]...\n"
     "       reachgrasp plugins [--plugin-path DIR]...\n"
     "       reachgrasp bench BENCH.ini [--out DIR] [--shard K/N] [--jobs J] [--plugin-path DIR]...\n"
@@ -139,10 +144,11 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
       "directory searched for plugins before REACHGRASP_PLUGIN_PATH and the installed ones (repeatable)");
   if (command != "plugins")
     options.add_options()("experiment", po::value(&line.experiment),
-                          command == "bench"  ? "the benchmark file"
-                          : command == "hand" ? "a hand file (hands/*/hand.ini) or an experiment file"
+                          command == "bench"      ? "the benchmark file"
+                          : command == "hand"     ? "a hand file (hands/*/hand.ini) or an experiment file"
+                          : command == "validate" ? "the result.json of a run that found a grasp"
                                               : "the experiment file (INI)");
-  if (command == "run" || command == "check" || command == "hand")
+  if (command == "run" || command == "check" || command == "hand" || command == "validate")
     options.add_options()("set", po::value(&line.overrides)->composing(),
                           "override a key: --set section.key=value (repeatable)");
   if (command == "run") options.add_options()("out", po::value(&line.out), "output directory (default out/<experiment name>)");
@@ -167,7 +173,10 @@ CommandLine parse(const std::string& command, const std::vector<std::string>& ar
   if (help) std::cout << kUsage << "\n" << options << "\n";
   else if (command != "plugins" && line.experiment.empty())
     throw InputError("reachgrasp " + command + ": missing " +
-                     (command == "bench" ? "BENCH" : command == "hand" ? "HAND.ini or EXPERIMENT" : "EXPERIMENT") +
+                     (command == "bench"      ? "BENCH"
+                      : command == "hand"     ? "HAND.ini or EXPERIMENT"
+                      : command == "validate" ? "RESULT.json"
+                                              : "EXPERIMENT") +
                      " file\n" + kUsage);
   else if (command == "check" && line.contacts.empty())
     throw InputError("reachgrasp check: missing --contacts i,j,...\n" + std::string(kUsage));
@@ -230,6 +239,15 @@ void print_warnings(const Experiment& experiment) {
   for (const std::string& warning : experiment.warnings) std::cerr << "warning: " << warning << "\n";
 }
 
+// "Validated (mujoco): held in 6 of 6 directions." or why it could not judge.
+std::string hold_summary(const std::string& validator, const HoldReport& report) {
+  if (report.status == HoldReport::Status::failed) return "Validation (" + validator + ") failed: " + report.message + ".";
+  std::size_t held = 0;
+  for (const HoldDirection& d : report.directions) held += d.held;
+  return "Validated (" + validator + "): " + to_string(report.status) + ", in " + std::to_string(held) + " of " +
+         std::to_string(report.directions.size()) + " directions.";
+}
+
 int run(const CommandLine& line) {
   const auto begin = std::chrono::steady_clock::now();
   const PluginLoader loader(plugin_path(line));
@@ -245,6 +263,11 @@ int run(const CommandLine& line) {
     const ProgressLine shown(progress);
     return run_search(experiment, &progress);
   }();
+  // A found grasp judged by the [validate] plugin.
+  std::optional<HoldReport> validation;
+  if (result.status == SearchStatus::found && experiment.validator)
+    if (const std::optional<HoldPlan> plan = plan_hold(experiment, result.grasp, result.ik.variables))
+      validation = validate_hold(experiment, *experiment.validator, *plan);
   std::vector<std::pair<std::string, std::string>> files;
   FigureOptions figure;
   figure.friction = experiment.problem->friction().mu;
@@ -252,8 +275,9 @@ int run(const CommandLine& line) {
   figure.title = fs::path(line.experiment).filename().string() + ": " + to_string(result.status);
   if (experiment.output.figure) files.emplace_back("figure.svg", render_figure_svg(*experiment.problem, result, figure));
   const double total_seconds = seconds_since(begin);
-  files.insert(files.begin(), {"result.json", result_json(experiment, result, {{"setup", setup_seconds},
-                                                                               {"total", total_seconds}})});
+  files.insert(files.begin(), {"result.json", result_json(experiment, result,
+                                                         {{"setup", setup_seconds}, {"total", total_seconds}},
+                                                         validation ? &*validation : nullptr)});
   // A 3-D object's page (three.js inlined), when three.js is at hand.
   std::string view_note;
   if (experiment.output.view && !experiment.problem->planar()) {
@@ -276,9 +300,43 @@ int run(const CommandLine& line) {
           << result.timing.back().seconds << " s, total " << total_seconds << " s. Wrote " << (out / "result.json").string()
           << (experiment.output.figure ? " and figure.svg" : "")
           << (files.back().first == "view.html" ? " and view.html" : "") << "." << view_note;
+  if (validation) summary << " " << hold_summary(experiment.validator->name(), *validation);
   std::cout << summary.str() << "\n";
   if (result.status == SearchStatus::interrupted) return interrupted_exit_code();
   return found ? kExitFound : kExitNotFound;
+}
+
+// Judges the grasp of a result.json by the experiment's [validate] plugin (mujoco where it
+// names none), loaded as the run was, and writes the judgement into the file.
+int validate(const CommandLine& line) {
+  const fs::path file = line.experiment;
+  std::ifstream in(file, std::ios::binary);
+  std::error_code error;
+  if (!fs::is_regular_file(file, error) || !in) throw InputError(file.string() + ": no such file, or not a regular file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const RecordedGrasp recorded = read_recorded_grasp(text, file.string());
+  std::vector<std::string> overrides = recorded.overrides;
+  overrides.insert(overrides.end(), line.overrides.begin(), line.overrides.end());
+  const PluginLoader loader(plugin_path(line));
+  Experiment experiment = load_experiment(recorded.experiment, overrides, loader, interrupt_token());
+  if (!experiment.validator) {
+    overrides.push_back("validate.plugin=mujoco");
+    experiment = load_experiment(recorded.experiment, overrides, loader, interrupt_token());
+  }
+  if (recorded.variables.size() != static_cast<Eigen::Index>(experiment.hand->variable_count()))
+    throw InputError(file.string() + ": grasp.variables has " + std::to_string(recorded.variables.size()) +
+                     " values, the hand of " + recorded.experiment + " " +
+                     std::to_string(experiment.hand->variable_count()));
+  check_contacts(recorded.grasp, experiment.hand->finger_count(), experiment.problem->size(), file.string());
+  const std::optional<HoldPlan> plan = plan_hold(experiment, recorded.grasp, recorded.variables);
+  if (!plan)
+    throw InputError(file.string() + ": " + recorded.experiment + ": a planar object, or a hand ('" +
+                     experiment.hand->name() + "') without the articulation a simulation needs");
+  const HoldReport report = validate_hold(experiment, *experiment.validator, *plan);
+  OutputDirectory output(file.parent_path().empty() ? fs::path(".") : file.parent_path(), {file.filename().string()});
+  output.commit({{file.filename().string(), with_validation(text, experiment.validator->name(), report)}});
+  std::cout << hold_summary(experiment.validator->name(), report) << " Wrote " << file.string() << ".\n";
+  return report.status == HoldReport::Status::held ? kExitFound : kExitNotFound;
 }
 
 int check(const CommandLine& line) {
@@ -418,7 +476,8 @@ int main(int argc, char** argv) {
       std::cout << "\n";
       return 0;
     }
-    if (command != "run" && command != "check" && command != "hand" && command != "plugins" && command != "bench")
+    if (command != "run" && command != "check" && command != "hand" && command != "plugins" && command != "bench" &&
+        command != "validate")
       throw InputError("reachgrasp: unknown command '" + command + "'\n" + kUsage);
     args.erase(args.begin());
     bool help = false;
@@ -426,6 +485,7 @@ int main(int argc, char** argv) {
     if (help) return 0;
     if (command == "run") return run(line);
     if (command == "check") return check(line);
+    if (command == "validate") return validate(line);
     if (command == "hand") return hand(line);
     if (command == "bench") {
       std::string command_line = "reachgrasp";

@@ -150,9 +150,10 @@ TEST(PaperExample2, TrapeziumIsGraspedAcrossItsLegsNearTheNarrowEnd) {
 
 TEST(ResultFile, HoldsEveryFieldTheDesignLists) {
   const json r = run_paper_example("ex1a_rectangle_open6.1").result;
-  for (const char* key : {"status", "object", "contact", "grasp", "search", "timing", "config"})
+  for (const char* key : {"status", "object", "contact", "grasp", "search", "timing", "config", "overrides"})
     EXPECT_TRUE(r.contains(key)) << key;
-  EXPECT_EQ(r["schema_version"], 6);
+  EXPECT_EQ(r["grasp"]["variables"].size(), 4u) << "the hand's q";
+  EXPECT_EQ(r["schema_version"], 7);
   EXPECT_EQ(r["object"]["dimension"], 2);  // a contour: [x, y] points and normals
   EXPECT_EQ(r["object"]["points"].size(), 200u);
   EXPECT_EQ(r["object"]["normals"].size(), 200u);

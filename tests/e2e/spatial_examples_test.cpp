@@ -54,7 +54,7 @@ TEST_P(SpatialExample, WalksToAGraspInsideTheCubesThatIsForceClosure) {
   ASSERT_EQ(run.command.exit_code, 0) << run.command.out << run.command.err;
   const json& r = run.result;
   ASSERT_EQ(r["status"], "found") << r["message"];
-  EXPECT_EQ(r["schema_version"], 6);
+  EXPECT_EQ(r["schema_version"], 7);
   ASSERT_EQ(r["object"]["dimension"], 3);
   const json& points = r["object"]["points"];
   EXPECT_EQ(r["object"]["normals"].size(), points.size());

@@ -5,6 +5,7 @@
 // grip T / γ; point contacts cannot, frictionless ones hold nothing across their normals.
 // Every answer is checked to balance the task and to lie in the friction cones, by the
 // test's own sums.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -95,6 +96,28 @@ TEST(LeastGrip, SoftFingersTwistAgainstATorqueAboutTheirLinePointContactsCannot)
   TaskWrench sideways;
   sideways << 0, 1.0, 0, 0, 0, 0;
   EXPECT_FALSE(least_grip(pair, Grasp{0, 1}, FrictionModel{0.0, 8, 1.0}, sideways).feasible) << "frictionless";
+}
+
+// The least squeeze (no task, every normal force at least F) of two opposed fingers is F
+// each straight along the normals; with a weight as well, both still press with F, which
+// carries it by friction where μ F ρ is enough, and more where it is not.
+TEST(LeastGrip, TheLeastSqueezePressesEveryFingerWithItsLeastNormalForce) {
+  const ContactSurface pair = opposed_pair();
+  const FrictionModel friction{0.5, 8, 1.0};
+  const GripForces squeeze = least_grip(pair, Grasp{0, 1}, friction, TaskWrench::Zero(), 3.0);
+  expect_balanced_and_in_cones(pair, squeeze, friction, TaskWrench::Zero());
+  EXPECT_NEAR(squeeze.grip, 6.0, 1e-9);
+  EXPECT_LT((squeeze.forces.col(0) - Vector3d(3, 0, 0)).norm(), 1e-9);
+  EXPECT_LT((squeeze.forces.col(1) - Vector3d(-3, 0, 0)).norm(), 1e-9);
+  TaskWrench task;
+  task << 0, 0, -0.981, 0, 0, 0;
+  for (const double least : {3.0, 0.2}) {
+    const GripForces g = least_grip(pair, Grasp{0, 1}, friction, task, least);
+    expect_balanced_and_in_cones(pair, g, friction, task);
+    const double free_grip = least_grip(pair, Grasp{0, 1}, friction, task).grip;  // W / (μ ρ) in all
+    EXPECT_NEAR(g.grip, std::max(2.0 * least, free_grip), 1e-9) << "least " << least;
+    for (Eigen::Index i = 0; i < 2; ++i) EXPECT_GE(g.forces.col(i).dot(pair.normal(static_cast<std::size_t>(i))), least - 1e-9);
+  }
 }
 
 TEST(LeastGrip, NoTaskNeedsNoGripAndBadInputIsRefused) {

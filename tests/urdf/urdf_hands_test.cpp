@@ -23,6 +23,7 @@
 #include <functional>
 #include <memory>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <tuple>
@@ -40,6 +41,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "command.hpp"
+#include "reachgrasp/grasp_motion.hpp"
 #include "sah_reference.hpp"
 #include "spatial_result.hpp"
 #include "urdf_hands.hpp"
@@ -617,6 +619,131 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
           wrist * kdl_link_frame(tree, *model, tips[f], joints, scale) * (scale * offsets[offsets.size() == 1 ? 0 : f]);
       const Vector3d got(centres[3 * f], centres[3 * f + 1], centres[3 * f + 2]);
       ASSERT_LT((got - expected).norm(), 1e-9) << tips[f] << " at trial " << trial;
+    }
+  }
+}
+
+// The articulation a simulator builds the hand from (Hand::articulation) against the test's
+// own composition of it and KDL: at 50 random configurations, every link frame composed
+// from the tree (parent · origin · joint motion, each joint's value its coupling of q) is
+// KDL's at the reported joints, and every collision body placed by its link's frame is
+// where body_poses puts it; every joint's limits and effort are the URDF's, each variable
+// has one actuated joint, and a coupled joint is its <mimic> or coupling of it.
+TEST_P(UrdfKinematics, TheArticulationComposesToKdlsFramesAndTheBodyPoses) {
+  const auto& [name, variant] = GetParam();
+  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
+                                                   : variant == "three" ? kAllegroThreeFingers
+                                                                        : std::map<std::string, std::string>{};
+  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
+  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
+  const std::map<std::string, std::string> keys = urdf_hand_keys(name, extra);
+  const std::string urdf_file = hand_directory(name) + "/" + keys.at("urdf");
+  const double scale = std::stod(keys.at("scale"));
+  KDL::Tree kdl;
+  ASSERT_TRUE(kdl_parser::treeFromFile(urdf_file, kdl));
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_file);
+  const std::optional<Articulation> tree = hand->articulation();
+  ASSERT_TRUE(tree);
+  std::map<std::size_t, int> actuated;  // variable -> actuated joints on it
+  for (const ArticulatedJoint& joint : tree->joints) {
+    const urdf::JointConstSharedPtr source = model->getJoint(joint.name);
+    ASSERT_TRUE(source) << joint.name;
+    if (source->type != urdf::Joint::CONTINUOUS) {
+      EXPECT_EQ(joint.lower, source->limits->lower) << joint.name;
+      EXPECT_EQ(joint.upper, source->limits->upper) << joint.name;
+    }
+    if (source->limits->effort > 0.0) EXPECT_EQ(joint.effort, source->limits->effort) << joint.name;
+    else EXPECT_TRUE(std::isinf(joint.effort)) << joint.name;
+    actuated[joint.variable] += joint.actuated;
+  }
+  for (const auto& [variable, count] : actuated) EXPECT_EQ(count, 1) << "variable " << variable;
+  const std::vector<CollisionBody> bodies = hand->collision_bodies();
+  Eigen::VectorXd lower, upper;
+  hand->variable_bounds(lower, upper);
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(lower.size());
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      const double lo = std::isfinite(lower[k]) ? lower[k] : (k < 3 ? -100.0 : -M_PI);
+      const double hi = std::isfinite(upper[k]) ? upper[k] : (k < 3 ? 100.0 : M_PI);
+      q[k] = lo + (hi - lo) * unit(random);
+    }
+    const HandConfiguration c = hand->describe(q);
+    std::map<std::string, double> joints;
+    for (std::size_t j = 0; j < c.joint_names.size(); ++j) joints[c.joint_names[j]] = c.joints[j];
+    for (std::size_t j = 0; j < c.coupled_joint_names.size(); ++j) joints[c.coupled_joint_names[j]] = c.coupled_joints[j];
+    BodyPoses poses;
+    hand->body_poses(q, poses, false);
+    std::vector<Eigen::Isometry3d> frames(tree->links.size());
+    for (std::size_t l = 0; l < tree->links.size(); ++l) {
+      const ArticulatedLink& link = tree->links[l];
+      Eigen::Isometry3d frame = link.parent < 0 ? Eigen::Isometry3d(*c.wrist)
+                                                : frames[static_cast<std::size_t>(link.parent)] * link.origin;
+      if (link.joint >= 0) {
+        const ArticulatedJoint& joint = tree->joints[static_cast<std::size_t>(link.joint)];
+        const double value = joint.multiplier * q[static_cast<Eigen::Index>(joint.variable)] + joint.offset;
+        ASSERT_NEAR(value, joints.at(joint.name), 1e-12) << joint.name;
+        if (joint.type == ArticulatedJoint::Type::revolute) frame = frame * Eigen::AngleAxisd(value, joint.axis);
+        else frame = frame * Eigen::Translation3d(joint.unit * value * joint.axis);
+      }
+      frames[l] = frame;
+      const Eigen::Isometry3d expected = Eigen::Isometry3d(*c.wrist) * kdl_link_frame(kdl, *model, link.name, joints, scale);
+      ASSERT_LT((frame.matrix() - expected.matrix()).norm(), 1e-9) << link.name << " at trial " << trial;
+      for (std::size_t k = 0; k < link.bodies.size(); ++k) {
+        const BodyPose& pose = poses.poses[link.bodies[k]];
+        EXPECT_LT((frame * link.body_a[k] - pose.a).norm(), 1e-9) << bodies[link.bodies[k]].name;
+        EXPECT_LT((frame * link.body_b[k] - pose.b).norm(), 1e-9) << bodies[link.bodies[k]].name;
+        if (bodies[link.bodies[k]].shape == BodyShape::box || bodies[link.bodies[k]].shape == BodyShape::convex)
+          EXPECT_LT((frame.linear() * link.body_rotation[k] - pose.rotation).norm(), 1e-9) << bodies[link.bodies[k]].name;
+      }
+    }
+  }
+}
+
+// joint_torques (grasp_motion.hpp) by virtual work, against finite differences of the
+// fingertips: the torque of each actuated joint holding fingertip forces f is
+// Σ f · ∂x / ∂q of its variable (N·mm per rad, so 10⁻³ of it in N·m; per URDF unit a
+// prismatic joint's, over its travel per unit), at 20 random configurations and forces.
+TEST_P(UrdfKinematics, JointTorquesAreTheVirtualWorkOfTheFingertipForces) {
+  const auto& [name, variant] = GetParam();
+  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
+                                                   : variant == "three" ? kAllegroThreeFingers
+                                                                        : std::map<std::string, std::string>{};
+  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
+  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
+  const std::optional<Articulation> tree = hand->articulation();
+  ASSERT_TRUE(tree);
+  Eigen::VectorXd lower, upper;
+  hand->variable_bounds(lower, upper);
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(lower.size());
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      const double lo = std::isfinite(lower[k]) ? lower[k] : -1.0, hi = std::isfinite(upper[k]) ? upper[k] : 1.0;
+      q[k] = lo + (hi - lo) * (0.1 + 0.8 * unit(random));  // away from the bounds: central differences
+    }
+    Eigen::Matrix3Xd forces(3, static_cast<Eigen::Index>(hand->finger_count()));
+    for (Eigen::Index i = 0; i < forces.size(); ++i) forces.data()[i] = 10.0 * unit(random) - 5.0;
+    const Eigen::VectorXd torques = joint_torques(*hand, *tree, q, forces);
+    for (std::size_t j = 0; j < tree->joints.size(); ++j) {
+      const ArticulatedJoint& joint = tree->joints[j];
+      if (!joint.actuated) {
+        EXPECT_EQ(torques[static_cast<Eigen::Index>(j)], 0.0);
+        continue;
+      }
+      const double h = 1e-6;
+      Eigen::VectorXd a = q, b = q;
+      a[static_cast<Eigen::Index>(joint.variable)] -= h;
+      b[static_cast<Eigen::Index>(joint.variable)] += h;
+      FingertipKinematics ka, kb;
+      hand->forward_kinematics(a, ka, false);
+      hand->forward_kinematics(b, kb, false);
+      const double work = ((kb.positions - ka.positions).array() * forces.array()).sum() / (2 * h);  // N·mm per unit
+      const double expected =
+          joint.type == ArticulatedJoint::Type::revolute ? 1e-3 * work : work / joint.unit;
+      EXPECT_NEAR(torques[static_cast<Eigen::Index>(j)], expected, 1e-5 * (1.0 + std::abs(expected))) << joint.name;
     }
   }
 }

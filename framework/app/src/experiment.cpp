@@ -34,8 +34,8 @@ namespace {
 
 using text::trim;
 
-const std::array<const char*, 10> kSections = {"object", "contact", "environment", "hand",   "fc_test",
-                                               "sampler", "ik",     "search",      "task",   "output"};
+const std::array<const char*, 11> kSections = {"object", "contact", "environment", "hand",     "fc_test", "sampler",
+                                               "ik",     "search",  "task",        "validate", "output"};
 
 bool is_section(const std::string& name) {
   return std::find(kSections.begin(), kSections.end(), name) != kSections.end();
@@ -98,7 +98,8 @@ void apply_override(const std::string& text, std::vector<RawEntry>& entries) {
 }
 
 bool is_plugin_section(const std::string& section) {
-  return section == "hand" || section == "fc_test" || section == "sampler" || section == "ik";
+  return section == "hand" || section == "fc_test" || section == "sampler" || section == "ik" ||
+         section == "validate";
 }
 
 // Directories of the keys read from include files, by section (PluginContext).
@@ -549,13 +550,26 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     po::options_description options("[task]");
     options.add_options()
         ("mass", option(&experiment.task.mass), "the object's mass (kg, >= 0): a found grasp's least grip against its weight in each of +-x, +-y, +-z")
-        ("gravity", option(&experiment.task.gravity), "gravity's acceleration (m/s^2, >= 0)");
+        ("gravity", option(&experiment.task.gravity), "gravity's acceleration (m/s^2, >= 0)")
+        ("squeeze", option(&experiment.task.squeeze), "the squeeze's least normal force at each contact, in weights over mu (> 0)")
+        ("stiffness", option(&experiment.task.stiffness), "the hand's servo gain at each revolute joint (N m/rad, > 0)")
+        ("slide_stiffness", option(&experiment.task.slide_stiffness), "... at each prismatic joint (N/m, > 0)")
+        ("pregrasp", option(&experiment.task.pregrasp), "the pregrasp: each fingertip opened this far back from its contact (mm, >= 0)");
     store_section("task", options, entries, config);
+    for (const auto& [key, value] : {std::pair{"squeeze", experiment.task.squeeze},
+                                     {"stiffness", experiment.task.stiffness},
+                                     {"slide_stiffness", experiment.task.slide_stiffness}})
+      require(std::isfinite(value) && value > 0.0, config, name, "task", key, "a finite number > 0");
+    require(std::isfinite(experiment.task.pregrasp) && experiment.task.pregrasp >= 0.0, config, name, "task",
+            "pregrasp", "a finite distance >= 0 (mm)");
     require(std::isfinite(experiment.task.mass) && experiment.task.mass >= 0.0, config, name, "task", "mass",
             "a finite mass >= 0 (kg)");
     require(std::isfinite(experiment.task.gravity) && experiment.task.gravity >= 0.0, config, name, "task", "gravity",
             "a finite acceleration >= 0 (m/s^2)");
   }
+  // [validate]: no validator without the section; mujoco where it names no plugin.
+  if (std::any_of(entries.begin(), entries.end(), [](const RawEntry& e) { return e.section == "validate"; }))
+    experiment.validator = configure_plugin<Validator>("validate", "mujoco", entries, name, includes, loader, config);
   // [output]
   {
     po::options_description options("[output]");

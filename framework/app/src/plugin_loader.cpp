@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 
 const std::string kPrefix = "libreachgrasp_";
 const std::string kSuffix = ".so";
-const std::vector<std::string> kKinds = {"hand", "fc_test", "sampler", "ik"};
+const std::vector<std::string> kKinds = {"hand", "fc_test", "sampler", "ik", "validator"};
 
 using Factory = std::unique_ptr<Plugin>();
 

@@ -11,9 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "reachgrasp/convex_body.hpp"
+#include "reachgrasp/error.hpp"
 #include "reachgrasp/fc_test.hpp"
 #include "reachgrasp/format.hpp"
 #include "reachgrasp/grip.hpp"
+#include "reachgrasp/hold.hpp"
 #include "reachgrasp/mesh.hpp"
 #include "reachgrasp/reachability.hpp"
 
@@ -79,30 +81,66 @@ json hand_json(const HandConfiguration& hand) {
 
 // A found 3-D grasp's least grip against the task's weight in each of ±x, ±y, ±z
 // (least_grip: forces in N on the object, torsion in N·mm about each inward normal).
-json grip_json(const GraspProblem& problem, const Grasp& grasp, const TaskOptions& task) {
-  const double weight = task.mass * task.gravity;
+// With a plan, each direction's joint torques (torque_json) too.
+json grip_json(const GraspProblem& problem, const Grasp& grasp, const TaskOptions& task, const Hand& hand,
+               const HoldPlan* plan) {
+  const double weight = task.weight();
   json out = {{"mass", task.mass}, {"weight", weight}};
   json& directions = out["directions"] = json::array();
   double worst = 0.0;
   bool all = true;
-  for (int axis = 0; axis < 3; ++axis)
-    for (const double sign : {1.0, -1.0}) {
-      TaskWrench load = TaskWrench::Zero();
-      load[axis] = sign * weight;
-      const GripForces g = least_grip(problem.surface(), grasp, problem.friction(), load);
-      json entry = {{"load", vector_json(load.head<3>())}, {"feasible", g.feasible}};
-      if (g.feasible) {
-        entry["grip"] = g.grip;
-        json& forces = entry["forces"] = json::array();
-        for (Eigen::Index i = 0; i < g.forces.cols(); ++i) forces.push_back(vector_json(g.forces.col(i)));
-        entry["torsion"] = vector_json(g.torsion);
-        worst = std::max(worst, g.grip);
+  for (const auto& [load, g] : weight_grips(problem.surface(), grasp, problem.friction(), weight)) {
+    json entry = {{"load", vector_json(load.head<3>())}, {"feasible", g.feasible}};
+    if (g.feasible) {
+      entry["grip"] = g.grip;
+      json& forces = entry["forces"] = json::array();
+      for (Eigen::Index i = 0; i < g.forces.cols(); ++i) forces.push_back(vector_json(g.forces.col(i)));
+      entry["torsion"] = vector_json(g.torsion);
+      if (plan) {
+        const Eigen::VectorXd torques = joint_torques(hand, plan->tree, plan->motion.grasp, g.forces);
+        bool within = true;
+        for (std::size_t j = 0; j < plan->tree.joints.size(); ++j)
+          within = within && std::abs(torques[static_cast<Eigen::Index>(j)]) <= plan->tree.joints[j].effort;
+        entry["torques"] = vector_json(torques);
+        entry["within_effort"] = within;
       }
-      all = all && g.feasible;
-      directions.push_back(std::move(entry));
+      worst = std::max(worst, g.grip);
     }
+    all = all && g.feasible;
+    directions.push_back(std::move(entry));
+  }
   out["grip"] = all ? json(worst) : json(nullptr);  // the least grip that holds every direction
   return out;
+}
+
+// The grasp as a motion: the configurations of the pregrasp and the squeeze as grasp.hand
+// reports joints, how far each fingertip presses and retreats, and the tree's joints (the
+// order of the grip's torques) with their efforts.
+json motion_json(const Hand& hand, const TaskOptions& task, const HoldPlan& plan) {
+  const GraspMotion& motion = plan.motion;
+  const auto joints_of = [&](const Eigen::VectorXd& q) {
+    const HandConfiguration c = hand.describe(q);
+    return json{{"variables", vector_json(q)}, {"joints", c.joints}, {"coupled_joints", c.coupled_joints}};
+  };
+  json joints = json::array();
+  bool within = true;
+  for (std::size_t j = 0; j < plan.tree.joints.size(); ++j) {
+    const ArticulatedJoint& joint = plan.tree.joints[j];
+    joints.push_back({{"name", joint.name}, {"actuated", joint.actuated}, {"effort", number(joint.effort)}});
+    within = within && std::abs(motion.torques[static_cast<Eigen::Index>(j)]) <= joint.effort;
+  }
+  json forces = json::array();
+  for (Eigen::Index i = 0; i < motion.forces.cols(); ++i) forces.push_back(vector_json(motion.forces.col(i)));
+  return {{"pregrasp_distance", task.pregrasp},
+          {"pregrasp", joints_of(motion.pregrasp)},
+          {"retreat", motion.retreat},
+          {"squeeze", joints_of(motion.squeeze)},
+          {"squeeze_feasible", motion.feasible},
+          {"squeeze_forces", forces},
+          {"squeeze_torques", vector_json(motion.torques)},
+          {"squeeze_within_effort", within},
+          {"pressing", motion.pressing},
+          {"joints", joints}};
 }
 
 json ik_json(const IkResult& ik) {
@@ -177,6 +215,15 @@ json typed_value(const std::string& text, ConfigEntry::Type type) {
   return text;
 }
 
+// The --set overrides of the run ("section.key=value"), from which `validate` loads the
+// experiment again as it ran.
+std::vector<std::string> overrides_of(const Experiment& experiment) {
+  std::vector<std::string> out;
+  for (const ConfigEntry& entry : experiment.config)
+    if (entry.origin.rfind("--set ", 0) == 0) out.push_back(entry.origin.substr(6));
+  return out;
+}
+
 json config_json(const Experiment& experiment) {
   json out = json::object();
   for (const ConfigEntry& entry : experiment.config) out[entry.section][entry.key] = typed_value(entry.value, entry.type);
@@ -208,8 +255,47 @@ std::string config_value_json(const std::string& value, ConfigEntry::Type type) 
   return dump_json(typed_value(value, type));
 }
 
+std::string validation_json(const std::string& validator, const HoldReport& report) {
+  json directions = json::array();
+  for (const HoldDirection& d : report.directions)
+    directions.push_back({{"name", d.name}, {"load", vector_json(d.load)}, {"held", d.held},
+                          {"shift", number(d.shift)}, {"turn", number(d.turn)},
+                          {"penetration", number(d.penetration)}});
+  return dump_json({{"plugin", validator}, {"status", to_string(report.status)}, {"message", report.message},
+                    {"scene", report.scene}, {"start_penetration", number(report.start_penetration)},
+                    {"directions", directions}});
+}
+
+RecordedGrasp read_recorded_grasp(const std::string& text, const std::string& where) {
+  const json doc = json::parse(text, nullptr, false);
+  const auto fail = [&](const std::string& why) { throw InputError(where + ": " + why); };
+  if (doc.is_discarded() || !doc.is_object()) fail("not a JSON document");
+  const json* version = doc.contains("schema_version") ? &doc["schema_version"] : nullptr;
+  if (!version || !version->is_number_integer() || version->get<int>() < 7)
+    fail("not a result.json of schema_version 7 or later (written by reachgrasp run)");
+  if (doc.value("status", "") != "found") fail("status is not found: there is no grasp to validate");
+  RecordedGrasp out;
+  try {
+    out.experiment = doc.at("experiment").get<std::string>();
+    out.overrides = doc.at("overrides").get<std::vector<std::string>>();
+    out.grasp = Grasp(doc.at("grasp").at("contacts").get<std::vector<std::size_t>>());
+    const std::vector<double> q = doc.at("grasp").at("variables").get<std::vector<double>>();
+    out.variables = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+  } catch (const json::exception& error) {
+    fail(std::string("experiment, overrides, grasp.contacts or grasp.variables missing or malformed (") +
+         error.what() + ")");
+  }
+  return out;
+}
+
+std::string with_validation(const std::string& text, const std::string& validator, const HoldReport& report) {
+  json doc = json::parse(text);
+  doc["validation"] = json::parse(validation_json(validator, report));
+  return dump_json(doc, 1) + "\n";
+}
+
 std::string result_json(const Experiment& experiment, const SearchResult& result,
-                        const std::vector<PhaseTiming>& timing) {
+                        const std::vector<PhaseTiming>& timing, const HoldReport* validation) {
   const GraspProblem& problem = *experiment.problem;
   json doc;
   doc["schema_version"] = kResultSchemaVersion;
@@ -279,7 +365,11 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
     grasp["force_closure"] = result.quality.status == FcStatus::force_closure;
     grasp["ik"] = ik_json(result.ik);
     grasp["hand"] = hand_json(result.hand);
-    if (!problem.planar()) grasp["grip"] = grip_json(problem, result.grasp, experiment.task);
+    grasp["variables"] = vector_json(result.ik.variables);
+    const std::optional<HoldPlan> plan = plan_hold(experiment, result.grasp, result.ik.variables);
+    if (plan) grasp["motion"] = motion_json(*experiment.hand, experiment.task, *plan);
+    if (!problem.planar())
+      grasp["grip"] = grip_json(problem, result.grasp, experiment.task, *experiment.hand, plan ? &*plan : nullptr);
   } else {
     doc["grasp"] = nullptr;
   }
@@ -309,6 +399,9 @@ std::string result_json(const Experiment& experiment, const SearchResult& result
   for (const PhaseTiming& phase : result.timing) times[phase.phase] = phase.seconds;
   for (const PhaseTiming& phase : timing) times[phase.phase] = phase.seconds;
   doc["config"] = config_json(experiment);
+  doc["overrides"] = overrides_of(experiment);
+  if (validation && experiment.validator)
+    doc["validation"] = json::parse(validation_json(experiment.validator->name(), *validation));
   return dump_json(doc, 1) + "\n";
 }
 

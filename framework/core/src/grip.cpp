@@ -17,7 +17,7 @@ struct ProblemDeleter {
 }  // namespace
 
 GripForces least_grip(const ContactSurface& surface, const Grasp& grasp, const FrictionModel& friction,
-                      const TaskWrench& task) {
+                      const TaskWrench& task, double min_normal) {
   if (surface.is_contour()) throw std::invalid_argument("least_grip: a contour's grasps are planar");
   const auto n = static_cast<Eigen::Index>(grasp.size());
   const auto m = static_cast<Eigen::Index>(friction.wrenches_per_contact(surface));
@@ -35,8 +35,11 @@ GripForces least_grip(const ContactSurface& surface, const Grasp& grasp, const F
   // min Σ normal_part λ  subject to  W λ = −task, λ >= 0.
   std::unique_ptr<glp_prob, ProblemDeleter> lp(glp_create_prob());
   glp_set_obj_dir(lp.get(), GLP_MIN);
-  glp_add_rows(lp.get(), 6);
+  // Rows 1..6 the balance, 7.. each contact's normal force (with min_normal > 0).
+  const int pressed = min_normal > 0.0 ? static_cast<int>(n) : 0;
+  glp_add_rows(lp.get(), 6 + pressed);
   for (int r = 1; r <= 6; ++r) glp_set_row_bnds(lp.get(), r, GLP_FX, -task[r - 1], -task[r - 1]);
+  for (int r = 7; r <= 6 + pressed; ++r) glp_set_row_bnds(lp.get(), r, GLP_LO, min_normal, 0.0);
   const auto columns = static_cast<int>(wrenches.cols());
   glp_add_cols(lp.get(), columns);
   std::vector<int> rows = {0}, cols = {0};
@@ -50,6 +53,11 @@ GripForces least_grip(const ContactSurface& surface, const Grasp& grasp, const F
         cols.push_back(c);
         values.push_back(value);
       }
+    if (pressed) {
+      rows.push_back(7 + (c - 1) / static_cast<int>(m));
+      cols.push_back(c);
+      values.push_back(normal_part[c - 1]);
+    }
   }
   glp_load_matrix(lp.get(), static_cast<int>(values.size()) - 1, rows.data(), cols.data(), values.data());
   glp_smcp parameters;
@@ -69,6 +77,18 @@ GripForces least_grip(const ContactSurface& surface, const Grasp& grasp, const F
       out.forces.col(i) += lambda * wrenches.col(m * i + j).head<3>();
       if (friction.soft() && j >= static_cast<Eigen::Index>(friction.edges))
         out.torsion[i] += (j == static_cast<Eigen::Index>(friction.edges) ? 1.0 : -1.0) * friction.torsion * lambda;
+    }
+  return out;
+}
+
+std::vector<DirectedGrip> weight_grips(const ContactSurface& surface, const Grasp& grasp,
+                                       const FrictionModel& friction, double weight) {
+  std::vector<DirectedGrip> out;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double sign : {1.0, -1.0}) {
+      TaskWrench load = TaskWrench::Zero();
+      load[axis] = sign * weight;
+      out.push_back({load, least_grip(surface, grasp, friction, load)});
     }
   return out;
 }

@@ -239,6 +239,29 @@ void Hand::body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobi
                std::to_string(variable_count()));
 }
 
+std::optional<Articulation> Hand::articulation() const {
+  std::optional<Articulation> tree = guarded(*this, "articulation", [&] { return do_articulation(); });
+  if (!tree) return tree;
+  const std::size_t bodies = collision_bodies().size(), variables = variable_count();
+  std::vector<int> held(bodies, 0);
+  for (std::size_t l = 0; l < tree->links.size(); ++l) {
+    const ArticulatedLink& link = tree->links[l];
+    const bool sized = link.body_a.size() == link.bodies.size() && link.body_b.size() == link.bodies.size() &&
+                       link.body_rotation.size() == link.bodies.size();
+    if ((l == 0) != (link.parent < 0) || link.parent >= static_cast<int>(l) || !sized ||
+        link.joint >= static_cast<int>(tree->joints.size()) || (l == 0 && link.joint >= 0))
+      broken(*this, "articulation", "link '" + link.name + "': not after its parent, or its bodies unposed");
+    for (const std::size_t b : link.bodies)
+      if (b >= bodies || held[b]++) broken(*this, "articulation", "link '" + link.name + "' holds no body or one twice");
+  }
+  if (std::count(held.begin(), held.end(), 1) != static_cast<std::ptrdiff_t>(bodies))
+    broken(*this, "articulation", "a collision body is on no link");
+  for (const ArticulatedJoint& joint : tree->joints)
+    if (joint.variable >= variables || !(joint.lower <= joint.upper) || !(joint.effort >= 0.0))
+      broken(*this, "articulation", "joint '" + joint.name + "': no variable of the hand, or bad limits");
+  return tree;
+}
+
 void Hand::do_body_poses(const Eigen::VectorXd&, BodyPoses&, bool) const {
   throw std::logic_error("the hand has no collision bodies");
 }

@@ -212,6 +212,7 @@ class UrdfHand final : public reachgrasp::Hand {
   void do_body_poses(const Eigen::VectorXd& q, reachgrasp::BodyPoses& out, bool with_jacobian) const override {
     model().body_poses(q, out, with_jacobian);
   }
+  std::optional<reachgrasp::Articulation> do_articulation() const override { return model().articulation(); }
 
  private:
   const reachgrasp::urdf_hand::Model& model() const {

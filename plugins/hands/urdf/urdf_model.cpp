@@ -210,6 +210,10 @@ Model::Model(const Spec& spec)
           throw SpecError("urdf", where + "joint " + in_quotes(parent->name) +
                                       ": type not supported (revolute, continuous, prismatic and fixed are)");
       }
+      const bool bounded = parent->type != urdf::Joint::CONTINUOUS && parent->limits;
+      joint.lower = bounded ? parent->limits->lower : -std::numeric_limits<double>::infinity();
+      joint.upper = bounded ? parent->limits->upper : std::numeric_limits<double>::infinity();
+      if (parent->limits && parent->limits->effort > 0.0) joint.effort = parent->limits->effort;
       if (joint.type != JointType::fixed) {
         if (!(joint.axis.norm() > 1e-12) || !joint.axis.allFinite())
           throw SpecError("urdf", where + "joint " + in_quotes(parent->name) + ": <axis> is zero");
@@ -447,21 +451,14 @@ void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec
     couplings = coupling_table(model, spec.couplings, names, fixed, angle, where);
   }
   std::vector<double> lower, upper;
-  const auto limits_of = [&](const Joint& joint, double& low, double& high) {
-    const urdf::JointConstSharedPtr& source = model.joints_.at(joint.name);
-    const bool bounded = source->type != urdf::Joint::CONTINUOUS && source->limits;
-    low = bounded ? source->limits->lower : -std::numeric_limits<double>::infinity();
-    high = bounded ? source->limits->upper : std::numeric_limits<double>::infinity();
-  };
   const auto variable_of = [&](int master) {
     Joint& joint = joints_[static_cast<std::size_t>(master)];
     if (joint.variable < 0) {
       joint.variable = static_cast<int>(wrist_count_ + variable_names_.size());
       variable_names_.push_back(joint.name);
       variable_is_angle_.push_back(joint.type == JointType::revolute);
-      lower.emplace_back();
-      upper.emplace_back();
-      limits_of(joint, lower.back(), upper.back());
+      lower.push_back(joint.lower);
+      upper.push_back(joint.upper);
     }
     return joint.variable;
   };
@@ -497,9 +494,7 @@ void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec
       drive(j);
       continue;
     }
-    double low = 0.0, high = 0.0;
-    limits_of(joint, low, high);
-    const double value = std::clamp(0.0, low, high);
+    const double value = std::clamp(0.0, joint.lower, joint.upper);
     frozen_.emplace_back(joint.name, value);
     joint.origin = joint.origin * (joint.type == JointType::revolute
                                        ? Eigen::Isometry3d(Eigen::AngleAxisd(value, joint.axis))
@@ -512,8 +507,7 @@ void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec
   // limits whatever the solver does within the variables' bounds.
   for (const std::size_t j : coupled_) {
     const Joint& joint = joints_[j];
-    double low = 0.0, high = 0.0;
-    limits_of(joint, low, high);
+    const double low = joint.lower, high = joint.upper;
     const auto v = static_cast<std::size_t>(joint.variable) - wrist_count_;
     if (joint.multiplier != 0.0) {
       double a = (low - joint.offset) / joint.multiplier, b = (high - joint.offset) / joint.multiplier;
@@ -530,6 +524,48 @@ void Model::assign_variables(const urdf::ModelInterface& model, const Spec& spec
   joint_lower_ = Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<Index>(lower.size()));
   joint_upper_ = Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<Index>(upper.size()));
   variable_count_ = wrist_count_ + joint_count_ + (contact_angles_ ? 2 * fingers_.size() : 0);
+}
+
+Articulation Model::articulation() const {
+  Articulation tree;
+  for (std::size_t v = 0; v < wrist_count_; ++v) tree.wrist_variables.push_back(v);
+  for (std::size_t v = wrist_count_ + joint_count_; v < variable_count_; ++v) tree.wrist_variables.push_back(v);
+  for (const Link& from : links_) {
+    ArticulatedLink link;
+    link.name = from.name;
+    if (from.parent_joint >= 0) {
+      const Joint& joint = joints_[static_cast<std::size_t>(from.parent_joint)];
+      link.parent = joint.parent;
+      link.origin = joint.origin;
+      if (joint.type != JointType::fixed) {
+        ArticulatedJoint out;
+        out.name = joint.name;
+        out.type = joint.type == JointType::revolute ? ArticulatedJoint::Type::revolute
+                                                     : ArticulatedJoint::Type::prismatic;
+        out.axis = joint.axis;
+        out.unit = joint.type == JointType::revolute ? 1.0 : scale_;
+        out.lower = joint.lower;
+        out.upper = joint.upper;
+        out.effort = joint.effort;
+        out.variable = static_cast<std::size_t>(joint.variable);
+        out.multiplier = joint.multiplier;
+        out.offset = joint.offset;
+        out.actuated = std::find(coupled_.begin(), coupled_.end(),
+                                 static_cast<std::size_t>(from.parent_joint)) == coupled_.end();
+        link.joint = static_cast<int>(tree.joints.size());
+        tree.joints.push_back(std::move(out));
+      }
+    }
+    tree.links.push_back(std::move(link));
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    ArticulatedLink& link = tree.links[static_cast<std::size_t>(bodies_[b].link)];
+    link.bodies.push_back(b);
+    link.body_a.push_back(bodies_[b].a);
+    link.body_b.push_back(bodies_[b].b);
+    link.body_rotation.push_back(bodies_[b].rotation);
+  }
+  return tree;
 }
 
 std::vector<std::string> Model::variable_names() const {

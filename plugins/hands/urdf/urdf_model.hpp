@@ -22,6 +22,7 @@
 // no contact angles: u = d). For the SAH (d = x, a1 = y, a2 = z) this is sah.md's
 // "rotate −90° about x, about z by tip1, +90° about x, about z by tip2".
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -94,6 +95,7 @@ class Model {
 
   void forward_kinematics(const Eigen::VectorXd& q, FingertipKinematics& out, bool with_jacobian) const;
   const std::vector<CollisionBody>& collision_bodies() const { return body_specs_; }
+  Articulation articulation() const;
   void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
   HandConfiguration describe(const Eigen::VectorXd& q) const;
   // The postures (spec's, or derived: mid-range and 15 configurations spread over the
@@ -111,6 +113,9 @@ class Model {
     Eigen::Vector3d axis;          // unit, joint frame
     int variable = -1;             // the q entry driving it (-1: fixed)
     double multiplier = 1.0, offset = 0.0;  // value = multiplier q[variable] + offset
+    // Its own limits (rad, URDF units; infinite: continuous or unstated) and effort
+    // (N·m, N; infinite: unstated).
+    double lower = 0.0, upper = 0.0, effort = std::numeric_limits<double>::infinity();
   };
   struct Link {
     std::string name;

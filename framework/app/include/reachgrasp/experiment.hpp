@@ -19,6 +19,7 @@
 #include "reachgrasp/problem.hpp"
 #include "reachgrasp/sampler.hpp"
 #include "reachgrasp/search.hpp"
+#include "reachgrasp/validator.hpp"
 
 namespace reachgrasp {
 
@@ -28,6 +29,16 @@ namespace reachgrasp {
 struct TaskOptions {
   double mass = 0.1;      // kg, >= 0
   double gravity = 9.81;  // m/s², >= 0: the weight m g is in N, its torques in N·mm
+  // The grasp as a motion (plan_motion): the squeeze's least normal force at every contact
+  // as a multiple of the weight over μ (of the weight where μ = 0), the hand's servo
+  // stiffness it is planned for (and simulated with), and how far the pregrasp holds each
+  // fingertip out (object units).
+  double squeeze = 2.0;            // > 0
+  double stiffness = 5.0;          // N·m/rad, > 0
+  double slide_stiffness = 5000.0;  // N/m, > 0
+  double pregrasp = 20.0;          // >= 0
+
+  double weight() const { return mass * gravity; }
 };
 
 struct OutputOptions {
@@ -82,6 +93,7 @@ struct Experiment {
   PluginPtr<ForceClosureTest> fc_test;
   PluginPtr<BoxSampler> sampler;
   PluginPtr<IkSolver> ik;
+  PluginPtr<Validator> validator;  // [validate] plugin: judges a found grasp; null without one
   std::vector<ConfigEntry> config;  // every key of every section, in section order
 
   // "FILE:LINE: [section] key = value" for messages about a key, or "FILE: [section] key".

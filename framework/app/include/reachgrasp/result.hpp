@@ -27,12 +27,34 @@ namespace reachgrasp {
 // it, one sentence each). 6: contact.torsion (soft fingers' γ, 3-D objects), a found 3-D
 // grasp's grip (the least grip against the [task] weight in ±x, ±y, ±z), and
 // search.assignments (distinct, tried).
-inline constexpr int kResultSchemaVersion = 6;
+// 7: a found 3-D grasp with an articulated hand: grasp.variables (q), grasp.motion
+// (pregrasp, squeeze, press, retreat, joints), joint torques in grip.directions;
+// "overrides" (the --set list); "validation" where [validate] names a plugin.
+inline constexpr int kResultSchemaVersion = 7;
 
 // The result.json document of a run (pretty-printed, keys sorted, deterministic for
 // the same input apart from "timing"). `timing` is added to the search's own phases.
+// `validation`: a [validate] plugin's judgement of the grasp, written as "validation"
+// (validation_json).
 std::string result_json(const Experiment& experiment, const SearchResult& result,
-                        const std::vector<PhaseTiming>& timing);
+                        const std::vector<PhaseTiming>& timing, const HoldReport* validation = nullptr);
+// What `reachgrasp validate` needs of a result.json: the experiment as it ran (its file and
+// --set overrides) and the grasp found (contacts in finger order, the hand's q).
+struct RecordedGrasp {
+  std::string experiment;
+  std::vector<std::string> overrides;
+  Grasp grasp;
+  Eigen::VectorXd variables;
+};
+// InputError naming `where` (the file) for a document that is not a result.json with a
+// found grasp of schema 7 or later.
+RecordedGrasp read_recorded_grasp(const std::string& text, const std::string& where);
+// The result.json text with "validation" set (validation_json), pretty-printed as written.
+std::string with_validation(const std::string& text, const std::string& validator, const HoldReport& report);
+
+// result.json's "validation" (one-line JSON): the plugin, status (held, dropped, failed),
+// message, and per direction its name, load (N), held, shift (mm) and turn (degrees).
+std::string validation_json(const std::string& validator, const HoldReport& report);
 
 // The effective configuration as one-line JSON: {"section": {"key": "value", ...}, ...},
 // every key of every section, defaults included (result.json's "config").

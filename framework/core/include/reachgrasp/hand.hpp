@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "reachgrasp/articulation.hpp"
 #include "reachgrasp/contact_surface.hpp"
 #include "reachgrasp/grasp.hpp"
 #include "reachgrasp/plugin.hpp"
@@ -143,6 +144,9 @@ class Hand : public Plugin {
   // The poses of collision_bodies() at q (size variable_count(), within bounds); with the
   // Jacobian (6 rows a body) on request.
   void body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
+  // The kinematic tree under the bodies, for a simulator (articulation.hpp), or none. Its
+  // links' bodies are collision_bodies(), each once; its joints' variables entries of q.
+  std::optional<Articulation> articulation() const;
 
  protected:
   virtual std::size_t do_finger_count() const = 0;
@@ -170,6 +174,8 @@ class Hand : public Plugin {
   virtual std::vector<CollisionBody> do_collision_bodies() const { return {}; }
   // Default: throws std::logic_error (a hand without bodies).
   virtual void do_body_poses(const Eigen::VectorXd& q, BodyPoses& out, bool with_jacobian) const;
+  // Default: none.
+  virtual std::optional<Articulation> do_articulation() const { return std::nullopt; }
 };
 
 }  // namespace reachgrasp

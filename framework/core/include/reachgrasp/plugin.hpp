@@ -26,12 +26,13 @@ namespace reachgrasp {
 // 8: ReachWorkspace holds the bodies' bounding spheres.
 // 9: MultiStartIkSolver::LocalResult carries the grade of a local solve that has one.
 // 10: FclConvexBody (reachgrasp_spatial) holds its polytope for the depths of meeting shapes.
-inline constexpr std::uint32_t kPluginAbiVersion = 10;
+// 11: Hand::do_articulation (the kinematic tree for a simulator); the validator kind.
+inline constexpr std::uint32_t kPluginAbiVersion = 11;
 
 // Plain data exported by every plugin library as the symbol `reachgrasp_plugin_descriptor`.
 struct PluginDescriptor {
   std::uint32_t abi_version;
-  const char* kind;     // "hand" | "fc_test" | "sampler" | "ik"
+  const char* kind;     // "hand" | "fc_test" | "sampler" | "ik" | "validator"
   const char* name;     // the name an experiment file selects it by: [hand] plugin = NAME
   const char* summary;  // one line
 };
