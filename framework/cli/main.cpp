@@ -406,7 +406,7 @@ int plugins(const CommandLine& line) {
   std::vector<std::string> refused;
   for (const PluginDescription& plugin : describe_plugins(loader, &refused)) {
     const PluginInfo& info = plugin.info;
-    std::cout << "\n[" << info.kind << "] plugin = " << info.name << "\n  " << info.summary << "\n  library: "
+    std::cout << "\n[" << plugin_section(info.kind) << "] plugin = " << info.name << "\n  " << info.summary << "\n  library: "
               << info.file.string() << "\n";
     if (!plugin.capabilities.empty()) std::cout << "  capabilities: " << plugin.capabilities << "\n";
     if (plugin.options.empty()) std::cout << "  options: none\n";

@@ -106,7 +106,9 @@ def test_plugins_are_those_the_command_lists():
     listed = reachgrasp.plugins()
     command = run_command("plugins")
     assert command.returncode == 0, command.stderr
-    assert [(p.kind, p.name) for p in listed] == re.findall(r"^\[(\w+)\] plugin = (\S+)$", command.stdout, re.M)
+    section = {"validator": "validate"}  # the command shows each plugin as its section
+    assert [(section.get(p.kind, p.kind), p.name) for p in listed] == re.findall(
+        r"^\[(\w+)\] plugin = (\S+)$", command.stdout, re.M)
     for plugin in listed:
         assert f"  {plugin.description}\n  library: {plugin.library}\n" in command.stdout
         assert not plugin.capabilities or f"  capabilities: {plugin.capabilities}\n" in command.stdout

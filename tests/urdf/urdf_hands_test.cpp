@@ -564,16 +564,39 @@ TEST(UrdfMimic, ACoupledJointWithTighterLimitsThanItsMasterKeepsThemInEveryGrasp
 // three-fingered Allegro too), every fingertip sphere centre the plugin reports is KDL's
 // tip link frame, at the reported wrist, joints and coupled joints, times the tip offset;
 // and every coupled joint is its coupling of its master.
-class UrdfKinematics : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+class UrdfKinematics : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {
+ protected:
+  // The hand of the parameter (a hand of hands/, and its variant), and its keys.
+  PluginPtr<Hand> load(std::map<std::string, std::string>* keys = nullptr) const {
+    const auto& [name, variant] = GetParam();
+    const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
+                                                     : variant == "three" ? kAllegroThreeFingers
+                                                                          : std::map<std::string, std::string>{};
+    if (keys) *keys = urdf_hand_keys(name, extra);
+    return load_urdf_hand(loader_, name, extra);
+  }
+  // A configuration drawn uniformly within the hand's bounds, `inset` of each range from
+  // its ends (an unbounded wrist translation within ±100 mm, a rotation within ±π).
+  static Eigen::VectorXd random_configuration(const Hand& hand, std::mt19937_64& random, double inset = 0.0) {
+    Eigen::VectorXd lower, upper;
+    hand.variable_bounds(lower, upper);
+    std::uniform_real_distribution<double> unit(inset, 1.0 - inset);
+    Eigen::VectorXd q(lower.size());
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      const double lo = std::isfinite(lower[k]) ? lower[k] : (k < 3 ? -100.0 : -M_PI);
+      const double hi = std::isfinite(upper[k]) ? upper[k] : (k < 3 ? 100.0 : M_PI);
+      q[k] = lo + (hi - lo) * unit(random);
+    }
+    return q;
+  }
+
+  const PluginLoader loader_{{REACHGRASP_PLUGIN_DIR}};
+};
 
 TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
-  const auto& [name, variant] = GetParam();
-  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
-                                                   : variant == "three" ? kAllegroThreeFingers
-                                                                        : std::map<std::string, std::string>{};
-  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
-  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
-  const std::map<std::string, std::string> keys = urdf_hand_keys(name, extra);
+  std::map<std::string, std::string> keys;
+  const PluginPtr<Hand> hand = load(&keys);
+  const std::string& name = std::get<0>(GetParam());
   const std::string urdf_file = hand_directory(name) + "/" + keys.at("urdf");
   const double scale = std::stod(keys.at("scale"));
   std::vector<std::string> tips;
@@ -591,17 +614,9 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
   for (const auto& [joint_name, joint] : model->joints_)
     if (joint->mimic) couplings[joint_name] = {joint->mimic->joint_name, joint->mimic->multiplier, joint->mimic->offset};
   for (const auto& [joint_name, c] : couplings_of(keys.count("couple") ? keys.at("couple") : "")) couplings[joint_name] = c;
-  Eigen::VectorXd lower, upper;
-  hand->variable_bounds(lower, upper);
   std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 100; ++trial) {
-    Eigen::VectorXd q(lower.size());
-    for (Eigen::Index k = 0; k < q.size(); ++k) {
-      const double lo = std::isfinite(lower[k]) ? lower[k] : (k < 3 ? -100.0 : -M_PI);
-      const double hi = std::isfinite(upper[k]) ? upper[k] : (k < 3 ? 100.0 : M_PI);
-      q[k] = lo + (hi - lo) * unit(random);
-    }
+    const Eigen::VectorXd q = random_configuration(*hand, random);
     const HandConfiguration c = hand->describe(q);
     std::map<std::string, double> joints;
     for (std::size_t j = 0; j < c.joint_names.size(); ++j) joints[c.joint_names[j]] = c.joints[j];
@@ -630,13 +645,9 @@ TEST_P(UrdfKinematics, FingertipCentresAreKdlsAt100Configurations) {
 // where body_poses puts it; every joint's limits and effort are the URDF's, each variable
 // has one actuated joint, and a coupled joint is its <mimic> or coupling of it.
 TEST_P(UrdfKinematics, TheArticulationComposesToKdlsFramesAndTheBodyPoses) {
-  const auto& [name, variant] = GetParam();
-  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
-                                                   : variant == "three" ? kAllegroThreeFingers
-                                                                        : std::map<std::string, std::string>{};
-  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
-  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
-  const std::map<std::string, std::string> keys = urdf_hand_keys(name, extra);
+  std::map<std::string, std::string> keys;
+  const PluginPtr<Hand> hand = load(&keys);
+  const std::string& name = std::get<0>(GetParam());
   const std::string urdf_file = hand_directory(name) + "/" + keys.at("urdf");
   const double scale = std::stod(keys.at("scale"));
   KDL::Tree kdl;
@@ -658,17 +669,9 @@ TEST_P(UrdfKinematics, TheArticulationComposesToKdlsFramesAndTheBodyPoses) {
   }
   for (const auto& [variable, count] : actuated) EXPECT_EQ(count, 1) << "variable " << variable;
   const std::vector<CollisionBody> bodies = hand->collision_bodies();
-  Eigen::VectorXd lower, upper;
-  hand->variable_bounds(lower, upper);
   std::mt19937_64 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q(lower.size());
-    for (Eigen::Index k = 0; k < q.size(); ++k) {
-      const double lo = std::isfinite(lower[k]) ? lower[k] : (k < 3 ? -100.0 : -M_PI);
-      const double hi = std::isfinite(upper[k]) ? upper[k] : (k < 3 ? 100.0 : M_PI);
-      q[k] = lo + (hi - lo) * unit(random);
-    }
+    const Eigen::VectorXd q = random_configuration(*hand, random);
     const HandConfiguration c = hand->describe(q);
     std::map<std::string, double> joints;
     for (std::size_t j = 0; j < c.joint_names.size(); ++j) joints[c.joint_names[j]] = c.joints[j];
@@ -706,24 +709,13 @@ TEST_P(UrdfKinematics, TheArticulationComposesToKdlsFramesAndTheBodyPoses) {
 // Σ f · ∂x / ∂q of its variable (N·mm per rad, so 10⁻³ of it in N·m; per URDF unit a
 // prismatic joint's, over its travel per unit), at 20 random configurations and forces.
 TEST_P(UrdfKinematics, JointTorquesAreTheVirtualWorkOfTheFingertipForces) {
-  const auto& [name, variant] = GetParam();
-  const std::map<std::string, std::string> extra = variant == "bh8"     ? kBh8Coupling
-                                                   : variant == "three" ? kAllegroThreeFingers
-                                                                        : std::map<std::string, std::string>{};
-  const PluginLoader loader{{REACHGRASP_PLUGIN_DIR}};
-  const PluginPtr<Hand> hand = load_urdf_hand(loader, name, extra);
+  const PluginPtr<Hand> hand = load();
   const std::optional<Articulation> tree = hand->articulation();
   ASSERT_TRUE(tree);
-  Eigen::VectorXd lower, upper;
-  hand->variable_bounds(lower, upper);
   std::mt19937_64 random(13);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    Eigen::VectorXd q(lower.size());
-    for (Eigen::Index k = 0; k < q.size(); ++k) {
-      const double lo = std::isfinite(lower[k]) ? lower[k] : -1.0, hi = std::isfinite(upper[k]) ? upper[k] : 1.0;
-      q[k] = lo + (hi - lo) * (0.1 + 0.8 * unit(random));  // away from the bounds: central differences
-    }
+    const Eigen::VectorXd q = random_configuration(*hand, random, 0.1);  // away from the bounds: central differences
     Eigen::Matrix3Xd forces(3, static_cast<Eigen::Index>(hand->finger_count()));
     for (Eigen::Index i = 0; i < forces.size(); ++i) forces.data()[i] = 10.0 * unit(random) - 5.0;
     const Eigen::VectorXd torques = joint_torques(*hand, *tree, q, forces);

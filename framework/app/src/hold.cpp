@@ -49,7 +49,7 @@ HoldReport validate_hold(const Experiment& experiment, const Validator& validato
   grasp.load = experiment.task.weight();
   grasp.stiffness = experiment.task.stiffness;
   grasp.slide_stiffness = experiment.task.slide_stiffness;
-  return validator.validate(grasp);
+  return validator.judge(grasp);
 }
 
 }  // namespace reachgrasp

@@ -16,7 +16,7 @@ const char* to_string(HoldReport::Status status) {
   return "unknown";
 }
 
-HoldReport Validator::validate(const HoldCase& grasp) const {
+HoldReport Validator::judge(const HoldCase& grasp) const {
   HoldReport report;
   if (!grasp.hand || !grasp.mesh || grasp.tree.links.empty()) {
     report.message = "no hand articulation or object mesh to simulate";
@@ -29,7 +29,7 @@ HoldReport Validator::validate(const HoldCase& grasp) const {
     return report;
   }
   try {
-    report = do_validate(grasp);
+    report = do_judge(grasp);
   } catch (const std::exception& error) {
     report = {};
     report.message = std::string("validator '") + name() + "': " + error.what();

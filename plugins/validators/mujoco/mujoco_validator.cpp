@@ -103,7 +103,15 @@ class MujocoValidator final : public Validator {
   }
 
  protected:
-  HoldReport do_validate(const HoldCase& grasp) const override {
+  std::optional<OptionProblem> validate() const override {
+    if (std::optional<OptionProblem> problem = Plugin::validate()) return problem;
+    if (contact_time_ < 2.0 * timestep_)
+      return OptionProblem{"contact_time", "expected at least 2 timesteps (" + std::to_string(2.0 * timestep_) +
+                                               " s): MuJoCo's contacts are unstable below"};
+    return std::nullopt;
+  }
+
+  HoldReport do_judge(const HoldCase& grasp) const override {
     HoldReport report;
     parse_directions(directions_, &report.directions);
     // While the object is within the thresholds, a point of it at radius r from its centre
@@ -166,7 +174,7 @@ class MujocoValidator final : public Validator {
       direction.turn = turn;
       direction.held = direction.shift < max_shift_ && direction.turn < max_turn_;
     }
-    report.status = HoldReport::Status::held;  // Validator::validate judges the directions
+    report.status = HoldReport::Status::held;  // Validator::judge weighs the directions
     return report;
   }
 

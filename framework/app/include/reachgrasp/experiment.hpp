@@ -131,6 +131,10 @@ std::optional<OptionProblem> configure_plugin_options(Plugin& plugin, const std:
 // Runs the search of an experiment (DESIGN §1.6) with its object and plugins.
 SearchResult run_search(const Experiment& experiment, SearchProgress* progress = nullptr);
 
+// The experiment file's section of a plugin kind: the kind's name, but [validate] for a
+// validator.
+inline std::string plugin_section(const std::string& kind) { return kind == Validator::kKind ? "validate" : kind; }
+
 // Parses contact indices "i,j,..." (non-negative integers); InputError naming `where`.
 Grasp parse_contacts(const std::string& text, const std::string& where);
 

@@ -59,10 +59,10 @@ class Validator : public Plugin {
   // The outcome in every direction the plugin loads; held when the object stays in all.
   // A case it cannot simulate (a hand without articulation, a simulation that goes
   // unstable) is status failed with the reason, never an exception.
-  HoldReport validate(const HoldCase& grasp) const;
+  HoldReport judge(const HoldCase& grasp) const;
 
  protected:
-  virtual HoldReport do_validate(const HoldCase& grasp) const = 0;
+  virtual HoldReport do_judge(const HoldCase& grasp) const = 0;
 };
 
 }  // namespace reachgrasp
