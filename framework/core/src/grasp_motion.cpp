@@ -68,8 +68,14 @@ Eigen::VectorXd move_fingertips(const Hand& hand, const std::vector<Index>& vari
   return q;
 }
 
-// The stiffness of joint j (per unit of its value: N·m/rad, or N per unit of a prismatic
-// joint's value) and its torque over it.
+// A joint's generalised force (N·mm per unit of its value, as Jᵀ f of forces in N and
+// lengths in mm gives it) per N·m of torque (revolute) or N of force (prismatic).
+double generalised_per_torque(const ArticulatedJoint& joint) {
+  return joint.type == ArticulatedJoint::Type::revolute ? 1e3 : joint.unit;
+}
+
+// A joint's servo stiffness per unit of its value (N·m/rad, or N per unit of a prismatic
+// joint's value: its travel is `unit` mm a unit).
 double servo_gain(const ArticulatedJoint& joint, const MotionOptions& options) {
   return joint.type == ArticulatedJoint::Type::revolute ? options.stiffness
                                                         : options.slide_stiffness * 1e-3 * joint.unit;
@@ -82,14 +88,15 @@ GraspMotion plan_motion(const Hand& hand, const Articulation& tree, const Eigen:
                         const MotionOptions& options) {
   const ContactTargets targets = contact_targets(surface, grasp);
   const Index n = targets.normals.cols();
+  const std::vector<Index> variables = joint_variables(tree);
   GraspMotion motion;
   motion.grasp = motion.squeeze = q;
-  motion.pregrasp = move_fingertips(hand, joint_variables(tree), q, targets.normals, -options.pregrasp);
+  motion.pregrasp = move_fingertips(hand, variables, q, targets.normals, -options.pregrasp);
   FingertipKinematics at_pregrasp, at_grasp;
   hand.forward_kinematics(motion.pregrasp, at_pregrasp, false);
   hand.forward_kinematics(q, at_grasp, true);
-  for (Index i = 0; i < n; ++i)
-    motion.retreat.push_back(targets.normals.col(i).dot(at_pregrasp.positions.col(i) - at_grasp.positions.col(i)) * -1.0);
+  for (Index i = 0; i < n; ++i)  // how far back along the inward normal
+    motion.retreat.push_back(targets.normals.col(i).dot(at_grasp.positions.col(i) - at_pregrasp.positions.col(i)));
 
   // The squeeze's forces within a shrunk cone where they can (kSqueezeFriction of μ): the
   // least internal force lies on the cones' edges, where any disturbance slips.
@@ -109,7 +116,6 @@ GraspMotion plan_motion(const Hand& hand, const Articulation& tree, const Eigen:
   // that best make them.
   Eigen::VectorXd lower, upper;
   hand.variable_bounds(lower, upper);
-  const std::vector<Index> variables = joint_variables(tree);
   {
     Eigen::MatrixXd jacobian(3 * n, static_cast<Index>(variables.size()));
     for (std::size_t k = 0; k < variables.size(); ++k)
@@ -128,8 +134,7 @@ GraspMotion plan_motion(const Hand& hand, const Articulation& tree, const Eigen:
     const auto v = static_cast<Index>(joint.variable);
     const double gain = servo_gain(joint, options);
     motion.squeeze[v] = std::clamp(touching[v] + motion.torques[static_cast<Index>(j)] / gain, lower[v], upper[v]);
-    const double torque = gain * (motion.squeeze[v] - touching[v]);
-    held[v] = joint.type == ArticulatedJoint::Type::revolute ? 1e3 * torque : torque * joint.unit;
+    held[v] = gain * (motion.squeeze[v] - touching[v]) * generalised_per_torque(joint);
   }
   const Eigen::VectorXd given = damped_solve(at_grasp.position_jacobian.transpose(), held);
   for (Index i = 0; i < n; ++i) {
@@ -149,8 +154,7 @@ Eigen::VectorXd joint_torques(const Hand& hand, const Articulation& tree, const 
   for (std::size_t j = 0; j < tree.joints.size(); ++j) {
     const ArticulatedJoint& joint = tree.joints[j];
     if (!joint.actuated) continue;
-    const double value = generalised[static_cast<Index>(joint.variable)];
-    torques[static_cast<Index>(j)] = joint.type == ArticulatedJoint::Type::revolute ? 1e-3 * value : value / joint.unit;
+    torques[static_cast<Index>(j)] = generalised[static_cast<Index>(joint.variable)] / generalised_per_torque(joint);
   }
   return torques;
 }

@@ -37,11 +37,6 @@ std::string frame(const Eigen::Vector3d& translation, const Eigen::Matrix3d& rot
          "\"";
 }
 
-// The simulation value of a joint value (rad, or m) per unit of the articulation's.
-double sim_unit(const ArticulatedJoint& joint) {
-  return joint.type == ArticulatedJoint::Type::revolute ? 1.0 : kMetre * joint.unit;
-}
-
 class Scene {
  public:
   Scene(const HoldCase& grasp, double timestep, double contact_time, double reach) : grasp_(grasp), reach_(reach) {
@@ -51,7 +46,7 @@ class Scene {
          << "\" gravity=\"0 0 0\" cone=\"elliptic\" integrator=\"implicit\" impratio=\"10\"/>\n"
          << "<size nconmax=\"1000\" njmax=\"5000\"/>\n"
          << "<default><geom condim=\"" << (soft ? 4 : 3) << "\" friction=\"" << grasp.friction << " "
-         << (soft ? kMetre * grasp.torsion : 0.0) << " 0\"" << " solref=\"" << contact_time << " 1\"/></default>\n";
+         << (soft ? kMetre * grasp.torsion : 0.0) << " 0\" solref=\"" << contact_time << " 1\"/></default>\n";
     hand_geoms();
     object_geoms();
     xml_ << "<asset>\n" << assets_.str() << "</asset>\n<worldbody>\n";
@@ -287,6 +282,10 @@ std::vector<std::vector<std::uint32_t>> flat_patches(const TriangleMesh& mesh) {
 }
 
 std::string joint_name(std::size_t j) { return "j" + std::to_string(j); }
+
+double sim_unit(const ArticulatedJoint& joint) {
+  return joint.type == ArticulatedJoint::Type::revolute ? 1.0 : kMetre * joint.unit;
+}
 
 bool is_convex(const TriangleMesh& mesh) {
   const double size = (mesh.vertices.rowwise().maxCoeff() - mesh.vertices.rowwise().minCoeff()).norm();

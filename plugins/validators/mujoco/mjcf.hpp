@@ -26,6 +26,8 @@ std::vector<std::vector<std::uint32_t>> flat_patches(const TriangleMesh& mesh);
 // The name of joint j of the articulation, of its servo, and of the object's body, in the scene.
 std::string joint_name(std::size_t j);
 inline constexpr const char* kObjectBody = "object";
+// A joint's value in the scene (rad, or m) per unit of the articulation's.
+double sim_unit(const ArticulatedJoint& joint);
 
 // The scene as MJCF text, its servos of the case's stiffness; timestep and the contacts'
 // time constant (MuJoCo's solref, critically damped) in s. A shell keeps only the pieces

@@ -185,9 +185,8 @@ class MujocoValidator final : public Validator {
     mj_resetData(&model, &data);
     for (std::size_t j = 0; j < grasp.tree.joints.size(); ++j) {
       const ArticulatedJoint& joint = grasp.tree.joints[j];
-      const double unit = joint.type == ArticulatedJoint::Type::revolute ? 1.0 : 1e-3 * joint.unit;
       const auto value = [&](const Eigen::VectorXd& q) {
-        return unit * (joint.multiplier * q[static_cast<Eigen::Index>(joint.variable)] + joint.offset);
+        return sim_unit(joint) * (joint.multiplier * q[static_cast<Eigen::Index>(joint.variable)] + joint.offset);
       };
       const int id = mj_name2id(&model, mjOBJ_JOINT, joint_name(j).c_str());
       const bool open = targets_ == "open";
