@@ -263,11 +263,7 @@ int run(const CommandLine& line) {
     const ProgressLine shown(progress);
     return run_search(experiment, &progress);
   }();
-  // A found grasp judged by the [validate] plugin.
-  std::optional<HoldReport> validation;
-  if (result.status == SearchStatus::found && experiment.validator)
-    if (const std::optional<HoldPlan> plan = plan_hold(experiment, result.grasp, result.ik.variables))
-      validation = validate_hold(experiment, *experiment.validator, *plan);
+  const std::optional<HoldReport> validation = validate_found(experiment, result);
   std::vector<std::pair<std::string, std::string>> files;
   FigureOptions figure;
   figure.friction = experiment.problem->friction().mu;

@@ -19,6 +19,7 @@
 
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/experiment.hpp"
+#include "reachgrasp/hold.hpp"
 #include "reachgrasp/plugin_catalog.hpp"
 #include "reachgrasp/result.hpp"
 
@@ -84,13 +85,16 @@ class LoadedExperiment {
     });
   }
 
-  // The result.json of a search, its timing.total the loading's and the search's.
+  // The result.json of a search (with the [validate] plugin's judgement of a found grasp),
+  // its timing.total the loading's and the search's.
   std::string run() {
     return interruptible(*interrupt_, [this] {
       const auto begin = std::chrono::steady_clock::now();
       const SearchResult result = run_search(*experiment_);
+      const std::optional<HoldReport> validation = validate_found(*experiment_, result);
       return result_json(*experiment_, result,
-                         {{"setup", setup_seconds_}, {"total", setup_seconds_ + seconds_since(begin)}});
+                         {{"setup", setup_seconds_}, {"total", setup_seconds_ + seconds_since(begin)}},
+                         validation ? &*validation : nullptr);
     });
   }
 

@@ -102,6 +102,15 @@ def test_an_override_changes_the_configuration_and_the_outcome(tmp_path):
     assert plain(result.search) == expected["search"]
 
 
+def test_a_run_with_a_validator_returns_its_judgement_as_the_command_writes_it(tmp_path):
+    gripper = SOURCE / "experiments" / "3d" / "box_gripper.ini"
+    result = reachgrasp.load_experiment(gripper, {"validate.plugin": "mujoco"}).run()
+    assert result.validation.status == "held"
+    assert [d.name for d in result.validation.directions] == ["+x", "-x", "+y", "-y", "+z", "-z"]
+    expected = written_result(gripper, tmp_path, "--set", "validate.plugin=mujoco")
+    assert plain(result.validation) == expected["validation"]
+
+
 def test_plugins_are_those_the_command_lists():
     listed = reachgrasp.plugins()
     command = run_command("plugins")

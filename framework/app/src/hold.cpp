@@ -52,4 +52,11 @@ HoldReport validate_hold(const Experiment& experiment, const Validator& validato
   return validator.judge(grasp);
 }
 
+std::optional<HoldReport> validate_found(const Experiment& experiment, const SearchResult& result) {
+  if (result.status != SearchStatus::found || !experiment.validator) return std::nullopt;
+  const std::optional<HoldPlan> plan = plan_hold(experiment, result.grasp, result.ik.variables);
+  if (!plan) return std::nullopt;
+  return validate_hold(experiment, *experiment.validator, *plan);
+}
+
 }  // namespace reachgrasp

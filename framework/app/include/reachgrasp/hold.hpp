@@ -23,4 +23,8 @@ std::optional<HoldPlan> plan_hold(const Experiment& experiment, const Grasp& gra
 // The validator's judgement of the plan, the object and [task] as the experiment has them.
 HoldReport validate_hold(const Experiment& experiment, const Validator& validator, const HoldPlan& plan);
 
+// The [validate] plugin's judgement of a search's found grasp; none without the plugin, a
+// grasp, or a plan (plan_hold).
+std::optional<HoldReport> validate_found(const Experiment& experiment, const SearchResult& result);
+
 }  // namespace reachgrasp
