@@ -11,7 +11,7 @@ from command import EX1A, run_command
 # The columns of `runs` (README, "Benchmarks").
 RUN_COLUMNS = ["cell", "run", "seed", "experiment", "combination", "config", "status", "termination", "icrs", "evaluations",
                "ik_solves", "fc_calls", "cost", "epsilon", "seconds_total", "seconds_setup", "seconds_search",
-               "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost"]
+               "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost", "hold"]
 
 
 @pytest.fixture(scope="module")

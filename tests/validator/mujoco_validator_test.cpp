@@ -99,6 +99,25 @@ TEST(Validate, WithoutFrictionTheGraspDropsTheObject) {
   EXPECT_EQ(v.result.at("validation").at("status"), "dropped") << v.result.at("validation").dump();
 }
 
+// bench records each found grasp's judgement (runs.hold) and the summary its hold rate:
+// all of the squeezed grasps, none of the open hands'.
+TEST(Validate, BenchGivesTheHoldRateOfEachCombination) {
+  const std::filesystem::path dir = scratch_directory("validate_bench");
+  std::ofstream(dir / "bench.ini") << "experiment = " << experiment_file("box_barrett")
+                                   << "\nseeds = 1\nwarmup = 0\nvalidate.plugin = mujoco\nvalidate.targets = squeeze open\n";
+  const CommandResult r = run_command({"bench", (dir / "bench.ini").string(), "--out", (dir / "out").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto line_of = [&](const std::string& start) {
+    const auto at = r.out.find("\nbox_barrett  " + start);
+    return at == std::string::npos ? std::string() : r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+  };
+  EXPECT_NE(r.out.find("found  held"), std::string::npos) << r.out;
+  EXPECT_NE(line_of("validate.plugin=mujoco validate.targets=squeeze").find("  100%  100%"), std::string::npos)
+      << r.out;
+  EXPECT_NE(line_of("validate.plugin=mujoco validate.targets=open").find("  100%    0%"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Validate, RefusesAFileThatIsNoResultWithAGrasp) {
   const std::filesystem::path dir = scratch_directory("validate_refused");
   std::ofstream(dir / "result.json") << R"({"schema_version": 7, "status": "not_found"})";

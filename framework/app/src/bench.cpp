@@ -22,6 +22,7 @@
 #include "bench_summary.hpp"
 #include "reachgrasp/error.hpp"
 #include "reachgrasp/experiment.hpp"
+#include "reachgrasp/hold.hpp"
 #include "reachgrasp/options.hpp"
 #include "reachgrasp/output_directory.hpp"
 #include "reachgrasp/result.hpp"
@@ -199,6 +200,8 @@ std::size_t run_cells(const BenchSpec& spec, const BenchOptions& options, std::s
                     result.has_grasp ? finite_or_null(result.quality.epsilon) : Value(nullptr), total, setup,
                     timing(result, "search"), timing(result, "start_selection"), timing(result, "icrs"),
                     timing(result, "sampling"), timing(result, "cost")});
+        const std::optional<HoldReport> judged = validate_found(experiment, result);
+        row.push_back(judged ? Value(std::string(to_string(judged->status))) : Value(nullptr));
       } catch (const Interrupted&) {
         return;  // not a finished run
       } catch (const std::exception& error) {

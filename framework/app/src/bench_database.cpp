@@ -22,6 +22,7 @@ CREATE TABLE runs(
   cost REAL, epsilon REAL,        -- of the reported grasp (NULL without one)
   seconds_total REAL, seconds_setup REAL, seconds_search REAL, seconds_start_selection REAL,
   seconds_icrs REAL, seconds_sampling REAL, seconds_cost REAL,
+  hold TEXT,                      -- the [validate] plugin's judgement of a found grasp: held | dropped | failed (NULL: none)
   PRIMARY KEY (cell, run));
 CREATE TABLE skipped(
   cell INTEGER PRIMARY KEY, experiment TEXT NOT NULL, combination TEXT NOT NULL,
@@ -31,7 +32,7 @@ CREATE TABLE skipped(
 const std::vector<std::string> kRunColumns = {
     "cell", "run", "seed", "experiment", "combination", "config", "status", "termination", "icrs", "evaluations",
     "ik_solves", "fc_calls", "cost", "epsilon", "seconds_total", "seconds_setup", "seconds_search",
-    "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost"};
+    "seconds_start_selection", "seconds_icrs", "seconds_sampling", "seconds_cost", "hold"};
 
 Database::Database(const std::filesystem::path& file, bool create)
     : file_(file),

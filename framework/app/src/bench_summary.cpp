@@ -54,7 +54,7 @@ Spread spread_of(const std::vector<double>& values) {
 struct Group {
   Group(std::string experiment_, std::string label_) : experiment(std::move(experiment_)), label(std::move(label_)) {}
   std::string experiment, label;  // label: the combination, or the key's value
-  std::size_t runs = 0, found = 0;
+  std::size_t runs = 0, found = 0, judged = 0, held = 0;  // judged: found grasps a validator judged
   std::vector<double> times, evaluations;
   Spread time() const { return spread_of(times); }
   double success() const { return runs ? static_cast<double>(found) / static_cast<double>(runs) : 0.0; }
@@ -82,12 +82,16 @@ Summary summarise(Database& db) {
   std::map<std::pair<std::string, std::string>, std::size_t> combination_at;
   std::map<std::string, std::size_t> key_at;
   std::map<std::pair<std::string, std::string>, std::size_t> alternative_at;  // (key, experiment + value)
-  for (const Row& run : db.query("SELECT experiment, combination, status, seconds_total, evaluations FROM runs "
+  for (const Row& run : db.query("SELECT experiment, combination, status, seconds_total, evaluations, hold FROM runs "
                                  "ORDER BY cell, run")) {
     const std::string experiment = as_text(run[0]), combination = as_text(run[1]);
     const auto add = [&](Group& group) {
       ++group.runs;
       group.found += as_text(run[2]) == "found";
+      if (const std::string hold = as_text(run[5]); !hold.empty()) {
+        ++group.judged;
+        group.held += hold == "held";
+      }
       // An error has neither (NULL).
       if (const double t = as_double(run[3]); std::isfinite(t)) group.times.push_back(t);
       if (const double e = as_double(run[4]); std::isfinite(e)) group.evaluations.push_back(e);
@@ -191,6 +195,10 @@ std::vector<std::string> cells_of(const Group& g, const std::map<std::string, do
   const Spread t = g.time(), e = spread_of(g.evaluations);
   std::vector<std::string> cells = {g.experiment, g.label.empty() ? "-" : g.label, std::to_string(g.runs),
                                     std::to_string(std::lround(100.0 * g.success())) + "%",
+                                    // Of the found grasps a validator judged ([validate]): the hold rate.
+                                    g.judged ? std::to_string(std::lround(100.0 * static_cast<double>(g.held) /
+                                                                          static_cast<double>(g.judged))) + "%"
+                                             : "-",
                                     three_digits(t.median) + " [" + three_digits(t.q1) + ", " + three_digits(t.q3) + "]",
                                     count(e.median) + " [" + count(e.q1) + ", " + count(e.q3) + "]"};
   const auto r = reference.find(g.experiment);
@@ -199,8 +207,8 @@ std::vector<std::string> cells_of(const Group& g, const std::map<std::string, do
   return cells;
 }
 
-const std::vector<std::string> kColumns = {"experiment", "combination", "runs", "found", "time s, median [IQR]",
-                                           "evaluations [IQR]", "paper s", "ratio"};
+const std::vector<std::string> kColumns = {"experiment", "combination", "runs", "found", "held",
+                                           "time s, median [IQR]", "evaluations [IQR]", "paper s", "ratio"};
 
 // Columns as wide as their widest cell, two spaces apart; the first two left-aligned.
 std::string text_table(const std::vector<Group>& groups, const std::map<std::string, double>& reference,
