@@ -551,7 +551,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     options.add_options()
         ("mass", option(&experiment.task.mass), "the object's mass (kg, >= 0): a found grasp's least grip against its weight in each of +-x, +-y, +-z")
         ("gravity", option(&experiment.task.gravity), "gravity's acceleration (m/s^2, >= 0)")
-        ("squeeze", option(&experiment.task.squeeze), "the squeeze's least normal force at each contact, in weights over mu (> 0)")
+        ("squeeze", option(&experiment.task.squeeze), "the squeeze presses every contact this many times the most any contact needs against the weight (> 0)")
         ("stiffness", option(&experiment.task.stiffness), "the hand's servo gain at each revolute joint (N m/rad, > 0)")
         ("slide_stiffness", option(&experiment.task.slide_stiffness), "... at each prismatic joint (N/m, > 0)")
         ("pregrasp", option(&experiment.task.pregrasp), "the pregrasp: each fingertip opened this far back from its contact (mm, >= 0)");

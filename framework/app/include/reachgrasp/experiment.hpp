@@ -30,9 +30,10 @@ struct TaskOptions {
   double mass = 0.1;      // kg, >= 0
   double gravity = 9.81;  // m/s², >= 0: the weight m g is in N, its torques in N·mm
   // The grasp as a motion (plan_motion): the squeeze's least normal force at every contact
-  // as a multiple of the weight over μ (of the weight where μ = 0), the hand's servo
-  // stiffness it is planned for (and simulated with), and how far the pregrasp holds each
-  // fingertip out (object units).
+  // as a multiple of the largest any contact needs in the least grip against the weight (of
+  // the weight over μ where a direction cannot be held), the hand's servo stiffness it is
+  // planned for (and simulated with), and how far the pregrasp holds each fingertip out
+  // (object units).
   double squeeze = 2.0;            // > 0
   double stiffness = 5.0;          // N·m/rad, > 0
   double slide_stiffness = 5000.0;  // N/m, > 0
